@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+# ITK's CMake config needs the C language enabled.
+project(rvmedial VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RVMEDIAL_BUILD_TESTS "Build the tests" ON)
+option(RVMEDIAL_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(ITK 5.2 REQUIRED COMPONENTS
+  ITKCommon ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM
+  ITKDistanceMap ITKImageGrid ITKSmoothing ITKConnectedComponents ITKLabelMap
+  ITKImageIntensity ITKThresholding)
+include(${ITK_USE_FILE})
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersGeometry
+  FiltersModeling ImagingStencil IOLegacy IOXML IOGeometry IOPLY)
+
+set(RVMEDIAL_EXAMPLE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples/biv-me-patient1")
+
+add_subdirectory(src)
+if(RVMEDIAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RVMEDIAL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

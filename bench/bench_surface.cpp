@@ -1,0 +1,64 @@
+// Google Benchmark of the surface stage and its steps on one phase of the example heart
+// (labels at 0.39 x 0.39 x 5 mm, and the closed mesh). Peak memory: scripts/bench-surface.sh.
+#include <benchmark/benchmark.h>
+
+#include "io/image_io.hpp"
+#include "io/mesh_io.hpp"
+#include "surface/contour.hpp"
+#include "surface/distance.hpp"
+#include "surface/labels.hpp"
+#include "surface/remesh.hpp"
+#include "surface/surface.hpp"
+
+namespace {
+
+using namespace rvmedial;
+
+const LabelImage& heart_labels() {
+  static const LabelImage img =
+      io::read_label_phases(RVMEDIAL_EXAMPLE_DIR "/labels_0p39x0p39x5mm/phase_000.nii.gz").front();
+  return img;
+}
+
+const TriangleMesh& heart_mesh() {
+  static const TriangleMesh m = io::read_mesh(RVMEDIAL_EXAMPLE_DIR "/meshes_closed/phase_000.vtk");
+  return m;
+}
+
+void BM_SurfaceFromLabels(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(surface(heart_labels()));
+}
+BENCHMARK(BM_SurfaceFromLabels)->Unit(benchmark::kMillisecond);
+
+void BM_SurfaceFromMesh(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(surface(heart_mesh()));
+}
+BENCHMARK(BM_SurfaceFromMesh)->Unit(benchmark::kMillisecond);
+
+void BM_Step1_SelectLabel(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(select_label(heart_labels()));
+}
+BENCHMARK(BM_Step1_SelectLabel)->Unit(benchmark::kMillisecond);
+
+void BM_Step2_SignedDistance(benchmark::State& state) {
+  const LabelSelection sel = select_label(heart_labels());
+  for (auto _ : state) benchmark::DoNotOptimize(smooth_signed_distance(sel.mask));
+}
+BENCHMARK(BM_Step2_SignedDistance)->Unit(benchmark::kMillisecond);
+
+void BM_Step3_Contour(benchmark::State& state) {
+  const ScalarGrid phi = smooth_signed_distance(select_label(heart_labels()).mask);
+  for (auto _ : state) benchmark::DoNotOptimize(contour(phi));
+}
+BENCHMARK(BM_Step3_Contour)->Unit(benchmark::kMillisecond);
+
+void BM_Step4_Remesh(benchmark::State& state) {
+  const TriangleMesh raw = contour(smooth_signed_distance(select_label(heart_labels()).mask));
+  state.counters["input_triangles"] = static_cast<double>(raw.triangles.rows());
+  for (auto _ : state) benchmark::DoNotOptimize(remesh_evenly(raw));
+}
+BENCHMARK(BM_Step4_Remesh)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

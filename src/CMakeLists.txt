@@ -1,0 +1,37 @@
+# One static library holds every stage; the CLI links it, and so do the tests.
+add_library(rvmedial_lib STATIC
+  core/mesh_measures.cpp
+  io/atomic_file.cpp
+  io/image_io.cpp
+  io/mesh_io.cpp
+  io/inputs.cpp
+  io/json_io.cpp
+  io/phases.cpp
+  io/report.cpp
+  surface/labels.cpp
+  surface/distance.cpp
+  surface/contour.cpp
+  surface/remesh.cpp
+  surface/mesh_repair.cpp
+  surface/voxelize.cpp
+  surface/inside.cpp
+  surface/surface.cpp
+  phantom/phantom.cpp
+)
+target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rvmedial_lib PUBLIC RVMEDIAL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rvmedial_lib
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE CGAL::CGAL TBB::tbb ZLIB::ZLIB ${ITK_LIBRARIES} ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS rvmedial_lib MODULES ${VTK_LIBRARIES})
+
+add_executable(rvmedial
+  cli/main.cpp
+  cli/cmd_info.cpp
+  cli/cmd_surface.cpp
+  cli/cmd_phantom.cpp
+  cli/cmd_run.cpp
+  cli/common.cpp
+)
+target_link_libraries(rvmedial PRIVATE rvmedial_lib CLI11::CLI11)
+set_target_properties(rvmedial PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,127 @@
+// rvmedial run INPUT... -o OUTDIR: the whole pipeline, phase by phase.
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "core/error.hpp"
+#include "core/mesh_measures.hpp"
+#include "io/inputs.hpp"
+#include "io/json_io.hpp"
+#include "io/report.hpp"
+
+namespace rvmedial::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string phase_dir_name(std::size_t index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "phase_%03zu", index);
+  return buf;
+}
+
+struct PhaseOutcome {
+  std::string source;
+  std::string dir;
+  std::string error;  // empty on success
+  nlohmann::json report;
+};
+
+// Runs every stage on one phase and writes its folder. Throws on failure; the folder then
+// holds nothing of this phase (each file is written atomically, the report last).
+nlohmann::json process_phase(const io::PhaseData& phase, const SurfaceParams& params, const fs::path& dir,
+                             double read_seconds) {
+  Stopwatch clock;
+  const Surface s = surface_of(phase, params);
+  const double t_surface = clock.seconds();
+  write_surface(s, dir / "surface.vtp");
+  nlohmann::json report{
+      {"version", RVMEDIAL_VERSION},
+      {"input", {{"source", phase.source}, {"kind", phase.data.index() == 0 ? "labels" : "mesh"}}},
+      {"parameters", {{"surface", io::to_json(params)}}},
+      {"surface", io::surface_report(s, measure_mesh(s.mesh))},
+      {"timings_s", {{"read", read_seconds}, {"surface", t_surface}}},
+  };
+  io::write_json(report, dir / "report.json");
+  return report;
+}
+
+}  // namespace
+
+void register_run(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("run", "Run the pipeline on every phase of a heart");
+  struct Opts {
+    std::vector<std::string> inputs;
+    std::string outdir;
+    bool quiet = false;
+    SurfaceParams surface;
+    io::PhaseReadParams read;
+  };
+  auto opts = std::make_shared<Opts>();
+  cmd->add_option("INPUT", opts->inputs, "Label images or meshes: files, folders or glob patterns, one phase each "
+                                         "(a 4D image: one phase per time point)")
+      ->required();
+  cmd->add_option("-o,--output", opts->outdir, "Output folder")->required();
+  cmd->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
+  add_surface_options(*cmd, opts->surface);
+  add_read_options(*cmd, opts->read);
+  cmd->callback([opts, &exit_code] {
+    Stopwatch total;
+    const std::vector<fs::path> files = io::expand_inputs(opts->inputs);
+    const fs::path outdir(opts->outdir);
+    std::vector<PhaseOutcome> outcomes;
+    std::size_t index = 0;
+    for (const fs::path& file : files) {
+      Stopwatch read_clock;
+      std::vector<io::PhaseData> phases;
+      try {
+        phases = io::read_phases(file, opts->read);
+      } catch (const InputError& e) {
+        outcomes.push_back({file.string(), phase_dir_name(index++), e.what(), {}});
+        if (!opts->quiet) std::cerr << "rvmedial: [" << outcomes.back().dir << "] failed: " << e.what() << '\n';
+        continue;
+      }
+      const double read_seconds = read_clock.seconds() / static_cast<double>(phases.size());
+      for (const auto& phase : phases) {
+        PhaseOutcome o{phase.source, phase_dir_name(index++), "", {}};
+        Stopwatch clock;
+        try {
+          o.report = process_phase(phase, opts->surface, outdir / o.dir, read_seconds);
+          if (!opts->quiet)
+            std::cerr << "rvmedial: [" << o.dir << "] " << phase.source << ": "
+                      << o.report["surface"]["samples"] << " samples, " << o.report["surface"]["volume_ml"].get<double>()
+                      << " ml (" << clock.seconds() << " s)\n";
+        } catch (const OutputError&) {
+          throw;  // the output folder is unusable: nothing else can succeed either
+        } catch (const Error& e) {
+          o.error = e.what();
+          if (!opts->quiet) std::cerr << "rvmedial: [" << o.dir << "] failed: " << e.what() << '\n';
+        }
+        outcomes.push_back(std::move(o));
+      }
+    }
+    nlohmann::json summary{{"version", RVMEDIAL_VERSION}, {"phases", nlohmann::json::array()}};
+    std::size_t failed = 0;
+    for (const auto& o : outcomes) {
+      nlohmann::json p{{"dir", o.dir}, {"source", o.source}, {"ok", o.error.empty()}};
+      if (!o.error.empty()) {
+        p["error"] = o.error;
+        ++failed;
+      } else {
+        p["volume_ml"] = o.report["surface"]["volume_ml"];
+        p["area_mm2"] = o.report["surface"]["area_mm2"];
+        p["samples"] = o.report["surface"]["samples"];
+      }
+      summary["phases"].push_back(p);
+    }
+    summary["failed"] = failed;
+    summary["seconds"] = total.seconds();
+    io::write_json(summary, outdir / "summary.json");
+    if (!opts->quiet)
+      std::cerr << "rvmedial: " << outcomes.size() - failed << " of " << outcomes.size() << " phases done in "
+                << total.seconds() << " s; outputs in " << outdir.string() << '\n';
+    exit_code = failed ? kInputError : kOk;
+  });
+}
+
+}  // namespace rvmedial::cli

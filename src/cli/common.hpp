@@ -1,0 +1,43 @@
+// Pieces shared by the rvmedial subcommands.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+
+#include "io/phases.hpp"
+#include "surface/surface.hpp"
+
+namespace rvmedial::cli {
+
+// Exit codes: documented in README ("Exit codes").
+enum ExitCode { kOk = 0, kInputError = 1, kUsageError = 2, kOutputError = 3, kInternalError = 70 };
+
+// --label, --grid-spacing, --sigma, --edge, --remesh-iterations, --margin.
+void add_surface_options(CLI::App& cmd, SurfaceParams& p);
+
+// --mesh-space LPS|RAS.
+void add_read_options(CLI::App& cmd, io::PhaseReadParams& p);
+
+// The surface stage on one phase; errors name the phase's source file.
+Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p);
+
+// surface.vtp: the mesh with outward point normals.
+void write_surface(const Surface& s, const std::filesystem::path& path);
+
+class Stopwatch {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// Subcommand registration; each sets `exit_code` when it runs.
+void register_info(CLI::App& app, int& exit_code);
+void register_surface(CLI::App& app, int& exit_code);
+void register_phantom(CLI::App& app, int& exit_code);
+void register_run(CLI::App& app, int& exit_code);
+
+}  // namespace rvmedial::cli

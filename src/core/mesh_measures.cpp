@@ -1,0 +1,133 @@
+#include "core/mesh_measures.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+namespace rvmedial {
+namespace {
+
+struct HalfEdge {
+  int a, b, tri;  // a < b
+  bool operator<(const HalfEdge& o) const { return a != o.a ? a < o.a : b != o.b ? b < o.b : tri < o.tri; }
+};
+
+int find(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// Counts vertices whose incident triangles split into more than one edge-connected fan.
+int count_nonmanifold_vertices(const TriangleMesh& mesh, const std::vector<HalfEdge>& edges) {
+  const int nv = static_cast<int>(mesh.vertices.rows());
+  const int nt = static_cast<int>(mesh.triangles.rows());
+  std::vector<int> parent(3 * static_cast<std::size_t>(nt));  // one node per (triangle, corner)
+  std::iota(parent.begin(), parent.end(), 0);
+  auto corner = [&](int t, int v) {
+    for (int c = 0; c < 3; ++c)
+      if (mesh.triangles(t, c) == v) return 3 * t + c;
+    return -1;
+  };
+  // Triangles sharing an edge join their corners at both edge ends (only when manifold there).
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
+    if (j - i == 2) {
+      for (int v : {edges[i].a, edges[i].b}) {
+        const int c0 = corner(edges[i].tri, v), c1 = corner(edges[i + 1].tri, v);
+        parent[find(parent, c0)] = find(parent, c1);
+      }
+    }
+    i = j;
+  }
+  std::vector<int> fan_root(nv, -1);
+  std::vector<char> bad(nv, 0);
+  for (int t = 0; t < nt; ++t)
+    for (int c = 0; c < 3; ++c) {
+      const int v = mesh.triangles(t, c);
+      const int r = find(parent, 3 * t + c);
+      if (fan_root[v] < 0) fan_root[v] = r;
+      else if (fan_root[v] != r) bad[v] = 1;
+    }
+  return static_cast<int>(std::count(bad.begin(), bad.end(), 1));
+}
+
+}  // namespace
+
+MeshMeasures measure_mesh(const TriangleMesh& mesh) {
+  MeshMeasures m;
+  const auto& V = mesh.vertices;
+  const auto& T = mesh.triangles;
+  m.triangles = static_cast<int>(T.rows());
+  std::vector<char> used(V.rows(), 0);
+  for (int t = 0; t < T.rows(); ++t)
+    for (int c = 0; c < 3; ++c) used[T(t, c)] = 1;
+  m.vertices = static_cast<int>(std::count(used.begin(), used.end(), 1));
+
+  if (V.rows() > 0) {
+    m.bbox_min = m.bbox_max = V.row(0).transpose();
+    for (int i = 0; i < V.rows(); ++i) {
+      if (!used[i]) continue;
+      m.bbox_min = m.bbox_min.cwiseMin(V.row(i).transpose());
+      m.bbox_max = m.bbox_max.cwiseMax(V.row(i).transpose());
+    }
+    m.bbox_diagonal_mm = (m.bbox_max - m.bbox_min).norm();
+  }
+
+  // Volume and centroid relative to the bbox centre keep the sums well conditioned.
+  const Eigen::Vector3d o = 0.5 * (m.bbox_min + m.bbox_max);
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (int t = 0; t < T.rows(); ++t) {
+    const Eigen::Vector3d a = V.row(T(t, 0)).transpose() - o;
+    const Eigen::Vector3d b = V.row(T(t, 1)).transpose() - o;
+    const Eigen::Vector3d c = V.row(T(t, 2)).transpose() - o;
+    const double vol6 = a.dot(b.cross(c));
+    m.volume_mm3 += vol6 / 6.0;
+    moment += vol6 / 24.0 * (a + b + c);
+    m.area_mm2 += 0.5 * (b - a).cross(c - a).norm();
+  }
+  m.centroid = m.volume_mm3 != 0 ? Eigen::Vector3d(o + moment / m.volume_mm3) : o;
+
+  std::vector<HalfEdge> edges;
+  edges.reserve(3 * T.rows());
+  for (int t = 0; t < T.rows(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const int a = T(t, c), b = T(t, (c + 1) % 3);
+      edges.push_back({std::min(a, b), std::max(a, b), t});
+    }
+  std::sort(edges.begin(), edges.end());
+
+  std::vector<int> parent(T.rows());
+  std::iota(parent.begin(), parent.end(), 0);
+  double len_sum = 0, len_sq = 0;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) {
+      parent[find(parent, edges[j].tri)] = find(parent, edges[i].tri);
+      ++j;
+    }
+    const std::size_t n = j - i;
+    ++m.edges;
+    if (n == 1) ++m.boundary_edges;
+    if (n >= 3) ++m.nonmanifold_edges;
+    const double len = (V.row(edges[i].a) - V.row(edges[i].b)).norm();
+    len_sum += len;
+    len_sq += len * len;
+    i = j;
+  }
+  for (int t = 0; t < T.rows(); ++t)
+    if (find(parent, t) == t) ++m.components;
+  m.euler_characteristic = m.vertices - m.edges + m.triangles;
+  if (m.edges > 0) {
+    m.edge_length_mean_mm = len_sum / m.edges;
+    const double var = std::max(0.0, len_sq / m.edges - m.edge_length_mean_mm * m.edge_length_mean_mm);
+    m.edge_length_cv = m.edge_length_mean_mm > 0 ? std::sqrt(var) / m.edge_length_mean_mm : 0;
+  }
+  m.nonmanifold_vertices = count_nonmanifold_vertices(mesh, edges);
+  return m;
+}
+
+}  // namespace rvmedial

@@ -1,0 +1,34 @@
+#include "io/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <string>
+#include <system_error>
+
+#include "core/error.hpp"
+
+namespace rvmedial::io {
+
+namespace fs = std::filesystem;
+
+void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& writer) {
+  static std::atomic<unsigned> counter{0};
+  std::error_code ec;
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError(dir.string() + ": cannot create folder (" + ec.message() + ")");
+  const fs::path tmp = dir / (".tmp-" + std::to_string(::getpid()) + "-" +
+                              std::to_string(counter++) + "-" + path.filename().string());
+  try {
+    writer(tmp);
+    if (!fs::exists(tmp)) throw OutputError(path.string() + ": the writer produced no file");
+    fs::rename(tmp, path, ec);
+    if (ec) throw OutputError(path.string() + ": cannot rename into place (" + ec.message() + ")");
+  } catch (...) {
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+}  // namespace rvmedial::io

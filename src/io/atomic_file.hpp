@@ -1,0 +1,15 @@
+// Writing outputs so that a failure never leaves a half-written file behind.
+#pragma once
+#include <filesystem>
+#include <functional>
+
+namespace rvmedial::io {
+
+// Calls `writer` with a temporary path in the same folder as `path` (same file name behind
+// a hidden prefix, so extension-driven writers still pick the right format), then renames
+// the temporary file to `path`. If `writer` throws, the temporary file is removed and the
+// exception propagates; `path` is untouched. Creates missing parent folders.
+void write_atomically(const std::filesystem::path& path,
+                      const std::function<void(const std::filesystem::path& tmp)>& writer);
+
+}  // namespace rvmedial::io

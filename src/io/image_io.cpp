@@ -1,0 +1,234 @@
+#include "io/image_io.hpp"
+
+#include <itkImageFileReader.h>
+#include <itkImageFileWriter.h>
+#include <itkImageIOFactory.h>
+#include <itkMetaDataObject.h>
+#include <itkVectorImage.h>
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+
+#include "core/error.hpp"
+#include "core/itk_bridge.hpp"
+#include "io/atomic_file.hpp"
+
+namespace rvmedial::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// ITK 5.2 reads a truncated .gz image without complaint (the missing voxels stay zero), so
+// gzip-compressed files are decompressed once to the end to prove they are complete.
+void check_gzip_complete(const fs::path& path) {
+  gzFile f = gzopen(path.string().c_str(), "rb");
+  if (!f) throw InputError(path.string() + ": cannot open the file");
+  std::vector<char> buf(1 << 16);
+  int n = 0;
+  while ((n = gzread(f, buf.data(), static_cast<unsigned>(buf.size()))) > 0) {
+  }
+  int err = Z_OK;
+  const std::string msg = n < 0 ? gzerror(f, &err) : "";
+  const int close = gzclose_r(f);
+  if (n < 0 || close != Z_OK)
+    throw InputError(path.string() + ": the compressed file is truncated or corrupt (" +
+                     (msg.empty() ? "unexpected end of file" : msg) + "); copy or export it again");
+}
+
+itk::ImageIOBase::Pointer open_image_io(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
+  if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not an image file");
+  auto imageio = itk::ImageIOFactory::CreateImageIO(path.string().c_str(),
+                                                    itk::ImageIOFactory::FileModeEnum::ReadMode);
+  if (!imageio)
+    throw InputError(path.string() +
+                     ": not an image ITK can read (expected .nii, .nii.gz, .nrrd, .mha, .mhd)");
+  imageio->SetFileName(path.string());
+  try {
+    imageio->ReadImageInformation();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(path.string() + ": unreadable image header (" + e.GetDescription() + ")");
+  }
+  return imageio;
+}
+
+void read_segment_names(const itk::ImageIOBase& io, ImageInfo& info) {
+  const auto& dict = io.GetMetaDataDictionary();
+  const std::regex key("Segment([0-9]+)_LabelValue");
+  for (const auto& k : dict.GetKeys()) {
+    std::smatch m;
+    if (!std::regex_match(k, m, key)) continue;
+    std::string value, name;
+    itk::ExposeMetaData<std::string>(dict, k, value);
+    itk::ExposeMetaData<std::string>(dict, "Segment" + m[1].str() + "_Name", name);
+    try {
+      info.segment_names[std::stoi(value)] = name;
+    } catch (const std::exception&) {
+    }
+  }
+}
+
+template <typename Pixel, unsigned Dim>
+auto read_itk(const fs::path& path, itk::ImageIOBase* io) {
+  using Image = itk::VectorImage<Pixel, Dim>;
+  auto reader = itk::ImageFileReader<Image>::New();
+  reader->SetFileName(path.string());
+  reader->SetImageIO(io);
+  try {
+    reader->Update();
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(path.string() + ": cannot read the voxels, the file may be truncated or corrupt (" +
+                     e.GetDescription() + ")");
+  }
+  return typename Image::Pointer(reader->GetOutput());
+}
+
+// Converts one time point (or the only one) of a vector image to a LabelImage.
+template <typename Pixel, unsigned Dim>
+LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim>& img, std::size_t t) {
+  LabelImage out;
+  static_cast<GridGeometry&>(out) = detail::geometry_of(img);
+  const std::size_t n = out.voxel_count();
+  const unsigned comps = img.GetNumberOfComponentsPerPixel();
+  const Pixel* buf = img.GetBufferPointer() + t * n * comps;
+  out.voxels.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int32_t label = 0;
+    for (unsigned c = 0; c < comps && label == 0; ++c) {
+      const double v = static_cast<double>(buf[i * comps + c]);
+      if (!std::isfinite(v) || v != std::round(v) || std::abs(v) > 2e9)
+        throw InputError(path.string() + ": voxel values are not integer labels (found " +
+                         std::to_string(v) + "); threshold the image into a label map first");
+      label = static_cast<std::int32_t>(v);
+    }
+    out.voxels[i] = label;
+  }
+  return out;
+}
+
+template <typename Pixel>
+std::vector<LabelImage> read_phases_as(const fs::path& path, itk::ImageIOBase* io, int dim) {
+  std::vector<LabelImage> phases;
+  if (dim == 3) {
+    auto img = read_itk<Pixel, 3>(path, io);
+    phases.push_back(extract_phase<Pixel, 3>(path, *img, 0));
+  } else {
+    auto img = read_itk<Pixel, 4>(path, io);
+    const std::size_t nt = img->GetLargestPossibleRegion().GetSize(3);
+    for (std::size_t t = 0; t < nt; ++t) phases.push_back(extract_phase<Pixel, 4>(path, *img, t));
+  }
+  return phases;
+}
+
+}  // namespace
+
+bool is_image_path(const fs::path& path) {
+  const std::string name = lower(path.filename().string());
+  for (const char* ext : {".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".dcm", ".hdr"})
+    if (ends_with(name, ext)) return true;
+  return false;
+}
+
+ImageInfo read_image_info(const fs::path& path, const ImageReadParams& params) {
+  auto io = open_image_io(path);
+  ImageInfo info;
+  info.format = io->GetNameOfClass();
+  info.dimension = static_cast<int>(io->GetNumberOfDimensions());
+  info.components = static_cast<int>(io->GetNumberOfComponents());
+  info.pixel_type = itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType());
+  if (info.dimension < 2 || info.dimension > 4)
+    throw InputError(path.string() + ": a " + std::to_string(info.dimension) +
+                     "D image; rvmedial reads 3D label volumes or 4D series of them");
+  std::size_t total = 1;
+  for (int a = 0; a < info.dimension; ++a) {
+    info.size.push_back(io->GetDimensions(a));
+    total *= std::max<std::size_t>(1, io->GetDimensions(a));
+    if (total > params.max_voxels * std::max(1, info.components) || io->GetDimensions(a) > (1u << 24))
+      throw InputError(path.string() + ": the header declares an image too large to read (over " +
+                       std::to_string(params.max_voxels) + " voxels); the file is likely corrupt");
+  }
+  if (info.dimension == 2) info.size.push_back(1);
+  for (int a = 0; a < std::min(3, info.dimension); ++a) {
+    info.spacing[a] = io->GetSpacing(a);
+    info.origin[a] = io->GetOrigin(a);
+    const auto d = io->GetDirection(a);
+    for (int b = 0; b < std::min(3, info.dimension); ++b) info.direction[static_cast<std::size_t>(3 * b + a)] = d[b];
+  }
+  if (info.dimension == 4) {
+    info.time_spacing = io->GetSpacing(3);
+    info.time_origin = io->GetOrigin(3);
+  }
+  if (!std::all_of(info.spacing.begin(), info.spacing.end(), [](double v) { return v > 0 && std::isfinite(v); }))
+    throw InputError(path.string() + ": voxel spacing must be positive and finite");
+  read_segment_names(*io, info);
+  return info;
+}
+
+std::vector<LabelImage> read_label_phases(const fs::path& path, const ImageReadParams& params) {
+  const ImageInfo info = read_image_info(path, params);
+  if (ends_with(lower(path.filename().string()), ".gz")) check_gzip_complete(path);
+  if (info.dimension == 2)
+    throw InputError(path.string() + ": a 2D image; rvmedial needs a 3D label volume");
+  auto io = open_image_io(path);
+  using CT = itk::IOComponentEnum;
+  switch (io->GetComponentType()) {
+    case CT::UCHAR: return read_phases_as<unsigned char>(path, io, info.dimension);
+    case CT::CHAR: return read_phases_as<signed char>(path, io, info.dimension);
+    case CT::USHORT: return read_phases_as<unsigned short>(path, io, info.dimension);
+    case CT::SHORT: return read_phases_as<short>(path, io, info.dimension);
+    case CT::UINT: return read_phases_as<unsigned int>(path, io, info.dimension);
+    case CT::INT: return read_phases_as<int>(path, io, info.dimension);
+    case CT::ULONG:
+    case CT::ULONGLONG:
+    case CT::LONG:
+    case CT::LONGLONG: return read_phases_as<long long>(path, io, info.dimension);
+    case CT::FLOAT: return read_phases_as<float>(path, io, info.dimension);
+    default: return read_phases_as<double>(path, io, info.dimension);
+  }
+}
+
+void write_label_image(const LabelImage& image, const fs::path& path) {
+  const auto [lo, hi] = std::minmax_element(image.voxels.begin(), image.voxels.end());
+  const bool small = image.voxels.empty() || (*lo >= 0 && *hi <= 255);
+  write_atomically(path, [&](const fs::path& tmp) {
+    auto write = [&](auto itk_image) {
+      using Image = typename decltype(itk_image)::ObjectType;
+      auto writer = itk::ImageFileWriter<Image>::New();
+      writer->SetFileName(tmp.string());
+      writer->SetInput(itk_image);
+      writer->SetUseCompression(true);
+      try {
+        writer->Update();
+      } catch (const itk::ExceptionObject& e) {
+        throw OutputError(path.string() + ": cannot write image (" + e.GetDescription() + ")");
+      }
+    };
+    if (small)
+      write(detail::to_itk<unsigned char>(image, [](std::int32_t v) { return static_cast<unsigned char>(v); }));
+    else
+      write(detail::to_itk<std::int32_t>(image, [](std::int32_t v) { return v; }));
+  });
+}
+
+void silence_itk_output() { itk::Object::GlobalWarningDisplayOff(); }
+
+std::map<int, std::size_t> label_histogram(const LabelImage& image) {
+  std::map<int, std::size_t> counts;
+  for (std::int32_t v : image.voxels) ++counts[v];
+  return counts;
+}
+
+}  // namespace rvmedial::io

@@ -1,0 +1,22 @@
+#include "io/json_io.hpp"
+
+#include <fstream>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+
+namespace rvmedial::io {
+
+void write_json(const nlohmann::json& j, const std::filesystem::path& path) {
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp);
+    out << j.dump(2) << '\n';
+    out.close();
+    if (!out) throw OutputError(path.string() + ": cannot write JSON");
+  });
+}
+
+nlohmann::json to_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
+nlohmann::json to_json(const Vec3& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
+
+}  // namespace rvmedial::io

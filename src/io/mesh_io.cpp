@@ -1,0 +1,215 @@
+#include "io/mesh_io.hpp"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCleanPolyData.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkDoubleArray.h>
+#include <vtkGenericDataObjectReader.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkCellData.h>
+#include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkTriangleFilter.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+
+namespace rvmedial::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower_name(const fs::path& p) {
+  std::string s = p.filename().string();
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool has_ext(const std::string& name, const std::string& ext) {
+  return name.size() >= ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0;
+}
+
+// Collects VTK error events of one algorithm, so that failures become exceptions instead of
+// messages on stderr followed by an empty output.
+class VtkErrorTrap {
+ public:
+  explicit VtkErrorTrap(vtkObject* obj) {
+    cb_->SetClientData(this);
+    cb_->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      auto* trap = static_cast<VtkErrorTrap*>(self);
+      if (trap->message.empty() && data) trap->message = static_cast<const char*>(data);
+      trap->failed = true;
+    });
+    obj->AddObserver(vtkCommand::ErrorEvent, cb_);
+  }
+  bool failed = false;
+  std::string message;
+
+ private:
+  vtkNew<vtkCallbackCommand> cb_;
+};
+
+template <typename Reader>
+vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
+  vtkNew<Reader> reader;
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.string().c_str());
+  reader->Update();
+  if (trap.failed) {
+    std::string msg = trap.message;
+    msg.erase(std::remove(msg.begin(), msg.end(), '\n'), msg.end());
+    throw InputError(path.string() + ": unreadable or truncated mesh file (VTK: " + msg + ")");
+  }
+  return reader->GetOutputDataObject(0);
+}
+
+vtkSmartPointer<vtkDataObject> read_any(const fs::path& path, const std::string& name) {
+  if (has_ext(name, ".stl")) return run_reader<vtkSTLReader>(path);
+  if (has_ext(name, ".obj")) return run_reader<vtkOBJReader>(path);
+  if (has_ext(name, ".ply")) return run_reader<vtkPLYReader>(path);
+  if (has_ext(name, ".vtp")) return run_reader<vtkXMLPolyDataReader>(path);
+  if (has_ext(name, ".vtk")) return run_reader<vtkGenericDataObjectReader>(path);
+  throw InputError(path.string() + ": unknown mesh format (expected .stl, .obj, .ply, .vtk, .vtp)");
+}
+
+}  // namespace
+
+void silence_vtk_output() { vtkObject::GlobalWarningDisplayOff(); }
+
+bool is_mesh_path(const fs::path& path) {
+  const std::string name = lower_name(path);
+  for (const char* ext : {".stl", ".obj", ".ply", ".vtk", ".vtp"})
+    if (has_ext(name, ext)) return true;
+  return false;
+}
+
+TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
+  if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not a mesh file");
+  auto data = read_any(path, lower_name(path));
+  vtkSmartPointer<vtkPolyData> poly = vtkPolyData::SafeDownCast(data);
+  if (!poly) {
+    auto ds = vtkDataSet::SafeDownCast(data);
+    if (!ds) throw InputError(path.string() + ": holds no surface or volume mesh");
+    vtkNew<vtkDataSetSurfaceFilter> surf;
+    surf->SetInputData(ds);
+    surf->Update();
+    poly = surf->GetOutput();
+  }
+  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
+    double p[3];
+    poly->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw InputError(path.string() + ": point " + std::to_string(i) +
+                       " has a non-finite (NaN or infinite) coordinate; fix or re-export the mesh");
+  }
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputData(poly);
+  tri->PassLinesOff();
+  tri->PassVertsOff();
+  vtkNew<vtkCleanPolyData> clean;  // merges exactly coincident points (STL stores none shared)
+  clean->SetInputConnection(tri->GetOutputPort());
+  clean->SetTolerance(0.0);
+  clean->PointMergingOn();
+  clean->Update();
+  vtkPolyData* out = clean->GetOutput();
+  if (out->GetNumberOfPolys() == 0)
+    throw InputError(path.string() + ": the file holds no triangles (is it a surface mesh?)");
+
+  TriangleMesh mesh;
+  mesh.vertices.resize(out->GetNumberOfPoints(), 3);
+  const double sign = params.space == CoordinateSpace::RAS ? -1.0 : 1.0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i) {
+    double p[3];
+    out->GetPoint(i, p);
+    mesh.vertices.row(i) << sign * p[0], sign * p[1], p[2];
+  }
+  std::vector<std::array<int, 3>> tris;
+  vtkCellArray* polys = out->GetPolys();
+  vtkNew<vtkIdList> ids;
+  for (polys->InitTraversal(); polys->GetNextCell(ids);) {
+    if (ids->GetNumberOfIds() != 3) continue;
+    const int a = static_cast<int>(ids->GetId(0)), b = static_cast<int>(ids->GetId(1)),
+              c = static_cast<int>(ids->GetId(2));
+    if (a == b || b == c || a == c) continue;  // collapsed by point merging
+    tris.push_back({a, b, c});
+  }
+  mesh.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    mesh.triangles.row(static_cast<Eigen::Index>(t)) << tris[t][0], tris[t][1], tris[t][2];
+  return mesh;
+}
+
+namespace {
+
+vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
+  vtkSmartPointer<vtkDataArray> arr;
+  if (a.integer) arr = vtkSmartPointer<vtkIntArray>::New();
+  else arr = vtkSmartPointer<vtkDoubleArray>::New();
+  arr->SetName(a.name.c_str());
+  arr->SetNumberOfComponents(a.components);
+  const vtkIdType n = static_cast<vtkIdType>(a.values.size() / a.components);
+  arr->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    for (int c = 0; c < a.components; ++c)
+      arr->SetComponent(i, c, a.values[static_cast<std::size_t>(i) * a.components + c]);
+  return arr;
+}
+
+}  // namespace
+
+void write_vtp(const PolyDataContent& content, const fs::path& path) {
+  vtkNew<vtkPolyData> poly;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> cells;
+  if (content.mesh) {
+    const auto& V = content.mesh->vertices;
+    const auto& T = content.mesh->triangles;
+    points->SetNumberOfPoints(V.rows());
+    for (Eigen::Index i = 0; i < V.rows(); ++i) points->SetPoint(i, V(i, 0), V(i, 1), V(i, 2));
+    for (Eigen::Index t = 0; t < T.rows(); ++t) {
+      const vtkIdType ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
+      cells->InsertNextCell(3, ids);
+    }
+  }
+  poly->SetPoints(points);
+  poly->SetPolys(cells);
+  if (content.normals) {
+    vtkNew<vtkDoubleArray> n;
+    n->SetName("Normals");
+    n->SetNumberOfComponents(3);
+    n->SetNumberOfTuples(content.normals->rows());
+    for (Eigen::Index i = 0; i < content.normals->rows(); ++i)
+      n->SetTuple3(i, (*content.normals)(i, 0), (*content.normals)(i, 1), (*content.normals)(i, 2));
+    poly->GetPointData()->SetNormals(n);
+  }
+  for (const auto& a : content.point_data) poly->GetPointData()->AddArray(to_vtk_array(a));
+  for (const auto& a : content.cell_data) poly->GetCellData()->AddArray(to_vtk_array(a));
+
+  write_atomically(path, [&](const fs::path& tmp) {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    VtkErrorTrap trap(writer);
+    writer->SetFileName(tmp.string().c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    if (writer->Write() != 1 || trap.failed)
+      throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
+  });
+}
+
+}  // namespace rvmedial::io

@@ -1,0 +1,49 @@
+// Meshes through VTK: .stl, .obj, .ply, .vtk (legacy), .vtp (XML PolyData).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace rvmedial::io {
+
+enum class CoordinateSpace { LPS, RAS };
+
+struct MeshReadParams {
+  // The space the file's coordinates are in. rvmedial works in LPS (ITK's physical space);
+  // RAS coordinates (older 3D Slicer exports) are converted by negating x and y.
+  CoordinateSpace space = CoordinateSpace::LPS;
+};
+
+// True when the name ends like a mesh file this module reads.
+bool is_mesh_path(const std::filesystem::path& path);
+
+// Reads a surface mesh, triangulating polygons and merging coincident points exactly.
+// Throws InputError naming the file when it is missing, unreadable, holds no triangles or
+// has non-finite coordinates.
+TriangleMesh read_mesh(const std::filesystem::path& path, const MeshReadParams& params = {});
+
+// Stops VTK printing warnings and errors on stderr; readers and writers here turn VTK
+// errors into exceptions instead.
+void silence_vtk_output();
+
+// A named per-point or per-cell array for the VTK writer.
+struct NamedArray {
+  std::string name;
+  std::vector<double> values;  // size = tuples * components
+  int components = 1;
+  bool integer = false;        // written as Int32 instead of Float64
+};
+
+struct PolyDataContent {
+  const TriangleMesh* mesh = nullptr;     // triangles (may be null for pure polylines)
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>* normals = nullptr;
+  std::vector<NamedArray> point_data;
+  std::vector<NamedArray> cell_data;
+};
+
+// Writes VTK XML PolyData (binary, zlib-compressed), atomically.
+void write_vtp(const PolyDataContent& content, const std::filesystem::path& path);
+
+}  // namespace rvmedial::io

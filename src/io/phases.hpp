@@ -1,0 +1,28 @@
+// Reading the phases of a cardiac cycle: each label volume (or each time point of a 4D
+// volume) or mesh file is one phase.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/types.hpp"
+#include "io/image_io.hpp"
+#include "io/mesh_io.hpp"
+
+namespace rvmedial::io {
+
+struct PhaseData {
+  std::string source;                             // file, plus "[t=N]" for a 4D time point
+  std::variant<LabelImage, TriangleMesh> data;    // label volume or surface mesh
+};
+
+struct PhaseReadParams {
+  ImageReadParams image;
+  MeshReadParams mesh;
+};
+
+// All phases held by one file, in order. Throws InputError naming the file.
+std::vector<PhaseData> read_phases(const std::filesystem::path& path, const PhaseReadParams& params = {});
+
+}  // namespace rvmedial::io

@@ -1,0 +1,18 @@
+// The JSON figures a stage reports (report.json, `--json`).
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include "core/mesh_measures.hpp"
+#include "surface/surface.hpp"
+
+namespace rvmedial::io {
+
+// "surface": samples, triangles, volume_ml, area_mm2, bbox_diagonal_mm, bbox_min_mm,
+// bbox_max_mm, centroid_mm, euler_characteristic, edge_length_mean_mm, edge_length_cv,
+// label, discarded_components_ml, filled_cavities_ml, capped_holes, notes.
+nlohmann::json surface_report(const Surface& s, const MeshMeasures& m);
+
+// The parameters, so that a report says how it was made.
+nlohmann::json to_json(const SurfaceParams& p);
+
+}  // namespace rvmedial::io

@@ -1,0 +1,97 @@
+#include "phantom/phantom.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace rvmedial {
+
+PhantomShape parse_phantom_shape(const std::string& name) {
+  if (name == "ellipsoid") return PhantomShape::Ellipsoid;
+  if (name == "rounded-box") return PhantomShape::RoundedBox;
+  if (name == "torus") return PhantomShape::Torus;
+  throw ParameterError("unknown phantom shape '" + name + "' (expected ellipsoid, rounded-box or torus)");
+}
+
+bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d d = x - p.centre;
+  switch (p.shape) {
+    case PhantomShape::Ellipsoid: return d.cwiseQuotient(p.semi_axes).squaredNorm() <= 1.0;
+    case PhantomShape::RoundedBox: {
+      const Eigen::Vector3d outside = (d.cwiseAbs() - p.box_half).cwiseMax(0.0);
+      return outside.squaredNorm() <= p.box_radius * p.box_radius;
+    }
+    case PhantomShape::Torus: {
+      const double q = std::hypot(d[0], d[1]) - p.torus_major;
+      return q * q + d[2] * d[2] <= p.torus_minor * p.torus_minor;
+    }
+  }
+  return false;
+}
+
+double phantom_volume_mm3(const PhantomParams& p) {
+  switch (p.shape) {
+    case PhantomShape::Ellipsoid: return 4.0 / 3.0 * M_PI * p.semi_axes.prod();
+    case PhantomShape::RoundedBox: {
+      const double a = 2 * p.box_half[0], b = 2 * p.box_half[1], c = 2 * p.box_half[2], r = p.box_radius;
+      return a * b * c + 2 * r * (a * b + b * c + c * a) + M_PI * r * r * (a + b + c) + 4.0 / 3.0 * M_PI * r * r * r;
+    }
+    case PhantomShape::Torus: return 2 * M_PI * M_PI * p.torus_major * p.torus_minor * p.torus_minor;
+  }
+  return 0;
+}
+
+Eigen::Vector3d phantom_half_extent(const PhantomParams& p) {
+  switch (p.shape) {
+    case PhantomShape::Ellipsoid: return p.semi_axes;
+    case PhantomShape::RoundedBox: return p.box_half.array() + p.box_radius;
+    case PhantomShape::Torus: {
+      const double R = p.torus_major + p.torus_minor;
+      return Eigen::Vector3d(R, R, p.torus_minor);
+    }
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+LabelImage make_phantom(const PhantomParams& p) {
+  if (!(p.spacing.array() > 0).all()) throw ParameterError("phantom spacing must be > 0 mm");
+  if ((p.semi_axes.array() <= 0).any() || (p.box_half.array() <= 0).any() || p.box_radius < 0 ||
+      p.torus_minor <= 0 || p.torus_major <= p.torus_minor)
+    throw ParameterError("phantom dimensions must be positive (and torus R > r)");
+  const Eigen::Vector3d half = phantom_half_extent(p).array() + p.margin_mm;
+  // Bounding box of the solid's box in grid coordinates (the grid may be oblique).
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  const Eigen::Matrix3d inv = p.direction.inverse();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d s((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+    const Eigen::Vector3d g = inv * half.cwiseProduct(s);
+    lo = lo.cwiseMin(g);
+    hi = hi.cwiseMax(g);
+  }
+  LabelImage img;
+  img.spacing = to_vec3(p.spacing);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) img.direction[static_cast<std::size_t>(3 * r + c)] = p.direction(r, c);
+  // An even number of voxels per axis, symmetric about the centre: the solid's symmetry
+  // planes fall between voxel centres, so no flat face lies on a plane of centres (which
+  // would count a whole face of boundary voxels and bias the voxel volume).
+  Eigen::Vector3d first;
+  for (int a = 0; a < 3; ++a) {
+    const int half_count = static_cast<int>(std::ceil(std::max(-lo[a], hi[a]) / p.spacing[a]));
+    img.size[a] = 2 * half_count;
+    first[a] = -(half_count - 0.5) * p.spacing[a];
+  }
+  if (static_cast<double>(img.size[0]) * img.size[1] * img.size[2] > 4e8) throw ParameterError("the phantom would need over 400 million voxels");
+  img.origin = to_vec3(p.centre + p.direction * first);
+  img.voxels.assign(img.voxel_count(), 0);
+  for (int k = 0; k < img.size[2]; ++k)
+    for (int j = 0; j < img.size[1]; ++j)
+      for (int i = 0; i < img.size[0]; ++i)
+        if (phantom_contains(p, to_eigen(img.point(i, j, k)))) img.voxels[img.index(i, j, k)] = p.label;
+  return img;
+}
+
+}  // namespace rvmedial

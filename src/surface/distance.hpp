@@ -1,0 +1,21 @@
+// Shape-based interpolation: a binary mask becomes a smooth signed distance on an
+// isotropic grid, whose zero level is the surface to contour.
+#pragma once
+#include "core/label_image.hpp"
+
+namespace rvmedial {
+
+struct SignedDistanceParams {
+  double grid_spacing_mm = 0.5;     // spacing of the isotropic output grid, mm
+  double smoothing_sigma_mm = 1.0;  // Gaussian sigma applied on that grid, mm; 0 = none
+};
+
+// Signed distance in mm, negative inside. Each voxel gets the distance to the nearest voxel
+// centre of the other class (inside or outside), with the sign of its own class; linear
+// interpolation between two neighbours of opposite class then crosses zero on the face
+// between them, so the zero level bounds exactly the voxelised volume, whatever the
+// (anisotropic) spacing. The field is resampled linearly onto the isotropic grid, in the
+// mask's own orientation, and smoothed there.
+ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistanceParams& params = {});
+
+}  // namespace rvmedial

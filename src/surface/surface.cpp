@@ -1,0 +1,121 @@
+#include "surface/surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/mesh_measures.hpp"
+#include "surface/contour.hpp"
+#include "surface/distance.hpp"
+#include "surface/labels.hpp"
+#include "surface/mesh_repair.hpp"
+#include "surface/remesh.hpp"
+#include "surface/voxelize.hpp"
+
+namespace rvmedial {
+
+namespace {
+
+void check(const SurfaceParams& p) {
+  if (!(p.grid_spacing_mm > 0) || !std::isfinite(p.grid_spacing_mm))
+    throw ParameterError("grid spacing must be a positive number of mm");
+  if (!(p.smoothing_sigma_mm >= 0) || !std::isfinite(p.smoothing_sigma_mm))
+    throw ParameterError("smoothing sigma must be >= 0 mm");
+  if (!(p.target_edge_mm > 0) || !std::isfinite(p.target_edge_mm))
+    throw ParameterError("target edge length must be a positive number of mm");
+  if (p.remesh_iterations < 0) throw ParameterError("remeshing iterations must be >= 0");
+  if (!(p.margin_mm >= 0)) throw ParameterError("margin must be >= 0 mm");
+  if (p.label < 0) throw ParameterError("label must be >= 0");
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+// Flying edges on a grid finer than the target edge only makes vertices for the remesher
+// to collapse (the costliest part of the stage). The smoothed field has no detail below
+// sigma, so contouring every k-th grid point with k * spacing <= min(edge, 2 sigma) loses
+// nothing: at the Nyquist limit of spacing 2 sigma the Gaussian leaves under 1 % amplitude.
+int contour_stride(const SurfaceParams& p) {
+  const double limit = std::min(p.target_edge_mm, 2.0 * p.smoothing_sigma_mm);
+  return std::max(1, static_cast<int>(std::floor(limit / p.grid_spacing_mm + 1e-9)));
+}
+
+// The part common to both inputs: a clean binary mask to the final surface.
+void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surface& out) {
+  const ScalarGrid phi = smooth_signed_distance(mask, {params.grid_spacing_mm, params.smoothing_sigma_mm});
+  const int stride = contour_stride(params);
+  TriangleMesh raw = contour(phi, 0.0, stride);
+  if (raw.triangles.rows() == 0)
+    throw InputError("the object is too small to give a surface at this grid spacing and smoothing");
+  if (params.preserve_volume) {
+    // phi grows outward at about 1 mm per mm, so a level c moves the surface out by c: one
+    // Newton step V(c) = V(0) + A c towards the voxel volume.
+    std::size_t inside = 0;
+    for (auto v : mask.voxels) inside += v != 0;
+    const MeshMeasures m0 = measure_mesh(raw);
+    const double target = static_cast<double>(inside) * mask.voxel_volume_mm3();
+    const double c = (target - std::abs(m0.volume_mm3)) / m0.area_mm2;
+    if (std::abs(c) < 2 * params.grid_spacing_mm) {
+      raw = contour(phi, c, stride);
+      out.contour_level_mm = c;
+    }
+  }
+  out.mesh = remesh_evenly(raw, {params.target_edge_mm, params.remesh_iterations});
+  const MeshMeasures m = measure_mesh(out.mesh);
+  if (!m.closed() || !m.manifold() || m.components != 1)
+    throw Error("internal error: the surface is not a closed manifold (boundary edges " +
+                std::to_string(m.boundary_edges) + ", non-manifold edges " + std::to_string(m.nonmanifold_edges) +
+                ", components " + std::to_string(m.components) + ")");
+  out.normals = vertex_normals(out.mesh);
+}
+
+}  // namespace
+
+Surface surface(const LabelImage& labels, const SurfaceParams& params) {
+  check(params);
+  LabelSelectionParams sel_params;
+  sel_params.label = params.label;
+  sel_params.margin_mm = params.margin_mm;
+  const LabelSelection sel = select_label(labels, sel_params);
+  Surface out;
+  out.label = sel.label;
+  out.discarded_components_ml = sel.discarded_components_ml;
+  out.filled_cavities_ml = sel.filled_cavities_ml;
+  out.touched_border = sel.touches_border;
+  if (!sel.discarded_components_ml.empty()) {
+    double total = 0;
+    for (double v : sel.discarded_components_ml) total += v;
+    out.notes.push_back("kept the largest connected component of label " + std::to_string(sel.label) +
+                        "; dropped " + std::to_string(sel.discarded_components_ml.size()) +
+                        " other component(s) with " + fmt(total) + " ml in total (largest " +
+                        fmt(sel.discarded_components_ml.front()) + " ml)");
+  }
+  if (sel.filled_cavities_ml > 0)
+    out.notes.push_back("filled internal cavities of " + fmt(sel.filled_cavities_ml) + " ml");
+  if (sel.touches_border)
+    out.notes.push_back("the object touches the image border; the surface closes it there");
+  mask_to_surface(sel.mask, params, out);
+  return out;
+}
+
+Surface surface(const TriangleMesh& mesh, const SurfaceParams& params) {
+  check(params);
+  const ClosedMesh closed = close_mesh(mesh);
+  LabelImage mask = voxelize(closed.mesh, {params.grid_spacing_mm, params.margin_mm});
+  SurfaceParams p = params;
+  p.label = 1;
+  Surface out = surface(mask, p);
+  out.label = 0;
+  out.capped_holes = closed.capped_holes;
+  out.touched_border = false;
+  if (closed.capped_holes > 0)
+    out.notes.insert(out.notes.begin(), "the mesh was open: capped " + std::to_string(closed.capped_holes) + " hole(s)");
+  return out;
+}
+
+}  // namespace rvmedial

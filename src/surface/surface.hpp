@@ -1,0 +1,46 @@
+// The surface stage: from a label volume or a mesh to a smooth, closed, evenly sampled
+// surface in physical space (LPS, mm). See docs/surface.md.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace rvmedial {
+
+struct SurfaceParams {
+  int label = 0;                    // label value of the RV; 0 = the only non-zero label
+  double grid_spacing_mm = 0.5;     // isotropic grid for the signed distance (and for
+                                    // voxelising mesh input), mm
+  double smoothing_sigma_mm = 1.0;  // Gaussian sigma on the signed distance, mm; 0 = none
+  double target_edge_mm = 1.0;      // edge length of the even resampling, mm
+  int remesh_iterations = 3;        // isotropic remeshing rounds; 0 keeps flying-edges vertices
+  double margin_mm = 5.0;           // background kept around the object, mm (must exceed
+                                    // about 3 sigma so smoothing is not clipped)
+  bool preserve_volume = true;      // contour at the level whose surface encloses the
+                                    // label's voxel volume, undoing the shrinkage that
+                                    // smoothing causes on convex shapes (about sigma^2/2
+                                    // times the mean curvature sum, ~1 % for the RV)
+};
+
+struct Surface {
+  TriangleMesh mesh;  // closed, manifold, one component, triangles outward
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> normals;  // unit, outward
+  int label = 0;                                // label used (0 for mesh input)
+  std::vector<double> discarded_components_ml;  // other components of the label, ml
+  double filled_cavities_ml = 0;                // enclosed background filled in, ml
+  int capped_holes = 0;                         // mesh input: holes closed by capping
+  bool touched_border = false;                  // label input: the object met the image border
+  double contour_level_mm = 0;                  // level of phi contoured (preserve_volume)
+  std::vector<std::string> notes;               // what was done to the input, for the user
+};
+
+// Label volume -> surface: label choice, largest component, cavities filled, signed
+// distance resampled to an isotropic grid, smoothed, contoured (flying edges), remeshed.
+Surface surface(const LabelImage& labels, const SurfaceParams& params = {});
+
+// Mesh -> surface: checked (manifold, finite), holes capped, voxelised on the isotropic
+// grid, then the same path as a label volume, so both inputs give comparable samples.
+Surface surface(const TriangleMesh& mesh, const SurfaceParams& params = {});
+
+}  // namespace rvmedial

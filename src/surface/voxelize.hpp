@@ -1,0 +1,17 @@
+// A closed mesh as a binary label volume, so that mesh input takes the same smoothing and
+// contouring path as label input.
+#pragma once
+#include "core/types.hpp"
+
+namespace rvmedial {
+
+struct VoxelizeParams {
+  double spacing_mm = 0.5;  // isotropic voxel size, mm
+  double margin_mm = 5;     // background margin around the mesh's bounding box, mm
+};
+
+// Voxels whose centre lies inside the closed mesh get 1, others 0 (VTK's scan-line
+// polydata-to-stencil). The grid is axis-aligned in LPS.
+LabelImage voxelize(const TriangleMesh& closed_mesh, const VoxelizeParams& params = {});
+
+}  // namespace rvmedial

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: fast, one executable per stage folder.
+function(rvmedial_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rvmedial_lib GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}"
+    RVMEDIAL_CLI="$<TARGET_FILE:rvmedial>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+rvmedial_test(test_io io/test_inputs.cpp io/test_image_io.cpp io/itk_fixtures.cpp io/test_mesh_io.cpp io/test_atomic.cpp)
+rvmedial_test(test_surface surface/test_surface_phantoms.cpp surface/test_mesh_input.cpp surface/test_labels.cpp
+              surface/test_inside.cpp)
+rvmedial_test(test_core core/test_mesh_measures.cpp)
+rvmedial_test(test_phantom phantom/test_phantom.cpp)
+rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp)
+add_dependencies(test_cli rvmedial)
+
+# End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
+add_executable(test_e2e_heart e2e/test_heart_surface.cpp)
+target_link_libraries(test_e2e_heart PRIVATE rvmedial_lib GTest::gtest GTest::gtest_main)
+target_include_directories(test_e2e_heart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_e2e_heart PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}")
+gtest_discover_tests(test_e2e_heart DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 1800)

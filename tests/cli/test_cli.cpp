@@ -1,0 +1,107 @@
+// The command-line tool end to end on small phantoms.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/mesh_io.hpp"
+#include "support/run_cli.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rvmedial {
+namespace {
+
+using testing::quote;
+using testing::run_cli;
+using testing::TempDir;
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* cmd : {"", "info", "surface", "phantom", "run"}) {
+    const auto r = run_cli(std::string(cmd) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << cmd << r.output;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd;
+  }
+  EXPECT_NE(run_cli("").exit_code, 0);  // a subcommand is required
+  EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
+}
+
+TEST(Cli, PhantomInfoSurface) {
+  TempDir dir;
+  const std::string img = (dir / "ell.nii.gz").string();
+  auto r = run_cli("phantom --shape ellipsoid --size 20,12,8 --spacing 0.5,0.5,1 --centre 5,6,7 -o " + quote(img));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("8.042"), std::string::npos) << r.output;  // 4/3 pi 20 12 8 = 8042 mm^3
+
+  r = run_cli("info " + quote(img));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("label     1"), std::string::npos) << r.output;
+  r = run_cli("info --json " + quote(img));
+  const auto info = nlohmann::json::parse(r.output);
+  EXPECT_EQ(info["labels"][1]["label"], 1);
+  EXPECT_NEAR(info["labels"][1]["volume_ml"].get<double>(), 8.042, 0.08);
+
+  const std::string vtp = (dir / "s.vtp").string();
+  r = run_cli("surface " + quote(img) + " -o " + quote(vtp) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  for (const char* key : {"samples", "triangles", "volume_ml", "area_mm2", "bbox_diagonal_mm", "bbox_min_mm", "bbox_max_mm"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_NEAR(j["volume_ml"].get<double>(), 8.042, 0.12);
+  EXPECT_EQ(j["samples"].get<int>(), static_cast<int>(io::read_mesh(vtp).vertices.rows()));
+
+  r = run_cli("surface " + quote(img) + " -o " + quote(vtp));
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("samples"), std::string::npos);  // the one-line summary
+
+  r = run_cli("info " + quote(vtp));
+  EXPECT_NE(r.output.find("\"closed\"") == std::string::npos ? r.output.find("closed") : 0, std::string::npos);
+  EXPECT_NE(r.output.find("true"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RunWritesOneFolderPerPhase) {
+  TempDir dir;
+  for (int i = 0; i < 2; ++i) {
+    const std::string size = i == 0 ? "15,10,7" : "13,9,6";
+    ASSERT_EQ(run_cli("phantom --size " + size + " --spacing 0.6,0.6,1.2 -o " + quote((dir / ("in/p_" + std::to_string(i + 1) + ".nii.gz")).string())).exit_code, 0);
+  }
+  const auto out = dir / "out";
+  const auto r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* phase : {"phase_000", "phase_001"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / phase / "surface.vtp")) << phase;
+    const auto report = read_json(out / phase / "report.json");
+    for (const char* key : {"samples", "triangles", "volume_ml", "area_mm2", "bbox_diagonal_mm"})
+      EXPECT_TRUE(report["surface"].contains(key)) << key;
+    EXPECT_TRUE(report["timings_s"].contains("surface"));
+  }
+  const auto r0 = read_json(out / "phase_000" / "report.json");
+  const auto r1 = read_json(out / "phase_001" / "report.json");
+  EXPECT_NEAR(r0["surface"]["volume_ml"].get<double>(), 4.0 / 3.0 * M_PI * 15 * 10 * 7 / 1000, 0.1);
+  EXPECT_GT(r0["surface"]["volume_ml"].get<double>(), r1["surface"]["volume_ml"].get<double>());
+  EXPECT_EQ(read_json(out / "summary.json")["failed"], 0);
+}
+
+TEST(Cli, RunReportsAFailedPhaseAndFinishesTheOthers) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("phantom --size 12,9,6 --spacing 0.6,0.6,1.2 -o " + quote((dir / "in/p_1.nii.gz").string())).exit_code, 0);
+  std::ofstream(dir / "in/p_2.nii.gz") << "garbage";
+  ASSERT_EQ(run_cli("phantom --size 12,9,6 --spacing 0.6,0.6,1.2 -o " + quote((dir / "in/p_3.nii.gz").string())).exit_code, 0);
+  const auto out = dir / "out";
+  const auto r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(out.string()) + " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "phase_000" / "report.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "phase_001"));
+  EXPECT_TRUE(std::filesystem::exists(out / "phase_002" / "report.json"));
+  const auto summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["failed"], 1);
+  EXPECT_EQ(summary["phases"][1]["ok"], false);
+  EXPECT_NE(summary["phases"][1]["error"].get<std::string>().find("p_2.nii.gz"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rvmedial

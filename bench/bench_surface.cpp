@@ -1,6 +1,7 @@
 // Google Benchmark of the surface stage and its steps on one phase of the example heart
 // (labels at 0.39 x 0.39 x 5 mm, and the closed mesh). Peak memory: scripts/bench-surface.sh.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include "io/image_io.hpp"
 #include "io/mesh_io.hpp"
@@ -25,13 +26,23 @@ const TriangleMesh& heart_mesh() {
   return m;
 }
 
+// Peak resident memory of this process so far, MiB (run one benchmark per process to
+// attribute it: scripts/bench-surface.sh does).
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
 void BM_SurfaceFromLabels(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(surface(heart_labels()));
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
 BENCHMARK(BM_SurfaceFromLabels)->Unit(benchmark::kMillisecond);
 
 void BM_SurfaceFromMesh(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(surface(heart_mesh()));
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
 BENCHMARK(BM_SurfaceFromMesh)->Unit(benchmark::kMillisecond);
 

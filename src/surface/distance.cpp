@@ -30,6 +30,23 @@ Field::Pointer distance_outside(Mask::Pointer mask) {
   return f->GetOutput();
 }
 
+// Linear resampling onto an isotropic grid with the same origin and orientation.
+Field::Pointer resample_linear(Field::Pointer phi, double h, const Field::SizeType& size) {
+  auto resample = itk::ResampleImageFilter<Field, Field>::New();
+  resample->SetInput(phi);
+  resample->SetTransform(itk::IdentityTransform<double, 3>::New());
+  resample->SetInterpolator(itk::LinearInterpolateImageFunction<Field, double>::New());
+  resample->SetOutputOrigin(phi->GetOrigin());
+  resample->SetOutputDirection(phi->GetDirection());
+  Field::SpacingType sp;
+  sp.Fill(h);
+  resample->SetOutputSpacing(sp);
+  resample->SetSize(size);
+  resample->SetDefaultPixelValue(1e6f);  // beyond the mask: outside
+  resample->Update();
+  return resample->GetOutput();
+}
+
 }  // namespace
 
 ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistanceParams& params) {
@@ -56,19 +73,10 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
   }
   if (static_cast<double>(out_size[0]) * out_size[1] * out_size[2] > 4e8)
     throw ParameterError("the isotropic grid would need over 400 million voxels; use a coarser --grid-spacing");
-  auto resample = itk::ResampleImageFilter<Field, Field>::New();
-  resample->SetInput(phi);
-  resample->SetTransform(itk::IdentityTransform<double, 3>::New());
-  resample->SetInterpolator(itk::LinearInterpolateImageFunction<Field, double>::New());
-  resample->SetOutputOrigin(phi->GetOrigin());
-  resample->SetOutputDirection(phi->GetDirection());
-  Field::SpacingType sp;
-  sp.Fill(h);
-  resample->SetOutputSpacing(sp);
-  resample->SetSize(size);
-  resample->SetDefaultPixelValue(1e6f);  // beyond the mask: outside
-  resample->Update();
-  Field::Pointer field = resample->GetOutput();
+  Field::Pointer field = phi;
+  const bool already_isotropic = std::abs(mask.spacing[0] - h) < 1e-9 * h && std::abs(mask.spacing[1] - h) < 1e-9 * h &&
+                                 std::abs(mask.spacing[2] - h) < 1e-9 * h;
+  if (!already_isotropic) field = resample_linear(phi, h, size);
 
   if (params.smoothing_sigma_mm > 0) {
     auto smooth = itk::SmoothingRecursiveGaussianImageFilter<Field, Field>::New();

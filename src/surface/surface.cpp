@@ -87,14 +87,20 @@ Surface surface(const LabelImage& labels, const SurfaceParams& params) {
   out.discarded_components_ml = sel.discarded_components_ml;
   out.filled_cavities_ml = sel.filled_cavities_ml;
   out.touched_border = sel.touches_border;
-  if (!sel.discarded_components_ml.empty()) {
-    double total = 0;
-    for (double v : sel.discarded_components_ml) total += v;
-    out.notes.push_back("kept the largest connected component of label " + std::to_string(sel.label) +
-                        "; dropped " + std::to_string(sel.discarded_components_ml.size()) +
-                        " other component(s) with " + fmt(total) + " ml in total (largest " +
+  // Components under 0.01 ml (10 mm^3, a few voxels) are segmentation specks: counted in
+  // the report, not worth a note each time.
+  const double speck_ml = 0.01;
+  std::size_t pieces = 0;
+  double total = 0;
+  for (double v : sel.discarded_components_ml)
+    if (v >= speck_ml) {
+      ++pieces;
+      total += v;
+    }
+  if (pieces > 0)
+    out.notes.push_back("kept the largest connected component of label " + std::to_string(sel.label) + "; dropped " +
+                        std::to_string(pieces) + " other component(s) with " + fmt(total) + " ml in total (largest " +
                         fmt(sel.discarded_components_ml.front()) + " ml)");
-  }
   if (sel.filled_cavities_ml > 0)
     out.notes.push_back("filled internal cavities of " + fmt(sel.filled_cavities_ml) + " ml");
   if (sel.touches_border)

@@ -24,7 +24,8 @@ nlohmann::json image_info(const std::filesystem::path& path, const io::PhaseRead
                    {"pixel_type", info.pixel_type},
                    {"components", info.components}};
   nlohmann::json dir = nlohmann::json::array();
-  for (std::size_t r = 0; r < 3; ++r) dir.push_back({info.direction[3 * r], info.direction[3 * r + 1], info.direction[3 * r + 2]});
+  for (std::size_t r = 0; r < 3; ++r)
+    dir.push_back({info.direction[3 * r], info.direction[3 * r + 1], info.direction[3 * r + 2]});
   j["direction"] = dir;
   if (info.dimension == 4) {
     j["time_points"] = info.size[3];
@@ -49,13 +50,18 @@ nlohmann::json image_info(const std::filesystem::path& path, const io::PhaseRead
 nlohmann::json mesh_info(const std::filesystem::path& path, const io::PhaseReadParams& read) {
   const TriangleMesh mesh = io::read_mesh(path, read.mesh);
   const MeshMeasures m = measure_mesh(mesh);
-  nlohmann::json j{{"file", path.string()},       {"kind", "mesh"},
-                   {"vertices", m.vertices},      {"triangles", m.triangles},
-                   {"closed", m.closed()},        {"manifold", m.manifold()},
+  nlohmann::json j{{"file", path.string()},
+                   {"kind", "mesh"},
+                   {"vertices", m.vertices},
+                   {"triangles", m.triangles},
+                   {"closed", m.closed()},
+                   {"manifold", m.manifold()},
                    {"boundary_edges", m.boundary_edges},
                    {"nonmanifold_edges", m.nonmanifold_edges},
-                   {"components", m.components},  {"euler_characteristic", m.euler_characteristic},
-                   {"area_mm2", m.area_mm2},      {"bbox_min_mm", io::to_json(m.bbox_min)},
+                   {"components", m.components},
+                   {"euler_characteristic", m.euler_characteristic},
+                   {"area_mm2", m.area_mm2},
+                   {"bbox_min_mm", io::to_json(m.bbox_min)},
                    {"bbox_max_mm", io::to_json(m.bbox_max)},
                    {"edge_length_mean_mm", m.edge_length_mean_mm}};
   if (m.closed()) j["volume_ml"] = std::abs(m.volume_ml());
@@ -71,9 +77,9 @@ void print_text(const nlohmann::json& j) {
   if (!j.contains("labels")) return;
   const auto print_labels = [](const nlohmann::json& labels, const std::string& indent) {
     for (const auto& l : labels) {
-      std::cout << indent << "label " << std::right << std::setw(5) << l["label"].get<int>() << std::setw(12)
-                << l["voxels"].get<std::size_t>() << " voxels " << std::fixed << std::setprecision(3)
-                << l["volume_ml"].get<double>() << " ml";
+      std::cout << indent << "label " << std::right << std::setw(5) << l["label"].get<int>()
+                << std::setw(12) << l["voxels"].get<std::size_t>() << " voxels " << std::fixed
+                << std::setprecision(3) << l["volume_ml"].get<double>() << " ml";
       if (l.contains("name")) std::cout << "  " << l["name"].get<std::string>();
       std::cout << '\n';
     }
@@ -93,22 +99,28 @@ void print_text(const nlohmann::json& j) {
 }  // namespace
 
 void register_info(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("info", "Print what an image or mesh file holds (geometry, labels, closedness)");
+  auto* cmd = app.add_subcommand(
+      "info", "Print what an image or mesh file holds (geometry, labels, closedness)");
   struct Opts {
     std::string input;
     bool json = false;
     io::PhaseReadParams read;
   };
   auto opts = std::make_shared<Opts>();
-  cmd->add_option("INPUT", opts->input, "Label image (.nii, .nii.gz, .nrrd, .mha, .mhd) or mesh (.stl, .obj, .ply, .vtk, .vtp)")
+  cmd->add_option(
+         "INPUT", opts->input,
+         "Label image (.nii, .nii.gz, .nrrd, .mha, .mhd) or mesh (.stl, .obj, .ply, .vtk, .vtp)")
       ->required();
   cmd->add_flag("--json", opts->json, "Print JSON instead of text");
   add_read_options(*cmd, opts->read);
   cmd->callback([opts, &exit_code] {
     const std::filesystem::path path(opts->input);
-    const nlohmann::json j = io::is_mesh_path(path) ? mesh_info(path, opts->read) : image_info(path, opts->read);
-    if (opts->json) std::cout << j.dump(2) << '\n';
-    else print_text(j);
+    const nlohmann::json j =
+        io::is_mesh_path(path) ? mesh_info(path, opts->read) : image_info(path, opts->read);
+    if (opts->json)
+      std::cout << j.dump(2) << '\n';
+    else
+      print_text(j);
     exit_code = kOk;
   });
 }

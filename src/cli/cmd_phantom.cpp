@@ -26,34 +26,48 @@ void register_phantom(CLI::App& app, int& exit_code) {
   };
   auto opts = std::make_shared<Opts>();
   cmd->add_option("--shape", opts->shape, "ellipsoid | rounded-box | torus")
-      ->capture_default_str()->check(CLI::IsMember({"ellipsoid", "rounded-box", "torus"}));
-  cmd->add_option("--spacing", opts->spacing, "Voxel size X,Y,Z, mm")->delimiter(',')->expected(3)->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ellipsoid", "rounded-box", "torus"}));
+  cmd->add_option("--spacing", opts->spacing, "Voxel size X,Y,Z, mm")
+      ->delimiter(',')
+      ->expected(3)
+      ->capture_default_str();
   cmd->add_option("--centre,--center", opts->centre, "Centre of the solid X,Y,Z in LPS, mm")
-      ->delimiter(',')->expected(3)->capture_default_str();
-  cmd->add_option("--size", opts->size,
-                  "Ellipsoid semi-axes a,b,c (default 40,25,15) or rounded-box core half-sizes L,W,H "
-                  "(default 30,20,12), mm")
-      ->delimiter(',')->expected(3);
-  cmd->add_option("--radius", opts->radius, "Rounded box: offset radius r, mm")->capture_default_str();
-  cmd->add_option("--major", opts->major, "Torus: R, centre to tube axis, mm")->capture_default_str();
+      ->delimiter(',')
+      ->expected(3)
+      ->capture_default_str();
+  cmd->add_option(
+         "--size", opts->size,
+         "Ellipsoid semi-axes a,b,c (default 40,25,15) or rounded-box core half-sizes L,W,H "
+         "(default 30,20,12), mm")
+      ->delimiter(',')
+      ->expected(3);
+  cmd->add_option("--radius", opts->radius, "Rounded box: offset radius r, mm")
+      ->capture_default_str();
+  cmd->add_option("--major", opts->major, "Torus: R, centre to tube axis, mm")
+      ->capture_default_str();
   cmd->add_option("--minor", opts->minor, "Torus: r, tube radius, mm")->capture_default_str();
-  cmd->add_option("-o,--output", opts->output, "Output label image (.nii.gz, .nrrd, .mha, ...)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output label image (.nii.gz, .nrrd, .mha, ...)")
+      ->required();
   cmd->callback([opts, &exit_code] {
     PhantomParams p;
     p.shape = parse_phantom_shape(opts->shape);
     p.spacing = vec3(opts->spacing, "--spacing");
     p.centre = vec3(opts->centre, "--centre");
     if (!opts->size.empty()) {
-      if (p.shape == PhantomShape::Ellipsoid) p.semi_axes = vec3(opts->size, "--size");
-      else p.box_half = vec3(opts->size, "--size");
+      if (p.shape == PhantomShape::Ellipsoid)
+        p.semi_axes = vec3(opts->size, "--size");
+      else
+        p.box_half = vec3(opts->size, "--size");
     }
     p.box_radius = opts->radius;
     p.torus_major = opts->major;
     p.torus_minor = opts->minor;
     const LabelImage img = make_phantom(p);
     io::write_label_image(img, opts->output);
-    std::printf("%s: %s, %d x %d x %d voxels, exact volume %.3f ml\n", opts->output.c_str(), opts->shape.c_str(),
-                img.size[0], img.size[1], img.size[2], phantom_volume_mm3(p) / 1000.0);
+    std::printf("%s: %s, %d x %d x %d voxels, exact volume %.3f ml\n", opts->output.c_str(),
+                opts->shape.c_str(), img.size[0], img.size[1], img.size[2],
+                phantom_volume_mm3(p) / 1000.0);
     exit_code = kOk;
   });
 }

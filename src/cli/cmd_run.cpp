@@ -29,8 +29,8 @@ struct PhaseOutcome {
 
 // Runs every stage on one phase and writes its folder. Throws on failure; the folder then
 // holds nothing of this phase (each file is written atomically, the report last).
-nlohmann::json process_phase(const io::PhaseData& phase, const SurfaceParams& params, const fs::path& dir,
-                             double read_seconds) {
+nlohmann::json process_phase(const io::PhaseData& phase, const SurfaceParams& params,
+                             const fs::path& dir, double read_seconds) {
   Stopwatch clock;
   const Surface s = surface_of(phase, params);
   const double t_surface = clock.seconds();
@@ -58,8 +58,9 @@ void register_run(CLI::App& app, int& exit_code) {
     io::PhaseReadParams read;
   };
   auto opts = std::make_shared<Opts>();
-  cmd->add_option("INPUT", opts->inputs, "Label images or meshes: files, folders or glob patterns, one phase each "
-                                         "(a 4D image: one phase per time point)")
+  cmd->add_option("INPUT", opts->inputs,
+                  "Label images or meshes: files, folders or glob patterns, one phase each "
+                  "(a 4D image: one phase per time point)")
       ->required();
   cmd->add_option("-o,--output", opts->outdir, "Output folder")->required();
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
@@ -78,7 +79,8 @@ void register_run(CLI::App& app, int& exit_code) {
         phases = io::read_phases(file, opts->read);
       } catch (const InputError& e) {
         outcomes.push_back({file.string(), phase_dir_name(index++), e.what(), {}});
-        if (!opts->quiet) std::cerr << "rvmedial: [" << outcomes.back().dir << "] failed: " << e.what() << '\n';
+        if (!opts->quiet)
+          std::cerr << "rvmedial: [" << outcomes.back().dir << "] failed: " << e.what() << '\n';
         continue;
       }
       const double read_seconds = read_clock.seconds() / static_cast<double>(phases.size());
@@ -89,8 +91,9 @@ void register_run(CLI::App& app, int& exit_code) {
           o.report = process_phase(phase, opts->surface, outdir / o.dir, read_seconds);
           if (!opts->quiet)
             std::cerr << "rvmedial: [" << o.dir << "] " << phase.source << ": "
-                      << o.report["surface"]["samples"] << " samples, " << o.report["surface"]["volume_ml"].get<double>()
-                      << " ml (" << clock.seconds() << " s)\n";
+                      << o.report["surface"]["samples"] << " samples, "
+                      << o.report["surface"]["volume_ml"].get<double>() << " ml ("
+                      << clock.seconds() << " s)\n";
         } catch (const OutputError&) {
           throw;  // the output folder is unusable: nothing else can succeed either
         } catch (const Error& e) {
@@ -118,8 +121,9 @@ void register_run(CLI::App& app, int& exit_code) {
     summary["seconds"] = total.seconds();
     io::write_json(summary, outdir / "summary.json");
     if (!opts->quiet)
-      std::cerr << "rvmedial: " << outcomes.size() - failed << " of " << outcomes.size() << " phases done in "
-                << total.seconds() << " s; outputs in " << outdir.string() << '\n';
+      std::cerr << "rvmedial: " << outcomes.size() - failed << " of " << outcomes.size()
+                << " phases done in " << total.seconds() << " s; outputs in " << outdir.string()
+                << '\n';
     exit_code = failed ? kInputError : kOk;
   });
 }

@@ -9,7 +9,8 @@
 namespace rvmedial::cli {
 
 void register_surface(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("surface", "Smooth, closed, evenly sampled surface of a label volume or mesh");
+  auto* cmd = app.add_subcommand(
+      "surface", "Smooth, closed, evenly sampled surface of a label volume or mesh");
   struct Opts {
     std::string input, output;
     int phase = 0;
@@ -19,8 +20,11 @@ void register_surface(CLI::App& app, int& exit_code) {
   };
   auto opts = std::make_shared<Opts>();
   cmd->add_option("INPUT", opts->input, "Label image or mesh file")->required();
-  cmd->add_option("-o,--output", opts->output, "Output surface, VTK XML PolyData (.vtp)")->required();
-  cmd->add_option("--phase", opts->phase, "Time point of a 4D image (from 0)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("-o,--output", opts->output, "Output surface, VTK XML PolyData (.vtp)")
+      ->required();
+  cmd->add_option("--phase", opts->phase, "Time point of a 4D image (from 0)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", opts->json, "Print the surface figures as JSON instead of one line");
   add_surface_options(*cmd, opts->surface);
   add_read_options(*cmd, opts->read);
@@ -28,8 +32,8 @@ void register_surface(CLI::App& app, int& exit_code) {
     Stopwatch clock;
     auto phases = io::read_phases(opts->input, opts->read);
     if (opts->phase >= static_cast<int>(phases.size()))
-      throw ParameterError(opts->input + ": --phase " + std::to_string(opts->phase) + " but the file has " +
-                           std::to_string(phases.size()) + " time point(s)");
+      throw ParameterError(opts->input + ": --phase " + std::to_string(opts->phase) +
+                           " but the file has " + std::to_string(phases.size()) + " time point(s)");
     const Surface s = surface_of(phases[static_cast<std::size_t>(opts->phase)], opts->surface);
     write_surface(s, opts->output);
     const MeshMeasures m = measure_mesh(s.mesh);
@@ -40,9 +44,10 @@ void register_surface(CLI::App& app, int& exit_code) {
       std::cout << j.dump(2) << '\n';
     } else {
       for (const auto& note : s.notes) std::cerr << "rvmedial: note: " << note << '\n';
-      std::printf("%s: %d samples, %d triangles, %.2f ml, %.0f mm2, bbox diagonal %.1f mm (%.2f s)\n",
-                  opts->output.c_str(), m.vertices, m.triangles, m.volume_ml(), m.area_mm2, m.bbox_diagonal_mm,
-                  clock.seconds());
+      std::printf(
+          "%s: %d samples, %d triangles, %.2f ml, %.0f mm2, bbox diagonal %.1f mm (%.2f s)\n",
+          opts->output.c_str(), m.vertices, m.triangles, m.volume_ml(), m.area_mm2,
+          m.bbox_diagonal_mm, clock.seconds());
     }
     exit_code = kOk;
   });

@@ -7,24 +7,32 @@ namespace rvmedial::cli {
 
 void add_surface_options(CLI::App& cmd, SurfaceParams& p) {
   cmd.add_option("--label", p.label, "Label value of the RV (0: the only non-zero label)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_option("--grid-spacing", p.grid_spacing_mm, "Isotropic grid for the signed distance, mm")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  cmd.add_option("--sigma", p.smoothing_sigma_mm, "Gaussian smoothing sigma on the signed distance, mm (0: none)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--sigma", p.smoothing_sigma_mm,
+                 "Gaussian smoothing sigma on the signed distance, mm (0: none)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_option("--edge", p.target_edge_mm, "Target edge length of the even resampling, mm")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd.add_option("--remesh-iterations", p.remesh_iterations, "Isotropic remeshing rounds (0: none)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_option("--margin", p.margin_mm, "Background margin around the object, mm")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_flag("!--no-preserve-volume", p.preserve_volume,
-               "Contour the smoothed distance at 0 instead of at the level that keeps the label's voxel volume");
+               "Contour the smoothed distance at 0 instead of at the level that keeps the label's "
+               "voxel volume");
 }
 
 void add_read_options(CLI::App& cmd, io::PhaseReadParams& p) {
   static const std::map<std::string, io::CoordinateSpace> spaces{{"LPS", io::CoordinateSpace::LPS},
-                                                                  {"RAS", io::CoordinateSpace::RAS}};
+                                                                 {"RAS", io::CoordinateSpace::RAS}};
   cmd.add_option("--mesh-space", p.mesh.space, "Coordinate space of mesh files: LPS or RAS")
       ->transform(CLI::CheckedTransformer(spaces, CLI::ignore_case))
       ->default_str("LPS");

@@ -11,8 +11,9 @@ int main(int argc, char** argv) {
   // Library diagnostics become exceptions with messages of our own; no VTK pop-up output.
   io::silence_itk_output();
   io::silence_vtk_output();
-  CLI::App app{"rvmedial " RVMEDIAL_VERSION
-               ": medial axis of segmented right ventricles, partitioned and tracked over the heartbeat"};
+  CLI::App app{
+      "rvmedial " RVMEDIAL_VERSION
+      ": medial axis of segmented right ventricles, partitioned and tracked over the heartbeat"};
   app.set_version_flag("--version", RVMEDIAL_VERSION);
   app.require_subcommand(1);
   int exit_code = cli::kOk;
@@ -35,7 +36,8 @@ int main(int argc, char** argv) {
     std::cerr << "rvmedial: error: " << e.what() << '\n';
     return cli::kOutputError;
   } catch (const std::exception& e) {
-    std::cerr << "rvmedial: internal error: " << e.what() << " (please report this with the input)\n";
+    std::cerr << "rvmedial: internal error: " << e.what()
+              << " (please report this with the input)\n";
     return cli::kInternalError;
   }
   return exit_code;

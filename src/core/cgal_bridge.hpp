@@ -21,7 +21,8 @@ inline SurfaceMesh to_surface_mesh(const TriangleMesh& m) {
              static_cast<SurfaceMesh::size_type>(m.triangles.rows()));
   std::vector<SurfaceMesh::Vertex_index> vid(static_cast<std::size_t>(m.vertices.rows()));
   for (Eigen::Index i = 0; i < m.vertices.rows(); ++i)
-    vid[static_cast<std::size_t>(i)] = sm.add_vertex(Point3(m.vertices(i, 0), m.vertices(i, 1), m.vertices(i, 2)));
+    vid[static_cast<std::size_t>(i)] =
+        sm.add_vertex(Point3(m.vertices(i, 0), m.vertices(i, 1), m.vertices(i, 2)));
   for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
     sm.add_face(vid[m.triangles(t, 0)], vid[m.triangles(t, 1)], vid[m.triangles(t, 2)]);
   return sm;
@@ -40,7 +41,8 @@ inline TriangleMesh from_surface_mesh(SurfaceMesh sm) {
   Eigen::Index t = 0;
   for (auto f : sm.faces()) {
     int c = 0;
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) m.triangles(t, c++) = static_cast<int>(v.idx());
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm))
+      m.triangles(t, c++) = static_cast<int>(v.idx());
     ++t;
   }
   return m;

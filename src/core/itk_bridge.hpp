@@ -49,7 +49,8 @@ GridGeometry geometry_of(const Image& img) {
     g.size[a] = static_cast<int>(region.GetSize(a));
     g.spacing[a] = img.GetSpacing()[a];
     g.origin[a] = img.GetOrigin()[a];
-    for (int b = 0; b < 3; ++b) g.direction[static_cast<std::size_t>(3 * a + b)] = img.GetDirection()(a, b);
+    for (int b = 0; b < 3; ++b)
+      g.direction[static_cast<std::size_t>(3 * a + b)] = img.GetDirection()(a, b);
   }
   return g;
 }

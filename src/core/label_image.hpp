@@ -15,16 +15,18 @@ using Size3 = std::array<int, 3>;
 
 // Voxel (i,j,k) has its centre at origin + direction * (spacing .* (i,j,k)).
 struct GridGeometry {
-  Size3 size{0, 0, 0};                                     // voxels along i, j, k
-  Vec3 origin{0, 0, 0};                                    // mm, centre of voxel (0,0,0)
-  Vec3 spacing{1, 1, 1};                                   // mm between voxel centres
+  Size3 size{0, 0, 0};                                         // voxels along i, j, k
+  Vec3 origin{0, 0, 0};                                        // mm, centre of voxel (0,0,0)
+  Vec3 spacing{1, 1, 1};                                       // mm between voxel centres
   std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major; columns: axes i, j, k
 
   std::size_t voxel_count() const {
-    return static_cast<std::size_t>(size[0]) * static_cast<std::size_t>(size[1]) * static_cast<std::size_t>(size[2]);
+    return static_cast<std::size_t>(size[0]) * static_cast<std::size_t>(size[1]) *
+           static_cast<std::size_t>(size[2]);
   }
   std::size_t index(int i, int j, int k) const {
-    return (static_cast<std::size_t>(k) * static_cast<std::size_t>(size[1]) + static_cast<std::size_t>(j)) *
+    return (static_cast<std::size_t>(k) * static_cast<std::size_t>(size[1]) +
+            static_cast<std::size_t>(j)) *
                static_cast<std::size_t>(size[0]) +
            static_cast<std::size_t>(i);
   }

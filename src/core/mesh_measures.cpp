@@ -12,7 +12,9 @@ namespace {
 
 struct HalfEdge {
   int a, b, tri;  // a < b
-  bool operator<(const HalfEdge& o) const { return a != o.a ? a < o.a : b != o.b ? b < o.b : tri < o.tri; }
+  bool operator<(const HalfEdge& o) const {
+    return a != o.a ? a < o.a : b != o.b ? b < o.b : tri < o.tri;
+  }
 };
 
 int find(std::vector<int>& parent, int x) {
@@ -49,8 +51,10 @@ int count_nonmanifold_vertices(const TriangleMesh& mesh, const std::vector<HalfE
     for (int c = 0; c < 3; ++c) {
       const int v = mesh.triangles(t, c);
       const int r = find(parent, 3 * t + c);
-      if (fan_root[v] < 0) fan_root[v] = r;
-      else if (fan_root[v] != r) bad[v] = 1;
+      if (fan_root[v] < 0)
+        fan_root[v] = r;
+      else if (fan_root[v] != r)
+        bad[v] = 1;
     }
   return static_cast<int>(std::count(bad.begin(), bad.end(), 1));
 }
@@ -123,7 +127,8 @@ MeshMeasures measure_mesh(const TriangleMesh& mesh) {
   m.euler_characteristic = m.vertices - m.edges + m.triangles;
   if (m.edges > 0) {
     m.edge_length_mean_mm = len_sum / m.edges;
-    const double var = std::max(0.0, len_sq / m.edges - m.edge_length_mean_mm * m.edge_length_mean_mm);
+    const double var =
+        std::max(0.0, len_sq / m.edges - m.edge_length_mean_mm * m.edge_length_mean_mm);
     m.edge_length_cv = m.edge_length_mean_mm > 0 ? std::sqrt(var) / m.edge_length_mean_mm : 0;
   }
   m.nonmanifold_vertices = count_nonmanifold_vertices(mesh, edges);

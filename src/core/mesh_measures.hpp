@@ -7,20 +7,20 @@ namespace rvmedial {
 struct MeshMeasures {
   int vertices = 0;
   int triangles = 0;
-  double volume_mm3 = 0;          // signed (divergence theorem); > 0 for outward orientation
+  double volume_mm3 = 0;  // signed (divergence theorem); > 0 for outward orientation
   double area_mm2 = 0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // of the enclosed volume, mm
   Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero();  // mm
   Eigen::Vector3d bbox_max = Eigen::Vector3d::Zero();  // mm
   double bbox_diagonal_mm = 0;
   int edges = 0;
-  int boundary_edges = 0;         // edges with one triangle
-  int nonmanifold_edges = 0;      // edges with three or more triangles
-  int nonmanifold_vertices = 0;   // vertices whose triangles form more than one fan
-  int components = 0;             // connected through shared edges
-  int euler_characteristic = 0;   // V - E + F over referenced vertices
+  int boundary_edges = 0;        // edges with one triangle
+  int nonmanifold_edges = 0;     // edges with three or more triangles
+  int nonmanifold_vertices = 0;  // vertices whose triangles form more than one fan
+  int components = 0;            // connected through shared edges
+  int euler_characteristic = 0;  // V - E + F over referenced vertices
   double edge_length_mean_mm = 0;
-  double edge_length_cv = 0;      // standard deviation / mean of edge lengths
+  double edge_length_cv = 0;  // standard deviation / mean of edge lengths
 
   bool closed() const { return boundary_edges == 0; }
   bool manifold() const { return nonmanifold_edges == 0 && nonmanifold_vertices == 0; }

@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string lower(std::string s) {
@@ -90,7 +91,8 @@ auto read_itk(const fs::path& path, itk::ImageIOBase* io) {
   try {
     reader->Update();
   } catch (const itk::ExceptionObject& e) {
-    throw InputError(path.string() + ": cannot read the voxels, the file may be truncated or corrupt (" +
+    throw InputError(path.string() +
+                     ": cannot read the voxels, the file may be truncated or corrupt (" +
                      e.GetDescription() + ")");
   }
   return typename Image::Pointer(reader->GetOutput());
@@ -98,7 +100,8 @@ auto read_itk(const fs::path& path, itk::ImageIOBase* io) {
 
 // Converts one time point (or the only one) of a vector image to a LabelImage.
 template <typename Pixel, unsigned Dim>
-LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim>& img, std::size_t t) {
+LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim>& img,
+                         std::size_t t) {
   LabelImage out;
   static_cast<GridGeometry&>(out) = detail::geometry_of(img);
   const std::size_t n = out.voxel_count();
@@ -156,7 +159,8 @@ ImageInfo read_image_info(const fs::path& path, const ImageReadParams& params) {
   for (int a = 0; a < info.dimension; ++a) {
     info.size.push_back(io->GetDimensions(a));
     total *= std::max<std::size_t>(1, io->GetDimensions(a));
-    if (total > params.max_voxels * std::max(1, info.components) || io->GetDimensions(a) > (1u << 24))
+    if (total > params.max_voxels * std::max(1, info.components) ||
+        io->GetDimensions(a) > (1u << 24))
       throw InputError(path.string() + ": the header declares an image too large to read (over " +
                        std::to_string(params.max_voxels) + " voxels); the file is likely corrupt");
   }
@@ -165,13 +169,15 @@ ImageInfo read_image_info(const fs::path& path, const ImageReadParams& params) {
     info.spacing[a] = io->GetSpacing(a);
     info.origin[a] = io->GetOrigin(a);
     const auto d = io->GetDirection(a);
-    for (int b = 0; b < std::min(3, info.dimension); ++b) info.direction[static_cast<std::size_t>(3 * b + a)] = d[b];
+    for (int b = 0; b < std::min(3, info.dimension); ++b)
+      info.direction[static_cast<std::size_t>(3 * b + a)] = d[b];
   }
   if (info.dimension == 4) {
     info.time_spacing = io->GetSpacing(3);
     info.time_origin = io->GetOrigin(3);
   }
-  if (!std::all_of(info.spacing.begin(), info.spacing.end(), [](double v) { return v > 0 && std::isfinite(v); }))
+  if (!std::all_of(info.spacing.begin(), info.spacing.end(),
+                   [](double v) { return v > 0 && std::isfinite(v); }))
     throw InputError(path.string() + ": voxel spacing must be positive and finite");
   read_segment_names(*io, info);
   return info;
@@ -185,18 +191,27 @@ std::vector<LabelImage> read_label_phases(const fs::path& path, const ImageReadP
   auto io = open_image_io(path);
   using CT = itk::IOComponentEnum;
   switch (io->GetComponentType()) {
-    case CT::UCHAR: return read_phases_as<unsigned char>(path, io, info.dimension);
-    case CT::CHAR: return read_phases_as<signed char>(path, io, info.dimension);
-    case CT::USHORT: return read_phases_as<unsigned short>(path, io, info.dimension);
-    case CT::SHORT: return read_phases_as<short>(path, io, info.dimension);
-    case CT::UINT: return read_phases_as<unsigned int>(path, io, info.dimension);
-    case CT::INT: return read_phases_as<int>(path, io, info.dimension);
+    case CT::UCHAR:
+      return read_phases_as<unsigned char>(path, io, info.dimension);
+    case CT::CHAR:
+      return read_phases_as<signed char>(path, io, info.dimension);
+    case CT::USHORT:
+      return read_phases_as<unsigned short>(path, io, info.dimension);
+    case CT::SHORT:
+      return read_phases_as<short>(path, io, info.dimension);
+    case CT::UINT:
+      return read_phases_as<unsigned int>(path, io, info.dimension);
+    case CT::INT:
+      return read_phases_as<int>(path, io, info.dimension);
     case CT::ULONG:
     case CT::ULONGLONG:
     case CT::LONG:
-    case CT::LONGLONG: return read_phases_as<long long>(path, io, info.dimension);
-    case CT::FLOAT: return read_phases_as<float>(path, io, info.dimension);
-    default: return read_phases_as<double>(path, io, info.dimension);
+    case CT::LONGLONG:
+      return read_phases_as<long long>(path, io, info.dimension);
+    case CT::FLOAT:
+      return read_phases_as<float>(path, io, info.dimension);
+    default:
+      return read_phases_as<double>(path, io, info.dimension);
   }
 }
 
@@ -217,13 +232,16 @@ void write_label_image(const LabelImage& image, const fs::path& path) {
       }
     };
     if (small)
-      write(detail::to_itk<unsigned char>(image, [](std::int32_t v) { return static_cast<unsigned char>(v); }));
+      write(detail::to_itk<unsigned char>(
+          image, [](std::int32_t v) { return static_cast<unsigned char>(v); }));
     else
       write(detail::to_itk<std::int32_t>(image, [](std::int32_t v) { return v; }));
   });
 }
 
-void silence_itk_output() { itk::Object::GlobalWarningDisplayOff(); }
+void silence_itk_output() {
+  itk::Object::GlobalWarningDisplayOff();
+}
 
 std::map<int, std::size_t> label_histogram(const LabelImage& image) {
   std::map<int, std::size_t> counts;

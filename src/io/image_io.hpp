@@ -19,16 +19,16 @@ struct ImageReadParams {
 
 // What a header says, without reading the voxels.
 struct ImageInfo {
-  std::string format;                 // ITK ImageIO name, e.g. "NiftiImageIO"
-  int dimension = 0;                  // 3, or 4 for a time series
-  std::vector<std::size_t> size;      // voxels per axis
-  Vec3 spacing{1, 1, 1};              // mm
-  Vec3 origin{0, 0, 0};               // mm, LPS
+  std::string format;             // ITK ImageIO name, e.g. "NiftiImageIO"
+  int dimension = 0;              // 3, or 4 for a time series
+  std::vector<std::size_t> size;  // voxels per axis
+  Vec3 spacing{1, 1, 1};          // mm
+  Vec3 origin{0, 0, 0};           // mm, LPS
   std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
-  int components = 1;                 // > 1: Slicer segmentation layers
-  std::string pixel_type;             // e.g. "unsigned char"
-  double time_spacing = 1;            // 4D only: spacing of the 4th axis (as stored)
-  double time_origin = 0;             // 4D only
+  int components = 1;                                          // > 1: Slicer segmentation layers
+  std::string pixel_type;                                      // e.g. "unsigned char"
+  double time_spacing = 1;                   // 4D only: spacing of the 4th axis (as stored)
+  double time_origin = 0;                    // 4D only
   std::map<int, std::string> segment_names;  // Slicer .seg.nrrd: label value -> name
 };
 
@@ -36,8 +36,7 @@ struct ImageInfo {
 bool is_image_path(const std::filesystem::path& path);
 
 // Reads the header; throws InputError naming the file if it is missing or not an image.
-ImageInfo read_image_info(const std::filesystem::path& path,
-                          const ImageReadParams& params = {});
+ImageInfo read_image_info(const std::filesystem::path& path, const ImageReadParams& params = {});
 
 // Reads every phase of a label image: one for a 3D file, one per time point for a 4D file.
 // Multi-layer Slicer segmentations are merged (each voxel takes its first non-zero layer).

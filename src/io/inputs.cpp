@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 bool natural_less(const std::string& a, const std::string& b) {
   std::size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
+        std::isdigit(static_cast<unsigned char>(b[j]))) {
       std::size_t i2 = i, j2 = j;
       while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
       while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
@@ -44,7 +45,9 @@ void sort_naturally(std::vector<fs::path>& files) {
   });
 }
 
-bool readable_kind(const fs::path& p) { return is_image_path(p) || is_mesh_path(p); }
+bool readable_kind(const fs::path& p) {
+  return is_image_path(p) || is_mesh_path(p);
+}
 
 }  // namespace
 
@@ -59,8 +62,9 @@ std::vector<fs::path> expand_inputs(const std::vector<std::string>& args) {
             entry.path().filename().string().front() != '.')
           files.push_back(entry.path());
       if (files.empty())
-        throw InputError(arg + ": the folder holds no image (.nii, .nii.gz, .nrrd, .mha, .mhd) or "
-                               "mesh (.stl, .obj, .ply, .vtk, .vtp) files");
+        throw InputError(arg +
+                         ": the folder holds no image (.nii, .nii.gz, .nrrd, .mha, .mhd) or "
+                         "mesh (.stl, .obj, .ply, .vtk, .vtp) files");
     } else if (fs::exists(p)) {
       files.push_back(p);
     } else if (arg.find_first_of("*?[") != std::string::npos) {

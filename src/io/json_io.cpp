@@ -16,7 +16,11 @@ void write_json(const nlohmann::json& j, const std::filesystem::path& path) {
   });
 }
 
-nlohmann::json to_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
-nlohmann::json to_json(const Vec3& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
+nlohmann::json to_json(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v[0], v[1], v[2]});
+}
+nlohmann::json to_json(const Vec3& v) {
+  return nlohmann::json::array({v[0], v[1], v[2]});
+}
 
 }  // namespace rvmedial::io

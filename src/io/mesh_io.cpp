@@ -2,6 +2,7 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
@@ -12,7 +13,6 @@
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
-#include <vtkCellData.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -87,7 +87,9 @@ vtkSmartPointer<vtkDataObject> read_any(const fs::path& path, const std::string&
 
 }  // namespace
 
-void silence_vtk_output() { vtkObject::GlobalWarningDisplayOff(); }
+void silence_vtk_output() {
+  vtkObject::GlobalWarningDisplayOff();
+}
 
 bool is_mesh_path(const fs::path& path) {
   const std::string name = lower_name(path);
@@ -157,8 +159,10 @@ namespace {
 
 vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
   vtkSmartPointer<vtkDataArray> arr;
-  if (a.integer) arr = vtkSmartPointer<vtkIntArray>::New();
-  else arr = vtkSmartPointer<vtkDoubleArray>::New();
+  if (a.integer)
+    arr = vtkSmartPointer<vtkIntArray>::New();
+  else
+    arr = vtkSmartPointer<vtkDoubleArray>::New();
   arr->SetName(a.name.c_str());
   arr->SetNumberOfComponents(a.components);
   const vtkIdType n = static_cast<vtkIdType>(a.values.size() / a.components);

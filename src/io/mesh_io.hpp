@@ -33,11 +33,11 @@ struct NamedArray {
   std::string name;
   std::vector<double> values;  // size = tuples * components
   int components = 1;
-  bool integer = false;        // written as Int32 instead of Float64
+  bool integer = false;  // written as Int32 instead of Float64
 };
 
 struct PolyDataContent {
-  const TriangleMesh* mesh = nullptr;     // triangles (may be null for pure polylines)
+  const TriangleMesh* mesh = nullptr;  // triangles (may be null for pure polylines)
   const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>* normals = nullptr;
   std::vector<NamedArray> point_data;
   std::vector<NamedArray> cell_data;

@@ -4,7 +4,8 @@
 
 namespace rvmedial::io {
 
-std::vector<PhaseData> read_phases(const std::filesystem::path& path, const PhaseReadParams& params) {
+std::vector<PhaseData> read_phases(const std::filesystem::path& path,
+                                   const PhaseReadParams& params) {
   std::vector<PhaseData> out;
   if (is_mesh_path(path)) {
     out.push_back({path.string(), read_mesh(path, params.mesh)});

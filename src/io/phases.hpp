@@ -13,8 +13,8 @@
 namespace rvmedial::io {
 
 struct PhaseData {
-  std::string source;                             // file, plus "[t=N]" for a 4D time point
-  std::variant<LabelImage, TriangleMesh> data;    // label volume or surface mesh
+  std::string source;                           // file, plus "[t=N]" for a 4D time point
+  std::variant<LabelImage, TriangleMesh> data;  // label volume or surface mesh
 };
 
 struct PhaseReadParams {
@@ -23,6 +23,7 @@ struct PhaseReadParams {
 };
 
 // All phases held by one file, in order. Throws InputError naming the file.
-std::vector<PhaseData> read_phases(const std::filesystem::path& path, const PhaseReadParams& params = {});
+std::vector<PhaseData> read_phases(const std::filesystem::path& path,
+                                   const PhaseReadParams& params = {});
 
 }  // namespace rvmedial::io

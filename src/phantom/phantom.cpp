@@ -13,13 +13,15 @@ PhantomShape parse_phantom_shape(const std::string& name) {
   if (name == "ellipsoid") return PhantomShape::Ellipsoid;
   if (name == "rounded-box") return PhantomShape::RoundedBox;
   if (name == "torus") return PhantomShape::Torus;
-  throw ParameterError("unknown phantom shape '" + name + "' (expected ellipsoid, rounded-box or torus)");
+  throw ParameterError("unknown phantom shape '" + name +
+                       "' (expected ellipsoid, rounded-box or torus)");
 }
 
 bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
   const Eigen::Vector3d d = x - p.centre;
   switch (p.shape) {
-    case PhantomShape::Ellipsoid: return d.cwiseQuotient(p.semi_axes).squaredNorm() <= 1.0;
+    case PhantomShape::Ellipsoid:
+      return d.cwiseQuotient(p.semi_axes).squaredNorm() <= 1.0;
     case PhantomShape::RoundedBox: {
       const Eigen::Vector3d outside = (d.cwiseAbs() - p.box_half).cwiseMax(0.0);
       return outside.squaredNorm() <= p.box_radius * p.box_radius;
@@ -34,20 +36,26 @@ bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
 
 double phantom_volume_mm3(const PhantomParams& p) {
   switch (p.shape) {
-    case PhantomShape::Ellipsoid: return 4.0 / 3.0 * M_PI * p.semi_axes.prod();
+    case PhantomShape::Ellipsoid:
+      return 4.0 / 3.0 * M_PI * p.semi_axes.prod();
     case PhantomShape::RoundedBox: {
-      const double a = 2 * p.box_half[0], b = 2 * p.box_half[1], c = 2 * p.box_half[2], r = p.box_radius;
-      return a * b * c + 2 * r * (a * b + b * c + c * a) + M_PI * r * r * (a + b + c) + 4.0 / 3.0 * M_PI * r * r * r;
+      const double a = 2 * p.box_half[0], b = 2 * p.box_half[1], c = 2 * p.box_half[2],
+                   r = p.box_radius;
+      return a * b * c + 2 * r * (a * b + b * c + c * a) + M_PI * r * r * (a + b + c) +
+             4.0 / 3.0 * M_PI * r * r * r;
     }
-    case PhantomShape::Torus: return 2 * M_PI * M_PI * p.torus_major * p.torus_minor * p.torus_minor;
+    case PhantomShape::Torus:
+      return 2 * M_PI * M_PI * p.torus_major * p.torus_minor * p.torus_minor;
   }
   return 0;
 }
 
 Eigen::Vector3d phantom_half_extent(const PhantomParams& p) {
   switch (p.shape) {
-    case PhantomShape::Ellipsoid: return p.semi_axes;
-    case PhantomShape::RoundedBox: return p.box_half.array() + p.box_radius;
+    case PhantomShape::Ellipsoid:
+      return p.semi_axes;
+    case PhantomShape::RoundedBox:
+      return p.box_half.array() + p.box_radius;
     case PhantomShape::Torus: {
       const double R = p.torus_major + p.torus_minor;
       return Eigen::Vector3d(R, R, p.torus_minor);
@@ -74,7 +82,8 @@ LabelImage make_phantom(const PhantomParams& p) {
   LabelImage img;
   img.spacing = to_vec3(p.spacing);
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) img.direction[static_cast<std::size_t>(3 * r + c)] = p.direction(r, c);
+    for (int c = 0; c < 3; ++c)
+      img.direction[static_cast<std::size_t>(3 * r + c)] = p.direction(r, c);
   // An even number of voxels per axis, symmetric about the centre: the solid's symmetry
   // planes fall between voxel centres, so no flat face lies on a plane of centres (which
   // would count a whole face of boundary voxels and bias the voxel volume).
@@ -84,13 +93,15 @@ LabelImage make_phantom(const PhantomParams& p) {
     img.size[a] = 2 * half_count;
     first[a] = -(half_count - 0.5) * p.spacing[a];
   }
-  if (static_cast<double>(img.size[0]) * img.size[1] * img.size[2] > 4e8) throw ParameterError("the phantom would need over 400 million voxels");
+  if (static_cast<double>(img.size[0]) * img.size[1] * img.size[2] > 4e8)
+    throw ParameterError("the phantom would need over 400 million voxels");
   img.origin = to_vec3(p.centre + p.direction * first);
   img.voxels.assign(img.voxel_count(), 0);
   for (int k = 0; k < img.size[2]; ++k)
     for (int j = 0; j < img.size[1]; ++j)
       for (int i = 0; i < img.size[0]; ++i)
-        if (phantom_contains(p, to_eigen(img.point(i, j, k)))) img.voxels[img.index(i, j, k)] = p.label;
+        if (phantom_contains(p, to_eigen(img.point(i, j, k))))
+          img.voxels[img.index(i, j, k)] = p.label;
   return img;
 }
 

@@ -11,16 +11,16 @@ enum class PhantomShape { Ellipsoid, RoundedBox, Torus };
 
 struct PhantomParams {
   PhantomShape shape = PhantomShape::Ellipsoid;
-  Eigen::Vector3d spacing = Eigen::Vector3d::Constant(0.5);      // voxel size, mm
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();              // solid's centre, mm (LPS)
-  Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();       // grid axes (may be oblique)
-  Eigen::Vector3d semi_axes = Eigen::Vector3d(40, 25, 15);       // ellipsoid a, b, c, mm
-  Eigen::Vector3d box_half = Eigen::Vector3d(30, 20, 12);        // rounded box core L, W, H, mm
-  double box_radius = 5;                                         // rounded box offset r, mm
-  double torus_major = 30;                                       // torus R (centre to tube axis), mm
-  double torus_minor = 10;                                       // torus r (tube radius), mm
-  double margin_mm = 4;                                          // background around the solid, mm
-  int label = 1;                                                 // label value of the solid
+  Eigen::Vector3d spacing = Eigen::Vector3d::Constant(0.5);  // voxel size, mm
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();          // solid's centre, mm (LPS)
+  Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();   // grid axes (may be oblique)
+  Eigen::Vector3d semi_axes = Eigen::Vector3d(40, 25, 15);   // ellipsoid a, b, c, mm
+  Eigen::Vector3d box_half = Eigen::Vector3d(30, 20, 12);    // rounded box core L, W, H, mm
+  double box_radius = 5;                                     // rounded box offset r, mm
+  double torus_major = 30;                                   // torus R (centre to tube axis), mm
+  double torus_minor = 10;                                   // torus r (tube radius), mm
+  double margin_mm = 4;                                      // background around the solid, mm
+  int label = 1;                                             // label value of the solid
 };
 
 // Parses "ellipsoid", "rounded-box" or "torus"; throws ParameterError otherwise.

@@ -1,8 +1,8 @@
 #include "surface/contour.hpp"
 
 #include <vtkCellArray.h>
-#include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
+#include <vtkFlyingEdges3D.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -28,7 +28,8 @@ TriangleMesh contour(const ScalarGrid& grid, double level, int stride) {
     std::size_t n = 0;
     for (int k = 0; k < dims[2]; ++k)
       for (int j = 0; j < dims[1]; ++j)
-        for (int i = 0; i < dims[0]; ++i) sub[n++] = grid.values[grid.index(i * stride, j * stride, k * stride)];
+        for (int i = 0; i < dims[0]; ++i)
+          sub[n++] = grid.values[grid.index(i * stride, j * stride, k * stride)];
     values = sub.data();
   }
   vtkNew<vtkImageData> image;
@@ -38,7 +39,8 @@ TriangleMesh contour(const ScalarGrid& grid, double level, int stride) {
   vtkNew<vtkFloatArray> scalars;
   scalars->SetName("phi");
   // VTK reads the buffer in place and does not free it (save = 1).
-  scalars->SetArray(const_cast<float*>(values), static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2], 1);
+  scalars->SetArray(const_cast<float*>(values), static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2],
+                    1);
   image->GetPointData()->SetScalars(scalars);
 
   vtkNew<vtkFlyingEdges3D> fe;
@@ -56,7 +58,8 @@ TriangleMesh contour(const ScalarGrid& grid, double level, int stride) {
   for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
     double p[3];
     poly->GetPoint(i, p);
-    const Vec3 x = grid.point(p[0] / grid.spacing[0], p[1] / grid.spacing[1], p[2] / grid.spacing[2]);
+    const Vec3 x =
+        grid.point(p[0] / grid.spacing[0], p[1] / grid.spacing[1], p[2] / grid.spacing[2]);
     mesh.vertices.row(i) << x[0], x[1], x[2];
   }
   mesh.triangles.resize(poly->GetNumberOfPolys(), 3);

@@ -72,9 +72,11 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
     size[a] = static_cast<itk::SizeValueType>(out_size[a]);
   }
   if (static_cast<double>(out_size[0]) * out_size[1] * out_size[2] > 4e8)
-    throw ParameterError("the isotropic grid would need over 400 million voxels; use a coarser --grid-spacing");
+    throw ParameterError(
+        "the isotropic grid would need over 400 million voxels; use a coarser --grid-spacing");
   Field::Pointer field = phi;
-  const bool already_isotropic = std::abs(mask.spacing[0] - h) < 1e-9 * h && std::abs(mask.spacing[1] - h) < 1e-9 * h &&
+  const bool already_isotropic = std::abs(mask.spacing[0] - h) < 1e-9 * h &&
+                                 std::abs(mask.spacing[1] - h) < 1e-9 * h &&
                                  std::abs(mask.spacing[2] - h) < 1e-9 * h;
   if (!already_isotropic) field = resample_linear(phi, h, size);
 

@@ -19,7 +19,8 @@ class InsideTest {
   bool inside(const Eigen::Vector3d& p) const;
 
   // One answer per row of `points` (1 inside, 0 outside).
-  std::vector<char> inside(const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& points) const;
+  std::vector<char> inside(
+      const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& points) const;
 
  private:
   struct Impl;

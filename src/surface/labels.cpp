@@ -32,8 +32,7 @@ int choose_label(const LabelImage& image, int requested) {
   for (std::int32_t v : image.voxels)
     if (v != 0) ++counts[v];
   const double voxel_ml = image.voxel_volume_mm3() / 1000.0;
-  if (counts.empty())
-    throw InputError("the segmentation is empty: every voxel is 0 (background)");
+  if (counts.empty()) throw InputError("the segmentation is empty: every voxel is 0 (background)");
   if (requested != 0) {
     if (!counts.count(requested))
       throw InputError("label " + std::to_string(requested) + " is absent; labels present: " +
@@ -87,7 +86,8 @@ LabelSelection select_label(const LabelImage& image, const LabelSelectionParams&
 
   using Mask = itk::Image<unsigned char, 3>;
   using Labels = itk::Image<unsigned int, 3>;
-  auto itk_mask = detail::to_itk<unsigned char>(mask, [](std::int32_t v) { return static_cast<unsigned char>(v); });
+  auto itk_mask = detail::to_itk<unsigned char>(
+      mask, [](std::int32_t v) { return static_cast<unsigned char>(v); });
   auto cc = itk::ConnectedComponentImageFilter<Mask, Labels>::New();
   cc->SetInput(itk_mask);
   cc->SetFullyConnected(true);  // 26-connectivity: thick slices meet diagonally
@@ -96,7 +96,8 @@ LabelSelection select_label(const LabelImage& image, const LabelSelectionParams&
   relabel->Update();
   const double voxel_ml = mask.voxel_volume_mm3() / 1000.0;
   const auto& sizes = relabel->GetSizeOfObjectsInPixels();
-  for (std::size_t c = 1; c < sizes.size(); ++c) out.discarded_components_ml.push_back(sizes[c] * voxel_ml);
+  for (std::size_t c = 1; c < sizes.size(); ++c)
+    out.discarded_components_ml.push_back(sizes[c] * voxel_ml);
 
   const unsigned int* comp = relabel->GetOutput()->GetBufferPointer();
   auto largest = detail::make_itk_image<unsigned char>(mask);

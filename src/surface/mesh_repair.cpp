@@ -24,22 +24,26 @@ using detail::SurfaceMesh;
 ClosedMesh close_mesh(const TriangleMesh& mesh) {
   const auto nv = mesh.vertices.rows();
   if (mesh.triangles.rows() < 4) throw InputError("the mesh has fewer than 4 triangles");
-  if (!mesh.vertices.allFinite()) throw InputError("the mesh has non-finite (NaN or infinite) coordinates");
+  if (!mesh.vertices.allFinite())
+    throw InputError("the mesh has non-finite (NaN or infinite) coordinates");
   if ((mesh.triangles.array() < 0).any() || (mesh.triangles.array() >= nv).any())
     throw InputError("the mesh has triangle indices out of range");
   const MeshMeasures m = measure_mesh(mesh);
   if (!m.manifold())
-    throw InputError("non-manifold mesh: " + std::to_string(m.nonmanifold_edges) +
-                     " edges shared by three or more triangles and " + std::to_string(m.nonmanifold_vertices) +
-                     " vertices joining separate fans; repair it (e.g. MeshLab's 'Repair non manifold "
-                     "edges/vertices') or pass the label volume instead");
+    throw InputError(
+        "non-manifold mesh: " + std::to_string(m.nonmanifold_edges) +
+        " edges shared by three or more triangles and " + std::to_string(m.nonmanifold_vertices) +
+        " vertices joining separate fans; repair it (e.g. MeshLab's 'Repair non manifold "
+        "edges/vertices') or pass the label volume instead");
 
   std::vector<Point3> points;
   points.reserve(static_cast<std::size_t>(nv));
-  for (Eigen::Index i = 0; i < nv; ++i) points.emplace_back(mesh.vertices(i, 0), mesh.vertices(i, 1), mesh.vertices(i, 2));
+  for (Eigen::Index i = 0; i < nv; ++i)
+    points.emplace_back(mesh.vertices(i, 0), mesh.vertices(i, 1), mesh.vertices(i, 2));
   std::vector<std::array<std::size_t, 3>> faces;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
-    faces.push_back({static_cast<std::size_t>(mesh.triangles(t, 0)), static_cast<std::size_t>(mesh.triangles(t, 1)),
+    faces.push_back({static_cast<std::size_t>(mesh.triangles(t, 0)),
+                     static_cast<std::size_t>(mesh.triangles(t, 1)),
                      static_cast<std::size_t>(mesh.triangles(t, 2))});
   // Inconsistent triangle orientation is common in exported meshes; fix it in the soup.
   PMP::orient_polygon_soup(points, faces);

@@ -34,7 +34,8 @@ TriangleMesh remesh_evenly(const TriangleMesh& closed_mesh, const RemeshParams& 
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> vertex_normals(const TriangleMesh& mesh) {
   SurfaceMesh sm = detail::to_surface_mesh(mesh);
   auto vnormals = sm.add_property_map<SurfaceMesh::Vertex_index, detail::Kernel::Vector_3>(
-                        "v:normal", CGAL::NULL_VECTOR).first;
+                        "v:normal", CGAL::NULL_VECTOR)
+                      .first;
   PMP::compute_vertex_normals(sm, vnormals);
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> n(mesh.vertices.rows(), 3);
   for (auto v : sm.vertices()) {

@@ -47,11 +47,13 @@ int contour_stride(const SurfaceParams& p) {
 
 // The part common to both inputs: a clean binary mask to the final surface.
 void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surface& out) {
-  const ScalarGrid phi = smooth_signed_distance(mask, {params.grid_spacing_mm, params.smoothing_sigma_mm});
+  const ScalarGrid phi =
+      smooth_signed_distance(mask, {params.grid_spacing_mm, params.smoothing_sigma_mm});
   const int stride = contour_stride(params);
   TriangleMesh raw = contour(phi, 0.0, stride);
   if (raw.triangles.rows() == 0)
-    throw InputError("the object is too small to give a surface at this grid spacing and smoothing");
+    throw InputError(
+        "the object is too small to give a surface at this grid spacing and smoothing");
   if (params.preserve_volume) {
     // phi grows outward at about 1 mm per mm, so a level c moves the surface out by c: one
     // Newton step V(c) = V(0) + A c towards the voxel volume.
@@ -69,8 +71,9 @@ void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surfac
   const MeshMeasures m = measure_mesh(out.mesh);
   if (!m.closed() || !m.manifold() || m.components != 1)
     throw Error("internal error: the surface is not a closed manifold (boundary edges " +
-                std::to_string(m.boundary_edges) + ", non-manifold edges " + std::to_string(m.nonmanifold_edges) +
-                ", components " + std::to_string(m.components) + ")");
+                std::to_string(m.boundary_edges) + ", non-manifold edges " +
+                std::to_string(m.nonmanifold_edges) + ", components " +
+                std::to_string(m.components) + ")");
   out.normals = vertex_normals(out.mesh);
 }
 
@@ -98,8 +101,9 @@ Surface surface(const LabelImage& labels, const SurfaceParams& params) {
       total += v;
     }
   if (pieces > 0)
-    out.notes.push_back("kept the largest connected component of label " + std::to_string(sel.label) + "; dropped " +
-                        std::to_string(pieces) + " other component(s) with " + fmt(total) + " ml in total (largest " +
+    out.notes.push_back("kept the largest connected component of label " +
+                        std::to_string(sel.label) + "; dropped " + std::to_string(pieces) +
+                        " other component(s) with " + fmt(total) + " ml in total (largest " +
                         fmt(sel.discarded_components_ml.front()) + " ml)");
   if (sel.filled_cavities_ml > 0)
     out.notes.push_back("filled internal cavities of " + fmt(sel.filled_cavities_ml) + " ml");
@@ -120,7 +124,8 @@ Surface surface(const TriangleMesh& mesh, const SurfaceParams& params) {
   out.capped_holes = closed.capped_holes;
   out.touched_border = false;
   if (closed.capped_holes > 0)
-    out.notes.insert(out.notes.begin(), "the mesh was open: capped " + std::to_string(closed.capped_holes) + " hole(s)");
+    out.notes.insert(out.notes.begin(), "the mesh was open: capped " +
+                                            std::to_string(closed.capped_holes) + " hole(s)");
   return out;
 }
 

@@ -25,7 +25,8 @@ struct Case {
 };
 
 std::string replace(std::string s, const std::string& path) {
-  for (auto pos = s.find("{}"); pos != std::string::npos; pos = s.find("{}")) s.replace(pos, 2, quote(path));
+  for (auto pos = s.find("{}"); pos != std::string::npos; pos = s.find("{}"))
+    s.replace(pos, 2, quote(path));
   return s;
 }
 
@@ -33,10 +34,13 @@ void expect_clean_failure(const Case& c) {
   SCOPED_TRACE(c.name);
   TempDir dir;
   const auto input = dir / c.name;
-  if (!c.make.empty()) ASSERT_EQ(run_cli(replace(c.make, input.string())).exit_code, 0) << c.make;
-  else if (c.name != "missing.nii.gz") std::ofstream(input, std::ios::binary) << c.content;
+  if (!c.make.empty())
+    ASSERT_EQ(run_cli(replace(c.make, input.string())).exit_code, 0) << c.make;
+  else if (c.name != "missing.nii.gz")
+    std::ofstream(input, std::ios::binary) << c.content;
   const auto outdir = dir / "out";
-  const auto r = run_cli("surface " + quote(input.string()) + " -o " + quote((outdir / "s.vtp").string()) + " " + c.extra);
+  const auto r = run_cli("surface " + quote(input.string()) + " -o " +
+                         quote((outdir / "s.vtp").string()) + " " + c.extra);
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_LT(r.exit_code, 64) << "not a crash: " << r.output;
   EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
@@ -51,8 +55,14 @@ std::string nifti_header(int nx, int ny, int nz) {
   auto i16 = [&](int off, std::int16_t v) { std::memcpy(&h[off], &v, 2); };
   auto f32 = [&](int off, float v) { std::memcpy(&h[off], &v, 4); };
   i32(0, 348);
-  const std::int16_t dims[8] = {3, static_cast<std::int16_t>(nx), static_cast<std::int16_t>(ny),
-                                static_cast<std::int16_t>(nz), 1, 1, 1, 1};
+  const std::int16_t dims[8] = {3,
+                                static_cast<std::int16_t>(nx),
+                                static_cast<std::int16_t>(ny),
+                                static_cast<std::int16_t>(nz),
+                                1,
+                                1,
+                                1,
+                                1};
   for (int i = 0; i < 8; ++i) i16(40 + 2 * i, dims[i]);
   i16(70, 2);
   i16(72, 8);
@@ -89,8 +99,9 @@ TEST(BadInputs, EachFailsCleanly) {
       {"nan.stl", binary_stl_tetrahedron(std::nanf("")), "", "", "non-finite"},
       {"cut.nii.gz", "", "phantom --size 20,15,10 -o {} && truncate -s -200 {}", "", "truncated"},
       {"nonmanifold.obj",
-       tet + "v 0 0 -1\nv -1 0 0\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 2 5\nf 1 6 2\nf 1 5 6\nf 2 6 5\n", "", "",
-       "non-manifold"},
+       tet + "v 0 0 -1\nv -1 0 0\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 2 5\nf 1 6 2\nf 1 5 6\nf "
+             "2 6 5\n",
+       "", "", "non-manifold"},
       {"notmesh.stl", "solid x\nthis is not an stl\n", "", "", "notmesh.stl"},
   };
   for (const auto& c : cases) expect_clean_failure(c);
@@ -100,8 +111,12 @@ TEST(BadInputs, EmptySegmentation) {
   // A label volume of zeros: made by a phantom far too small to cover a voxel centre.
   TempDir dir;
   const auto input = dir / "zeros.nii.gz";
-  ASSERT_EQ(run_cli("phantom --size 0.1,0.1,0.1 --spacing 1,1,1 --centre 0.5,0.5,0.5 -o " + quote(input.string())).exit_code, 0);
-  const auto r = run_cli("surface " + quote(input.string()) + " -o " + quote((dir / "out/s.vtp").string()));
+  ASSERT_EQ(run_cli("phantom --size 0.1,0.1,0.1 --spacing 1,1,1 --centre 0.5,0.5,0.5 -o " +
+                    quote(input.string()))
+                .exit_code,
+            0);
+  const auto r =
+      run_cli("surface " + quote(input.string()) + " -o " + quote((dir / "out/s.vtp").string()));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("empty"), std::string::npos) << r.output;
   EXPECT_EQ(testing::file_count(dir / "out"), 0u);

@@ -33,7 +33,9 @@ TEST(Cli, HelpOnEveryCommand) {
 TEST(Cli, PhantomInfoSurface) {
   TempDir dir;
   const std::string img = (dir / "ell.nii.gz").string();
-  auto r = run_cli("phantom --shape ellipsoid --size 20,12,8 --spacing 0.5,0.5,1 --centre 5,6,7 -o " + quote(img));
+  auto r =
+      run_cli("phantom --shape ellipsoid --size 20,12,8 --spacing 0.5,0.5,1 --centre 5,6,7 -o " +
+              quote(img));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("8.042"), std::string::npos) << r.output;  // 4/3 pi 20 12 8 = 8042 mm^3
 
@@ -49,7 +51,8 @@ TEST(Cli, PhantomInfoSurface) {
   r = run_cli("surface " + quote(img) + " -o " + quote(vtp) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
-  for (const char* key : {"samples", "triangles", "volume_ml", "area_mm2", "bbox_diagonal_mm", "bbox_min_mm", "bbox_max_mm"})
+  for (const char* key : {"samples", "triangles", "volume_ml", "area_mm2", "bbox_diagonal_mm",
+                          "bbox_min_mm", "bbox_max_mm"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_NEAR(j["volume_ml"].get<double>(), 8.042, 0.12);
   EXPECT_EQ(j["samples"].get<int>(), static_cast<int>(io::read_mesh(vtp).vertices.rows()));
@@ -59,7 +62,8 @@ TEST(Cli, PhantomInfoSurface) {
   EXPECT_NE(r.output.find("samples"), std::string::npos);  // the one-line summary
 
   r = run_cli("info " + quote(vtp));
-  EXPECT_NE(r.output.find("\"closed\"") == std::string::npos ? r.output.find("closed") : 0, std::string::npos);
+  EXPECT_NE(r.output.find("\"closed\"") == std::string::npos ? r.output.find("closed") : 0,
+            std::string::npos);
   EXPECT_NE(r.output.find("true"), std::string::npos) << r.output;
 }
 
@@ -67,7 +71,10 @@ TEST(Cli, RunWritesOneFolderPerPhase) {
   TempDir dir;
   for (int i = 0; i < 2; ++i) {
     const std::string size = i == 0 ? "15,10,7" : "13,9,6";
-    ASSERT_EQ(run_cli("phantom --size " + size + " --spacing 0.6,0.6,1.2 -o " + quote((dir / ("in/p_" + std::to_string(i + 1) + ".nii.gz")).string())).exit_code, 0);
+    ASSERT_EQ(run_cli("phantom --size " + size + " --spacing 0.6,0.6,1.2 -o " +
+                      quote((dir / ("in/p_" + std::to_string(i + 1) + ".nii.gz")).string()))
+                  .exit_code,
+              0);
   }
   const auto out = dir / "out";
   const auto r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(out.string()));
@@ -88,11 +95,18 @@ TEST(Cli, RunWritesOneFolderPerPhase) {
 
 TEST(Cli, RunReportsAFailedPhaseAndFinishesTheOthers) {
   TempDir dir;
-  ASSERT_EQ(run_cli("phantom --size 12,9,6 --spacing 0.6,0.6,1.2 -o " + quote((dir / "in/p_1.nii.gz").string())).exit_code, 0);
+  ASSERT_EQ(run_cli("phantom --size 12,9,6 --spacing 0.6,0.6,1.2 -o " +
+                    quote((dir / "in/p_1.nii.gz").string()))
+                .exit_code,
+            0);
   std::ofstream(dir / "in/p_2.nii.gz") << "garbage";
-  ASSERT_EQ(run_cli("phantom --size 12,9,6 --spacing 0.6,0.6,1.2 -o " + quote((dir / "in/p_3.nii.gz").string())).exit_code, 0);
+  ASSERT_EQ(run_cli("phantom --size 12,9,6 --spacing 0.6,0.6,1.2 -o " +
+                    quote((dir / "in/p_3.nii.gz").string()))
+                .exit_code,
+            0);
   const auto out = dir / "out";
-  const auto r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(out.string()) + " --quiet");
+  const auto r =
+      run_cli("run " + quote((dir / "in").string()) + " -o " + quote(out.string()) + " --quiet");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(std::filesystem::exists(out / "phase_000" / "report.json"));
   EXPECT_FALSE(std::filesystem::exists(out / "phase_001"));

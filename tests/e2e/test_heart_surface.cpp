@@ -14,9 +14,10 @@ namespace rvmedial {
 namespace {
 
 // examples/biv-me-patient1/README.md, "Volumes of the closed meshes" (ml).
-const double kMeshVolumesMl[25] = {170.10, 165.34, 153.98, 141.76, 129.02, 114.19, 101.58, 87.71, 82.72,
-                                   76.66,  77.62,  78.17,  82.02,  99.26,  117.97, 122.20, 128.52, 132.95,
-                                   135.30, 136.20, 141.97, 146.95, 158.18, 166.98, 167.83};
+const double kMeshVolumesMl[25] = {170.10, 165.34, 153.98, 141.76, 129.02, 114.19, 101.58,
+                                   87.71,  82.72,  76.66,  77.62,  78.17,  82.02,  99.26,
+                                   117.97, 122.20, 128.52, 132.95, 135.30, 136.20, 141.97,
+                                   146.95, 158.18, 166.98, 167.83};
 
 std::string phase_file(const char* folder, int phase, const char* ext) {
   char buf[256];
@@ -39,7 +40,8 @@ class HeartPhase : public ::testing::TestWithParam<int> {};
 
 TEST_P(HeartPhase, FromLabelsWithinThreePercent) {
   const int phase = GetParam();
-  const LabelImage img = io::read_label_phases(phase_file("labels_0p39x0p39x5mm", phase, "nii.gz")).front();
+  const LabelImage img =
+      io::read_label_phases(phase_file("labels_0p39x0p39x5mm", phase, "nii.gz")).front();
   expect_good_surface(surface(img), kMeshVolumesMl[phase], 0.03);
 }
 

@@ -32,7 +32,8 @@ void write_4d(const std::vector<LabelImage>& phases, const std::filesystem::path
   img->Allocate();
   unsigned char* buf = img->GetBufferPointer();
   for (const auto& p : phases) {
-    if (p.voxels.size() != g.voxel_count()) throw std::runtime_error("write_4d: phases differ in size");
+    if (p.voxels.size() != g.voxel_count())
+      throw std::runtime_error("write_4d: phases differ in size");
     for (auto v : p.voxels) *buf++ = static_cast<unsigned char>(v);
   }
   auto w = itk::ImageFileWriter<Image>::New();
@@ -41,13 +42,16 @@ void write_4d(const std::vector<LabelImage>& phases, const std::filesystem::path
   w->Update();
 }
 
-void write_seg_nrrd(const LabelImage& image, const std::vector<std::pair<int, std::string>>& segments,
+void write_seg_nrrd(const LabelImage& image,
+                    const std::vector<std::pair<int, std::string>>& segments,
                     const std::filesystem::path& path) {
-  auto img = detail::to_itk<unsigned char>(image, [](std::int32_t v) { return static_cast<unsigned char>(v); });
+  auto img = detail::to_itk<unsigned char>(
+      image, [](std::int32_t v) { return static_cast<unsigned char>(v); });
   auto& dict = img->GetMetaDataDictionary();
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const std::string key = "Segment" + std::to_string(i);
-    itk::EncapsulateMetaData<std::string>(dict, key + "_LabelValue", std::to_string(segments[i].first));
+    itk::EncapsulateMetaData<std::string>(dict, key + "_LabelValue",
+                                          std::to_string(segments[i].first));
     itk::EncapsulateMetaData<std::string>(dict, key + "_Name", segments[i].second);
     itk::EncapsulateMetaData<std::string>(dict, key + "_Layer", "0");
   }
@@ -58,7 +62,8 @@ void write_seg_nrrd(const LabelImage& image, const std::vector<std::pair<int, st
 }
 
 void write_float(const LabelImage& image, float offset, const std::filesystem::path& path) {
-  auto img = detail::to_itk<float>(image, [offset](std::int32_t v) { return static_cast<float>(v) + offset; });
+  auto img = detail::to_itk<float>(
+      image, [offset](std::int32_t v) { return static_cast<float>(v) + offset; });
   auto w = itk::ImageFileWriter<itk::Image<float, 3>>::New();
   w->SetFileName(path.string());
   w->SetInput(img);

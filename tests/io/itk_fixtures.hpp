@@ -12,7 +12,8 @@ namespace rvmedial::testing {
 void write_4d(const std::vector<LabelImage>& phases, const std::filesystem::path& path);
 
 // A Slicer-style .seg.nrrd: the labels of `image` plus Segment<i>_Name/_LabelValue keys.
-void write_seg_nrrd(const LabelImage& image, const std::vector<std::pair<int, std::string>>& segments,
+void write_seg_nrrd(const LabelImage& image,
+                    const std::vector<std::pair<int, std::string>>& segments,
                     const std::filesystem::path& path);
 
 // A float image with the geometry of `image` and values label + offset.

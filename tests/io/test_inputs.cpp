@@ -21,7 +21,8 @@ TEST(Inputs, NaturalOrder) {
 
 TEST(Inputs, FolderAndGlobInNaturalOrder) {
   testing::TempDir dir;
-  for (const char* name : {"phase_10.nii.gz", "phase_2.nii.gz", "phase_1.nii.gz", "notes.txt", ".hidden.nii"})
+  for (const char* name :
+       {"phase_10.nii.gz", "phase_2.nii.gz", "phase_1.nii.gz", "notes.txt", ".hidden.nii"})
     std::ofstream(dir / name) << "x";
   const auto files = io::expand_inputs({dir.path().string()});
   ASSERT_EQ(files.size(), 3u);
@@ -32,7 +33,8 @@ TEST(Inputs, FolderAndGlobInNaturalOrder) {
   ASSERT_EQ(globbed.size(), 3u);
   EXPECT_EQ(globbed[2].filename(), "phase_10.nii.gz");
   // Explicit files keep the order given.
-  const auto explicit_order = io::expand_inputs({(dir / "phase_10.nii.gz").string(), (dir / "phase_1.nii.gz").string()});
+  const auto explicit_order =
+      io::expand_inputs({(dir / "phase_10.nii.gz").string(), (dir / "phase_1.nii.gz").string()});
   EXPECT_EQ(explicit_order[0].filename(), "phase_10.nii.gz");
 }
 

@@ -29,7 +29,8 @@ void write_obj(const TriangleMesh& m, const std::filesystem::path& path) {
   for (Eigen::Index i = 0; i < m.vertices.rows(); ++i)
     out << "v " << m.vertices(i, 0) << ' ' << m.vertices(i, 1) << ' ' << m.vertices(i, 2) << '\n';
   for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-    out << "f " << m.triangles(t, 0) + 1 << ' ' << m.triangles(t, 1) + 1 << ' ' << m.triangles(t, 2) + 1 << '\n';
+    out << "f " << m.triangles(t, 0) + 1 << ' ' << m.triangles(t, 1) + 1 << ' '
+        << m.triangles(t, 2) + 1 << '\n';
 }
 
 // ASCII STL stores each triangle's corners separately; reading must merge them.
@@ -86,7 +87,8 @@ TEST(MeshIO, VtpRoundTripAndArrays) {
 }
 
 TEST(MeshIO, ExampleHeartLegacyVtkIsClosed) {
-  const MeshMeasures m = measure_mesh(io::read_mesh(RVMEDIAL_EXAMPLE_DIR "/meshes_closed/phase_000.vtk"));
+  const MeshMeasures m =
+      measure_mesh(io::read_mesh(RVMEDIAL_EXAMPLE_DIR "/meshes_closed/phase_000.vtk"));
   EXPECT_EQ(m.vertices, 1878);
   EXPECT_EQ(m.triangles, 3752);
   EXPECT_TRUE(m.closed());

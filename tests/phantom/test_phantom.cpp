@@ -14,7 +14,8 @@ double voxel_volume(const LabelImage& img) {
 }
 
 TEST(Phantom, VoxelVolumesMatchExactVolumes) {
-  for (PhantomShape shape : {PhantomShape::Ellipsoid, PhantomShape::RoundedBox, PhantomShape::Torus}) {
+  for (PhantomShape shape :
+       {PhantomShape::Ellipsoid, PhantomShape::RoundedBox, PhantomShape::Torus}) {
     PhantomParams p;
     p.shape = shape;
     p.spacing = {0.5, 0.5, 0.5};

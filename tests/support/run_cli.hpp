@@ -26,6 +26,8 @@ inline CliResult run_cli(const std::string& args) {
   return r;
 }
 
-inline std::string quote(const std::string& s) { return "'" + s + "'"; }
+inline std::string quote(const std::string& s) {
+  return "'" + s + "'";
+}
 
 }  // namespace rvmedial::testing

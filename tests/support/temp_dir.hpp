@@ -12,7 +12,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("rvmedial-") + (info ? info->test_suite_name() + std::string("-") + info->name() : "t") +
+    std::string name = std::string("rvmedial-") +
+                       (info ? info->test_suite_name() + std::string("-") + info->name() : "t") +
                        "-" + std::to_string(::getpid());
     for (char& c : name)
       if (c == '/') c = '_';
@@ -32,7 +33,8 @@ class TempDir {
 inline std::size_t file_count(const std::filesystem::path& dir) {
   if (!std::filesystem::exists(dir)) return 0;
   std::size_t n = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) n += e.is_regular_file() ? 1 : 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    n += e.is_regular_file() ? 1 : 0;
   return n;
 }
 

@@ -121,7 +121,8 @@ TEST(Labels, ObjectTouchingTheBorderIsClosed) {
   LabelImage half = img;
   half.size[2] = img.size[2] - k0;
   half.origin = img.point(0, 0, k0);
-  half.voxels.assign(img.voxels.begin() + static_cast<std::ptrdiff_t>(img.index(0, 0, k0)), img.voxels.end());
+  half.voxels.assign(img.voxels.begin() + static_cast<std::ptrdiff_t>(img.index(0, 0, k0)),
+                     img.voxels.end());
   const LabelSelection sel = select_label(half);
   EXPECT_TRUE(sel.touches_border);
   const Surface s = surface(half);

@@ -49,9 +49,11 @@ TEST(MeshInput, ClosedMeshKeepsItsVolume) {
 
 TEST(MeshInput, InconsistentOrientationIsRepaired) {
   TriangleMesh in = ellipsoid_mesh();
-  for (Eigen::Index t = 0; t < in.triangles.rows(); t += 2) std::swap(in.triangles(t, 0), in.triangles(t, 1));
+  for (Eigen::Index t = 0; t < in.triangles.rows(); t += 2)
+    std::swap(in.triangles(t, 0), in.triangles(t, 1));
   const ClosedMesh closed = close_mesh(in);
-  EXPECT_NEAR(measure_mesh(closed.mesh).volume_mm3, measure_mesh(ellipsoid_mesh()).volume_mm3, 1e-6);
+  EXPECT_NEAR(measure_mesh(closed.mesh).volume_mm3, measure_mesh(ellipsoid_mesh()).volume_mm3,
+              1e-6);
 }
 
 TEST(MeshInput, OpenMeshIsCappedAndSaysSo) {
@@ -67,7 +69,8 @@ TEST(MeshInput, OpenMeshIsCappedAndSaysSo) {
   TriangleMesh open;
   open.vertices = full.vertices;
   open.triangles.resize(static_cast<Eigen::Index>(keep.size()), 3);
-  for (std::size_t i = 0; i < keep.size(); ++i) open.triangles.row(static_cast<Eigen::Index>(i)) = full.triangles.row(keep[i]);
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    open.triangles.row(static_cast<Eigen::Index>(i)) = full.triangles.row(keep[i]);
   ASSERT_GT(measure_mesh(open).boundary_edges, 0);
 
   const Surface s = surface(open);
@@ -81,7 +84,8 @@ TEST(MeshInput, OpenMeshIsCappedAndSaysSo) {
   // V(h) = pi a b (2c/3 + h - h^3 / (3 c^2)) with h = 6.
   const double a = 20, b = 14, c = 9, h = 6;
   const double v_cut = M_PI * a * b * (2 * c / 3 + h - h * h * h / (3 * c * c));
-  EXPECT_LT(std::abs(m.volume_mm3 - v_cut) / v_cut, 0.03) << m.volume_ml() << " ml vs " << v_cut / 1000;
+  EXPECT_LT(std::abs(m.volume_mm3 - v_cut) / v_cut, 0.03)
+      << m.volume_ml() << " ml vs " << v_cut / 1000;
 }
 
 TEST(MeshInput, NonManifoldMeshIsRejected) {

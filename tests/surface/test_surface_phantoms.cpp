@@ -52,7 +52,8 @@ TEST(SurfacePhantoms, EllipsoidAnisotropicVoxelsMatchesAnalyticShape) {
   for (Eigen::Index i = 0; i < s.mesh.vertices.rows(); ++i) {
     const Eigen::Vector3d x = s.mesh.vertices.row(i).transpose();
     worst = std::max(worst, std::abs(ellipsoid_residual_mm(p, x)));
-    const Eigen::Vector3d grad = (x - p.centre).cwiseQuotient(p.semi_axes.cwiseProduct(p.semi_axes));
+    const Eigen::Vector3d grad =
+        (x - p.centre).cwiseQuotient(p.semi_axes.cwiseProduct(p.semi_axes));
     if (s.normals.row(i).dot(grad.normalized().transpose()) < 0.8) ++inward;
     EXPECT_NEAR(s.normals.row(i).norm(), 1.0, 1e-6);
   }

@@ -16,13 +16,20 @@ add_library(rvmedial_lib STATIC
   surface/voxelize.cpp
   surface/inside.cpp
   surface/surface.cpp
+  voronoi/delaunay.cpp
+  voronoi/cell_labels.cpp
+  voronoi/voronoi.cpp
+  medial/complex_edges.cpp
+  medial/medial.cpp
+  medial/reconstruction.cpp
   phantom/phantom.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rvmedial_lib PUBLIC RVMEDIAL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rvmedial_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL TBB::tbb ZLIB::ZLIB ${ITK_LIBRARIES} ${VTK_LIBRARIES})
+  PUBLIC TBB::tbb
+  PRIVATE CGAL::CGAL ZLIB::ZLIB ${ITK_LIBRARIES} ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rvmedial_lib MODULES ${VTK_LIBRARIES})
 
 add_executable(rvmedial

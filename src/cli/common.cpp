@@ -16,6 +16,11 @@ void add_surface_options(CLI::App& cmd, SurfaceParams& p) {
                  "Gaussian smoothing sigma on the signed distance, mm (0: none)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--slice-sigma", p.slice_sigma_ratio,
+                 "Per image axis, sigma is at least this times the voxel spacing (smooths slice "
+                 "creases; 0: off)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_option("--edge", p.target_edge_mm, "Target edge length of the even resampling, mm")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -30,6 +30,7 @@ nlohmann::json to_json(const SurfaceParams& p) {
   return {{"label", p.label},
           {"grid_spacing_mm", p.grid_spacing_mm},
           {"smoothing_sigma_mm", p.smoothing_sigma_mm},
+          {"slice_sigma_ratio", p.slice_sigma_ratio},
           {"target_edge_mm", p.target_edge_mm},
           {"remesh_iterations", p.remesh_iterations},
           {"margin_mm", p.margin_mm},

@@ -6,6 +6,7 @@
 #include <itkSignedMaurerDistanceMapImageFilter.h>
 #include <itkSmoothingRecursiveGaussianImageFilter.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -80,10 +81,16 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
                                  std::abs(mask.spacing[2] - h) < 1e-9 * h;
   if (!already_isotropic) field = resample_linear(phi, h, size);
 
+  itk::FixedArray<double, 3> sigma;
+  for (int a = 0; a < 3; ++a)
+    sigma[static_cast<unsigned>(a)] =
+        params.smoothing_sigma_mm > 0
+            ? std::max(params.smoothing_sigma_mm, params.slice_sigma_ratio * mask.spacing[a])
+            : 0.0;
   if (params.smoothing_sigma_mm > 0) {
     auto smooth = itk::SmoothingRecursiveGaussianImageFilter<Field, Field>::New();
     smooth->SetInput(field);
-    smooth->SetSigma(params.smoothing_sigma_mm);
+    smooth->SetSigmaArray(sigma);
     smooth->Update();
     field = smooth->GetOutput();
   }

@@ -8,6 +8,11 @@ namespace rvmedial {
 struct SignedDistanceParams {
   double grid_spacing_mm = 0.5;     // spacing of the isotropic output grid, mm
   double smoothing_sigma_mm = 1.0;  // Gaussian sigma applied on that grid, mm; 0 = none
+  double slice_sigma_ratio = 0.5;   // along each image axis, sigma is at least this times the
+                                    // input voxel spacing on that axis: linear interpolation
+                                    // between coarse slices leaves a crease at every slice,
+                                    // which a Gaussian of half the slice spacing attenuates
+                                    // to under 1 % (exp(-2 pi^2 ratio^2)); 0 = off
 };
 
 // Signed distance in mm, negative inside. Each voxel gets the distance to the nearest voxel

@@ -47,8 +47,8 @@ int contour_stride(const SurfaceParams& p) {
 
 // The part common to both inputs: a clean binary mask to the final surface.
 void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surface& out) {
-  const ScalarGrid phi =
-      smooth_signed_distance(mask, {params.grid_spacing_mm, params.smoothing_sigma_mm});
+  const ScalarGrid phi = smooth_signed_distance(
+      mask, {params.grid_spacing_mm, params.smoothing_sigma_mm, params.slice_sigma_ratio});
   const int stride = contour_stride(params);
   TriangleMesh raw = contour(phi, 0.0, stride);
   if (raw.triangles.rows() == 0)

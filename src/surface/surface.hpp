@@ -13,6 +13,8 @@ struct SurfaceParams {
   double grid_spacing_mm = 0.5;     // isotropic grid for the signed distance (and for
                                     // voxelising mesh input), mm
   double smoothing_sigma_mm = 1.0;  // Gaussian sigma on the signed distance, mm; 0 = none
+  double slice_sigma_ratio = 0.5;   // per image axis, sigma >= this x the voxel spacing
+                                    // there (smooths the creases between coarse slices)
   double target_edge_mm = 1.0;      // edge length of the even resampling, mm
   int remesh_iterations = 3;        // isotropic remeshing rounds; 0 keeps flying-edges vertices
   double margin_mm = 5.0;           // background kept around the object, mm (must exceed

@@ -1,0 +1,30 @@
+// Internal: the edges of a polygon complex given as rings (CSR), with their faces.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace rvmedial::detail {
+
+struct ComplexEdges {
+  std::vector<int> edge_of_corner;  // per ring corner k: edge (ring[k], ring[k+1 cyclic])
+  std::vector<int> face_count;      // per edge: faces using it
+  std::vector<int> face_offsets;    // per edge: faces in faces[face_offsets[e] .. [e+1])
+  std::vector<int> faces;
+  std::vector<std::array<int, 2>> ends;  // per edge: its two vertices, smaller first
+
+  struct Range {
+    const int* b;
+    const int* e;
+    const int* begin() const { return b; }
+    const int* end() const { return e; }
+  };
+  Range faces_of(int edge) const {
+    return {faces.data() + face_offsets[static_cast<std::size_t>(edge)], faces.data() + face_offsets[static_cast<std::size_t>(edge) + 1]};
+  }
+};
+
+// Edges numbered in order of (smaller vertex, larger vertex). O(corners log corners).
+ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vector<int>& ring);
+
+}  // namespace rvmedial::detail

@@ -1,0 +1,65 @@
+// The voronoi stage: 3D Delaunay triangulation of the surface samples (CGAL, exact
+// predicates) and the inner part of its dual Voronoi diagram, with the poles and umbrellas
+// that the Dey-Zhao medial-axis selection needs. See docs/voronoi.md.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace rvmedial {
+
+struct VoronoiParams {
+  // Cells next to a surface triangle that is not a Delaunay facet cannot be labelled by the
+  // flood fill; they are labelled by whether their centroid is inside the surface. This is
+  // how many rings of vertex neighbours around such a triangle get that exact test.
+  int repair_rings = 1;
+};
+
+struct VoronoiStats {
+  int delaunay_vertices = 0;
+  int delaunay_cells = 0;          // finite tetrahedra
+  int inside_cells = 0;            // tetrahedra labelled inside the solid
+  double inside_volume_mm3 = 0;    // their total volume (equals the surface's when labels are right)
+  int missing_surface_triangles = 0;  // surface triangles that are not Delaunay facets
+  int relabelled_cells = 0;        // cells labelled by the exact centroid test instead
+  int merged_cells = 0;            // cells merged into a cospherical neighbour's vertex
+  int inner_facets = 0;            // Voronoi facets whose every vertex is inside
+  int degenerate_facets = 0;       // facets collapsed to fewer than three vertices
+  int solid_euler_characteristic = 0;  // V - E + F - T of the inside tetrahedra
+  int boundary_euler_characteristic = 0;  // of the inside region's boundary surface
+  bool boundary_manifold = false;  // the inside region's boundary is a closed 2-manifold
+};
+
+// The part of the Voronoi diagram inside the solid.
+struct InnerVoronoi {
+  RowMatrix3d vertices;             // Voronoi vertices (circumcentres, cospherical cells merged), mm
+  std::vector<double> radius;       // circumradius of each vertex's tetrahedra, mm
+  std::vector<std::array<int, 4>> vertex_samples;  // the four samples on each vertex's ball
+  // Facets: one per Delaunay edge pq all of whose tetrahedra are inside; a polygon given as
+  // the ring of vertex indices ring[ring_offsets[f]] .. ring[ring_offsets[f + 1] - 1], in
+  // circular order, repeated vertices removed. Sorted by generator pair.
+  std::vector<std::array<int, 2>> generators;  // (p, q) sample indices, p < q
+  std::vector<int> ring_offsets;               // size facets + 1
+  std::vector<int> ring;
+  // Every Voronoi edge between two inside vertices (dual to a Delaunay facet between two
+  // inside cells of distinct circumspheres), smaller vertex first, sorted. Where the solid is
+  // about one tetrahedron thick these bound no inner facet but still carry its topology.
+  std::vector<std::array<int, 2>> edges;
+  // Per sample p (in the surface's vertex order):
+  RowMatrix3d inner_pole;           // farthest inside Voronoi vertex, mm
+  std::vector<double> umbrella_radius;  // rho_p: largest circumradius of p's umbrella facets, mm
+  // Unit normals of p's umbrella facets: rows umbrella_offsets[p] .. umbrella_offsets[p+1]-1.
+  std::vector<int> umbrella_offsets;
+  RowMatrix3d umbrella_normals;
+  VoronoiStats stats;
+
+  int facet_count() const { return static_cast<int>(generators.size()); }
+};
+
+// `samples` are the surface vertices; `triangles` the closed, outward-oriented surface
+// through them (used to tell inside from outside). Throws InputError for fewer than 4
+// samples or samples that are all coplanar.
+InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params = {});
+
+}  // namespace rvmedial

@@ -7,6 +7,8 @@
 #include "io/inputs.hpp"
 #include "io/json_io.hpp"
 #include "io/report.hpp"
+#include "medial/reconstruction.hpp"
+#include "voronoi/voronoi.hpp"
 
 namespace rvmedial::cli {
 
@@ -29,19 +31,45 @@ struct PhaseOutcome {
 
 // Runs every stage on one phase and writes its folder. Throws on failure; the folder then
 // holds nothing of this phase (each file is written atomically, the report last).
-nlohmann::json process_phase(const io::PhaseData& phase, const SurfaceParams& params,
+struct RunParams {
+  SurfaceParams surface;
+  MedialParams medial;
+};
+
+nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params,
                              const fs::path& dir, double read_seconds) {
   Stopwatch clock;
-  const Surface s = surface_of(phase, params);
+  const Surface s = surface_of(phase, params.surface);
   const double t_surface = clock.seconds();
-  write_surface(s, dir / "surface.vtp");
+  Stopwatch medial_clock;
+  InnerVoronoi vor;
+  MedialComplex ma;
+  try {
+    vor = voronoi(s.mesh);
+    ma = medial(vor, s.mesh, params.medial);
+  } catch (const Error& e) {
+    rethrow_with_context(e, phase.source);
+  }
+  const double t_voronoi_medial = medial_clock.seconds();
+  Stopwatch rec_clock;
+  const ReconstructionError rec = reconstruction_error(ma, s.mesh, vor.inner_pole);
+  const double t_reconstruction = rec_clock.seconds();
   nlohmann::json report{
       {"version", RVMEDIAL_VERSION},
       {"input", {{"source", phase.source}, {"kind", phase.data.index() == 0 ? "labels" : "mesh"}}},
-      {"parameters", {{"surface", io::to_json(params)}}},
+      {"parameters",
+       {{"surface", io::to_json(params.surface)}, {"medial", io::to_json(params.medial)}}},
       {"surface", io::surface_report(s, measure_mesh(s.mesh))},
-      {"timings_s", {{"read", read_seconds}, {"surface", t_surface}}},
+      {"medial", io::medial_report(ma, topology(ma), rec, vor.stats)},
+      {"timings_s",
+       {{"read", read_seconds},
+        {"surface", t_surface},
+        {"delaunay", vor.stats.delaunay_seconds},
+        {"medial", t_voronoi_medial - vor.stats.delaunay_seconds},
+        {"reconstruction", t_reconstruction}}},
   };
+  write_surface(s, dir / "surface.vtp");
+  write_medial(ma, dir / "medial.vtp");
   io::write_json(report, dir / "report.json");
   return report;
 }
@@ -54,7 +82,7 @@ void register_run(CLI::App& app, int& exit_code) {
     std::vector<std::string> inputs;
     std::string outdir;
     bool quiet = false;
-    SurfaceParams surface;
+    RunParams params;
     io::PhaseReadParams read;
   };
   auto opts = std::make_shared<Opts>();
@@ -64,7 +92,8 @@ void register_run(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("-o,--output", opts->outdir, "Output folder")->required();
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
-  add_surface_options(*cmd, opts->surface);
+  add_surface_options(*cmd, opts->params.surface);
+  add_medial_options(*cmd, opts->params.medial);
   add_read_options(*cmd, opts->read);
   cmd->callback([opts, &exit_code] {
     Stopwatch total;
@@ -88,12 +117,18 @@ void register_run(CLI::App& app, int& exit_code) {
         PhaseOutcome o{phase.source, phase_dir_name(index++), "", {}};
         Stopwatch clock;
         try {
-          o.report = process_phase(phase, opts->surface, outdir / o.dir, read_seconds);
-          if (!opts->quiet)
-            std::cerr << "rvmedial: [" << o.dir << "] " << phase.source << ": "
-                      << o.report["surface"]["samples"] << " samples, "
-                      << o.report["surface"]["volume_ml"].get<double>() << " ml ("
-                      << clock.seconds() << " s)\n";
+          o.report = process_phase(phase, opts->params, outdir / o.dir, read_seconds);
+          if (!opts->quiet) {
+            const auto& m = o.report["medial"];
+            std::fprintf(stderr,
+                         "rvmedial: [%s] %s: %d samples, %.2f ml; medial axis %d faces, Euler %d, "
+                         "%d component(s), reconstruction error %.2f %% (%.2f s)\n",
+                         o.dir.c_str(), phase.source.c_str(),
+                         o.report["surface"]["samples"].get<int>(),
+                         o.report["surface"]["volume_ml"].get<double>(), m["faces"].get<int>(),
+                         m["euler_characteristic"].get<int>(), m["components"].get<int>(),
+                         100 * m["reconstruction_error"].get<double>(), clock.seconds());
+          }
         } catch (const OutputError&) {
           throw;  // the output folder is unusable: nothing else can succeed either
         } catch (const Error& e) {
@@ -114,6 +149,9 @@ void register_run(CLI::App& app, int& exit_code) {
         p["volume_ml"] = o.report["surface"]["volume_ml"];
         p["area_mm2"] = o.report["surface"]["area_mm2"];
         p["samples"] = o.report["surface"]["samples"];
+        p["medial_euler_characteristic"] = o.report["medial"]["euler_characteristic"];
+        p["medial_components"] = o.report["medial"]["components"];
+        p["reconstruction_error"] = o.report["medial"]["reconstruction_error"];
       }
       summary["phases"].push_back(p);
     }

@@ -35,6 +35,15 @@ void add_surface_options(CLI::App& cmd, SurfaceParams& p) {
                "voxel volume");
 }
 
+void add_medial_options(CLI::App& cmd, MedialParams& p) {
+  cmd.add_option("--theta", p.theta_deg, "Dey-Zhao angle condition, degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 90.0));
+  cmd.add_option("--rho", p.rho, "Dey-Zhao ratio condition (lower: hairier medial axis)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
 void add_read_options(CLI::App& cmd, io::PhaseReadParams& p) {
   static const std::map<std::string, io::CoordinateSpace> spaces{{"LPS", io::CoordinateSpace::LPS},
                                                                  {"RAS", io::CoordinateSpace::RAS}};
@@ -55,6 +64,17 @@ void write_surface(const Surface& s, const std::filesystem::path& path) {
   io::PolyDataContent content;
   content.mesh = &s.mesh;
   content.normals = &s.normals;
+  io::write_vtp(content, path);
+}
+
+void write_medial(const MedialComplex& c, const std::filesystem::path& path) {
+  std::vector<int> triangle_face;
+  const TriangleMesh mesh = triangulate(c, &triangle_face);
+  io::PolyDataContent content;
+  content.mesh = &mesh;
+  content.point_data.push_back({"radius", c.radius, 1, false});
+  content.cell_data.push_back(
+      {"face", std::vector<double>(triangle_face.begin(), triangle_face.end()), 1, true});
   io::write_vtp(content, path);
 }
 

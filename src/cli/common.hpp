@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "io/phases.hpp"
+#include "medial/medial.hpp"
 #include "surface/surface.hpp"
 
 namespace rvmedial::cli {
@@ -15,6 +16,9 @@ enum ExitCode { kOk = 0, kInputError = 1, kUsageError = 2, kOutputError = 3, kIn
 // --label, --grid-spacing, --sigma, --edge, --remesh-iterations, --margin.
 void add_surface_options(CLI::App& cmd, SurfaceParams& p);
 
+// --theta, --rho.
+void add_medial_options(CLI::App& cmd, MedialParams& p);
+
 // --mesh-space LPS|RAS.
 void add_read_options(CLI::App& cmd, io::PhaseReadParams& p);
 
@@ -23,6 +27,9 @@ Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p);
 
 // surface.vtp: the mesh with outward point normals.
 void write_surface(const Surface& s, const std::filesystem::path& path);
+
+// medial.vtp: the complex's polygons as triangles, point data radius (mm), cell data face.
+void write_medial(const MedialComplex& c, const std::filesystem::path& path);
 
 class Stopwatch {
  public:

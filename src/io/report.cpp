@@ -26,6 +26,42 @@ nlohmann::json surface_report(const Surface& s, const MeshMeasures& m) {
   };
 }
 
+nlohmann::json medial_report(const MedialComplex& c, const ComplexTopology& t,
+                             const ReconstructionError& r, const VoronoiStats& v) {
+  return {
+      {"vertices", t.vertices},
+      {"faces", t.faces},
+      {"edges", t.edges},
+      {"euler_characteristic", t.euler_characteristic},
+      {"components", t.components},
+      {"reconstruction_error", r.relative},
+      {"reconstruction_error_mm", r.hausdorff_mm},
+      {"surface_to_balls_mm", r.surface_to_balls_mm},
+      {"balls_to_surface_mm", r.balls_to_surface_mm},
+      {"edges_by_face_count",
+       {t.edges_by_face_count[0], t.edges_by_face_count[1], t.edges_by_face_count[2],
+        t.edges_by_face_count[3]}},
+      {"bare_edges", t.bare_edges},
+      {"faces_chosen_by_angle", c.stats.chosen_angle},
+      {"faces_chosen_by_ratio", c.stats.chosen_ratio},
+      {"faces_kept_for_topology", c.stats.kept_for_topology},
+      {"inner_voronoi_facets", c.stats.inner_facets},
+      {"delaunay",
+       {{"vertices", v.delaunay_vertices},
+        {"cells", v.delaunay_cells},
+        {"inside_cells", v.inside_cells},
+        {"solid_euler_characteristic", v.solid_euler_characteristic},
+        {"boundary_manifold", v.boundary_manifold},
+        {"surface_triangles_not_delaunay", v.missing_surface_triangles},
+        {"cells_labelled_exactly", v.relabelled_cells},
+        {"cospherical_cells_merged", v.merged_cells}}},
+  };
+}
+
+nlohmann::json to_json(const MedialParams& p) {
+  return {{"theta_deg", p.theta_deg}, {"rho", p.rho}};
+}
+
 nlohmann::json to_json(const SurfaceParams& p) {
   return {{"label", p.label},
           {"grid_spacing_mm", p.grid_spacing_mm},

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/mesh_measures.hpp"
+#include "medial/medial.hpp"
+#include "medial/reconstruction.hpp"
 #include "surface/surface.hpp"
 
 namespace rvmedial::io {
@@ -12,7 +14,13 @@ namespace rvmedial::io {
 // label, discarded_components_ml, filled_cavities_ml, capped_holes, notes.
 nlohmann::json surface_report(const Surface& s, const MeshMeasures& m);
 
+// "medial": vertices, faces, euler_characteristic, components, reconstruction_error (relative
+// to the bbox diagonal), and the details behind them.
+nlohmann::json medial_report(const MedialComplex& c, const ComplexTopology& t,
+                             const ReconstructionError& r, const VoronoiStats& v);
+
 // The parameters, so that a report says how it was made.
 nlohmann::json to_json(const SurfaceParams& p);
+nlohmann::json to_json(const MedialParams& p);
 
 }  // namespace rvmedial::io

@@ -17,8 +17,10 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
   for (std::size_t f = 0; f < nf; ++f) {
     const int b = ring_offsets[f], e = ring_offsets[f + 1];
     for (int k = b; k < e; ++k) {
-      const int u = ring[static_cast<std::size_t>(k)], w = ring[static_cast<std::size_t>(k + 1 < e ? k + 1 : b)];
-      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(u, w)) << 32) | static_cast<std::uint32_t>(std::max(u, w));
+      const int u = ring[static_cast<std::size_t>(k)],
+                w = ring[static_cast<std::size_t>(k + 1 < e ? k + 1 : b)];
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(u, w)) << 32) |
+                                static_cast<std::uint32_t>(std::max(u, w));
       corners.push_back({key, k, static_cast<int>(f)});
     }
   }
@@ -42,7 +44,8 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
     }
     out.face_count.push_back(n);
     out.face_offsets.push_back(static_cast<int>(out.faces.size()));
-    out.ends.push_back({static_cast<int>(corners[i].key >> 32), static_cast<int>(corners[i].key & 0xffffffffu)});
+    out.ends.push_back(
+        {static_cast<int>(corners[i].key >> 32), static_cast<int>(corners[i].key & 0xffffffffu)});
     i = j;
   }
   return out;

@@ -20,7 +20,8 @@ struct ComplexEdges {
     const int* end() const { return e; }
   };
   Range faces_of(int edge) const {
-    return {faces.data() + face_offsets[static_cast<std::size_t>(edge)], faces.data() + face_offsets[static_cast<std::size_t>(edge) + 1]};
+    return {faces.data() + face_offsets[static_cast<std::size_t>(edge)],
+            faces.data() + face_offsets[static_cast<std::size_t>(edge) + 1]};
   }
 };
 

@@ -15,7 +15,8 @@ namespace {
 // Angle condition at one end: pq makes more than theta with every umbrella facet's plane,
 // i.e. |u . n| > sin(theta) for the unit direction u and every umbrella normal n.
 bool steep_at(const InnerVoronoi& v, int p, const Eigen::Vector3d& u, double sin_theta) {
-  const int begin = v.umbrella_offsets[static_cast<std::size_t>(p)], end = v.umbrella_offsets[static_cast<std::size_t>(p) + 1];
+  const int begin = v.umbrella_offsets[static_cast<std::size_t>(p)],
+            end = v.umbrella_offsets[static_cast<std::size_t>(p) + 1];
   if (begin == end) return false;
   for (int k = begin; k < end; ++k)
     if (std::abs(u.dot(v.umbrella_normals.row(k).transpose())) <= sin_theta) return false;
@@ -24,8 +25,10 @@ bool steep_at(const InnerVoronoi& v, int p, const Eigen::Vector3d& u, double sin
 
 }  // namespace
 
-MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface, const MedialParams& params) {
-  if (!(params.theta_deg > 0 && params.theta_deg < 90)) throw ParameterError("theta must be between 0 and 90 degrees");
+MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
+                     const MedialParams& params) {
+  if (!(params.theta_deg > 0 && params.theta_deg < 90))
+    throw ParameterError("theta must be between 0 and 90 degrees");
   if (!(params.rho > 0)) throw ParameterError("rho must be > 0");
   const int nf = v.facet_count();
   const double sin_theta = std::sin(params.theta_deg * M_PI / 180.0);
@@ -35,7 +38,8 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface, const M
   std::vector<char> chosen(static_cast<std::size_t>(nf), 0);
   for (int f = 0; f < nf; ++f) {
     const auto [p, q] = v.generators[static_cast<std::size_t>(f)];
-    const Eigen::Vector3d d = surface.vertices.row(q).transpose() - surface.vertices.row(p).transpose();
+    const Eigen::Vector3d d =
+        surface.vertices.row(q).transpose() - surface.vertices.row(p).transpose();
     const double len = d.norm();
     const Eigen::Vector3d u = d / len;
     if (steep_at(v, p, u, sin_theta) && steep_at(v, q, u, sin_theta)) {
@@ -74,14 +78,17 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface, const M
       vertex_edges[static_cast<std::size_t>(end)].push_back(e);
     }
   std::vector<char> alive(static_cast<std::size_t>(nf), 1);
+  std::vector<char> vertex_alive(static_cast<std::size_t>(v.vertices.rows()), 1);
   auto corners = [&](int f) {
-    return std::make_pair(v.ring_offsets[static_cast<std::size_t>(f)], v.ring_offsets[static_cast<std::size_t>(f) + 1]);
+    return std::make_pair(v.ring_offsets[static_cast<std::size_t>(f)],
+                          v.ring_offsets[static_cast<std::size_t>(f) + 1]);
   };
   auto free_edge_of = [&](int f) {
     const auto [b, e] = corners(f);
     for (int k = b; k < e; ++k) {
       const int edge = edges.edge_of_corner[static_cast<std::size_t>(k)];
-      if (edge_alive[static_cast<std::size_t>(edge)] && count[static_cast<std::size_t>(edge)] == 1) return edge;
+      if (edge_alive[static_cast<std::size_t>(edge)] && count[static_cast<std::size_t>(edge)] == 1)
+        return edge;
     }
     return -1;
   };
@@ -112,7 +119,8 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface, const M
         if (edge == free) continue;
         if (left == 1) {
           for (int g : edges.faces_of(edge))
-            if (alive[static_cast<std::size_t>(g)] && !chosen[static_cast<std::size_t>(g)]) face_queue.push_back(g);
+            if (alive[static_cast<std::size_t>(g)] && !chosen[static_cast<std::size_t>(g)])
+              face_queue.push_back(g);
         } else if (left == 0) {
           edge_queue.push_back(edge);
         }
@@ -122,13 +130,20 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface, const M
     }
     const int e = edge_queue.front();
     edge_queue.pop_front();
-    if (!edge_alive[static_cast<std::size_t>(e)] || count[static_cast<std::size_t>(e)] != 0) continue;
+    if (!edge_alive[static_cast<std::size_t>(e)] || count[static_cast<std::size_t>(e)] != 0)
+      continue;
     const auto& ends = all_edges[static_cast<std::size_t>(e)];
-    if (degree[static_cast<std::size_t>(ends[0])] == 1 || degree[static_cast<std::size_t>(ends[1])] == 1) remove_edge(e);
+    for (int end : {ends[1], ends[0]})
+      if (degree[static_cast<std::size_t>(end)] == 1) {
+        vertex_alive[static_cast<std::size_t>(end)] = 0;
+        remove_edge(e);
+        break;
+      }
   }
   std::vector<std::array<int, 2>> bare;
   for (int e = 0; e < ne; ++e)
-    if (edge_alive[static_cast<std::size_t>(e)] && count[static_cast<std::size_t>(e)] == 0) bare.push_back(all_edges[static_cast<std::size_t>(e)]);
+    if (edge_alive[static_cast<std::size_t>(e)] && count[static_cast<std::size_t>(e)] == 0)
+      bare.push_back(all_edges[static_cast<std::size_t>(e)]);
 
   // Compact: vertices used by the remaining facets, in order of first use.
   std::vector<int> remap(static_cast<std::size_t>(v.vertices.rows()), -1);
@@ -136,7 +151,8 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface, const M
   out.face_offsets.assign(1, 0);
   for (int f = 0; f < nf; ++f) {
     if (!alive[static_cast<std::size_t>(f)]) continue;
-    for (int k = v.ring_offsets[static_cast<std::size_t>(f)]; k < v.ring_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
+    for (int k = v.ring_offsets[static_cast<std::size_t>(f)];
+         k < v.ring_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
       const int old = v.ring[static_cast<std::size_t>(k)];
       if (remap[static_cast<std::size_t>(old)] < 0) {
         remap[static_cast<std::size_t>(old)] = static_cast<int>(kept_vertices.size());
@@ -161,6 +177,13 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface, const M
     }
     out.bare_edges.push_back(mapped);
   }
+  // What a contractible part collapses to when nothing of it is chosen (a ball whose samples
+  // are all cospherical: the centre).
+  for (int i = 0; i < static_cast<int>(v.vertices.rows()); ++i)
+    if (vertex_alive[static_cast<std::size_t>(i)] && degree[static_cast<std::size_t>(i)] == 0) {
+      out.isolated_vertices.push_back(static_cast<int>(kept_vertices.size()));
+      kept_vertices.push_back(i);
+    }
   out.vertices.resize(static_cast<Eigen::Index>(kept_vertices.size()), 3);
   out.radius.resize(kept_vertices.size());
   out.vertex_samples.resize(kept_vertices.size());
@@ -176,14 +199,18 @@ TriangleMesh triangulate(const MedialComplex& c, std::vector<int>* triangle_face
   TriangleMesh m;
   m.vertices = c.vertices;
   Eigen::Index nt = 0;
-  for (int f = 0; f < c.face_count(); ++f) nt += c.face_offsets[static_cast<std::size_t>(f) + 1] - c.face_offsets[static_cast<std::size_t>(f)] - 2;
+  for (int f = 0; f < c.face_count(); ++f)
+    nt += c.face_offsets[static_cast<std::size_t>(f) + 1] -
+          c.face_offsets[static_cast<std::size_t>(f)] - 2;
   m.triangles.resize(nt, 3);
   if (triangle_face) triangle_face->clear();
   Eigen::Index t = 0;
   for (int f = 0; f < c.face_count(); ++f) {
-    const int b = c.face_offsets[static_cast<std::size_t>(f)], e = c.face_offsets[static_cast<std::size_t>(f) + 1];
+    const int b = c.face_offsets[static_cast<std::size_t>(f)],
+              e = c.face_offsets[static_cast<std::size_t>(f) + 1];
     for (int k = b + 1; k + 1 < e; ++k) {
-      m.triangles.row(t++) << c.face_vertices[static_cast<std::size_t>(b)], c.face_vertices[static_cast<std::size_t>(k)],
+      m.triangles.row(t++) << c.face_vertices[static_cast<std::size_t>(b)],
+          c.face_vertices[static_cast<std::size_t>(k)],
           c.face_vertices[static_cast<std::size_t>(k) + 1];
       if (triangle_face) triangle_face->push_back(f);
     }
@@ -202,21 +229,25 @@ ComplexTopology topology(const MedialComplex& c) {
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
     while (parent[static_cast<std::size_t>(x)] != x)
-      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      x = parent[static_cast<std::size_t>(x)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
     return x;
   };
   std::vector<char> used(static_cast<std::size_t>(c.vertex_count()), 0);
   for (int f = 0; f < c.face_count(); ++f) {
-    const int b = c.face_offsets[static_cast<std::size_t>(f)], e = c.face_offsets[static_cast<std::size_t>(f) + 1];
+    const int b = c.face_offsets[static_cast<std::size_t>(f)],
+              e = c.face_offsets[static_cast<std::size_t>(f) + 1];
     for (int k = b; k < e; ++k) {
       used[static_cast<std::size_t>(c.face_vertices[static_cast<std::size_t>(k)])] = 1;
-      parent[static_cast<std::size_t>(find(c.face_vertices[static_cast<std::size_t>(k)]))] = find(c.face_vertices[static_cast<std::size_t>(b)]);
+      parent[static_cast<std::size_t>(find(c.face_vertices[static_cast<std::size_t>(k)]))] =
+          find(c.face_vertices[static_cast<std::size_t>(b)]);
     }
   }
   for (const auto& e : c.bare_edges) {
     used[static_cast<std::size_t>(e[0])] = used[static_cast<std::size_t>(e[1])] = 1;
     parent[static_cast<std::size_t>(find(e[0]))] = find(e[1]);
   }
+  for (int i : c.isolated_vertices) used[static_cast<std::size_t>(i)] = 1;
   for (int i = 0; i < c.vertex_count(); ++i) {
     t.vertices += used[static_cast<std::size_t>(i)];
     if (used[static_cast<std::size_t>(i)] && find(i) == i) ++t.components;

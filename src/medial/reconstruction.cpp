@@ -9,8 +9,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
-#include <boost/iterator/counting_iterator.hpp>
 #include <algorithm>
+#include <boost/iterator/counting_iterator.hpp>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -25,15 +25,18 @@ namespace {
 
 using detail::Kernel;
 using detail::Point3;
-using KdTraits = CGAL::Search_traits_adapter<std::size_t, CGAL::Pointer_property_map<Point3>::type, CGAL::Search_traits_3<Kernel>>;
+using KdTraits = CGAL::Search_traits_adapter<std::size_t, CGAL::Pointer_property_map<Point3>::type,
+                                             CGAL::Search_traits_3<Kernel>>;
 using KnnSearch = CGAL::Orthogonal_k_neighbor_search<KdTraits>;
 using IncrementalSearch = CGAL::Orthogonal_incremental_neighbor_search<KdTraits>;
 
 }  // namespace
 
 ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleMesh& surface,
-                                         const RowMatrix3d& inner_poles, const ReconstructionParams& params) {
-  if (inner_poles.rows() != surface.vertices.rows()) throw ParameterError("one inner pole per surface sample is needed");
+                                         const RowMatrix3d& inner_poles,
+                                         const ReconstructionParams& params) {
+  if (inner_poles.rows() != surface.vertices.rows())
+    throw ParameterError("one inner pole per surface sample is needed");
   if (params.neighbours < 1) throw ParameterError("reconstruction neighbours must be >= 1");
   ReconstructionError out;
   const int nv = c.vertex_count();
@@ -44,9 +47,11 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   }
   std::vector<Point3> centres;
   centres.reserve(static_cast<std::size_t>(nv));
-  for (int i = 0; i < nv; ++i) centres.emplace_back(c.vertices(i, 0), c.vertices(i, 1), c.vertices(i, 2));
+  for (int i = 0; i < nv; ++i)
+    centres.emplace_back(c.vertices(i, 0), c.vertices(i, 1), c.vertices(i, 2));
   const auto pmap = CGAL::make_property_map(centres);
-  KnnSearch::Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(centres.size()),
+  KnnSearch::Tree tree(boost::counting_iterator<std::size_t>(0),
+                       boost::counting_iterator<std::size_t>(centres.size()),
                        KnnSearch::Tree::Splitter(), KdTraits(pmap));
   const KnnSearch::Distance distance(pmap);
   // Radius bands, each with its own tree: a band of small balls is searched only within
@@ -54,16 +59,18 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   constexpr int kBands = 32;
   std::vector<std::size_t> by_radius(centres.size());
   std::iota(by_radius.begin(), by_radius.end(), std::size_t{0});
-  std::sort(by_radius.begin(), by_radius.end(), [&](std::size_t a, std::size_t b) { return c.radius[a] > c.radius[b]; });
+  std::sort(by_radius.begin(), by_radius.end(),
+            [&](std::size_t a, std::size_t b) { return c.radius[a] > c.radius[b]; });
   std::vector<std::unique_ptr<KnnSearch::Tree>> band_tree;
   std::vector<double> band_max;
   for (int b = 0; b < kBands; ++b) {
     const std::size_t lo = by_radius.size() * static_cast<std::size_t>(b) / kBands;
     const std::size_t hi = by_radius.size() * static_cast<std::size_t>(b + 1) / kBands;
     if (lo == hi) continue;
-    band_tree.push_back(std::make_unique<KnnSearch::Tree>(by_radius.begin() + static_cast<std::ptrdiff_t>(lo),
-                                                          by_radius.begin() + static_cast<std::ptrdiff_t>(hi),
-                                                          KnnSearch::Tree::Splitter(), KdTraits(pmap)));
+    band_tree.push_back(
+        std::make_unique<KnnSearch::Tree>(by_radius.begin() + static_cast<std::ptrdiff_t>(lo),
+                                          by_radius.begin() + static_cast<std::ptrdiff_t>(hi),
+                                          KnnSearch::Tree::Splitter(), KdTraits(pmap)));
     band_max.push_back(c.radius[by_radius[lo]]);
   }
   // The samples on a ball's sphere (its Delaunay tetrahedron) touch the union exactly. Only
@@ -80,27 +87,29 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   out.surface_to_balls_mm = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, untouched.size()), 0.0,
       [&](const tbb::blocked_range<std::size_t>& range, double worst) {
-  for (std::size_t u = range.begin(); u != range.end(); ++u) {
-    const Eigen::Index s = untouched[u];
-    const Point3 q(surface.vertices(s, 0), surface.vertices(s, 1), surface.vertices(s, 2));
-    // Exact: per band, centres in increasing distance d from s; no ball beyond
-    // d - band_max >= best can do better. Seeded with the balls near s's inner pole, where
-    // the best one usually is.
-    const Point3 pole(inner_poles(s, 0), inner_poles(s, 1), inner_poles(s, 2));
-    double best = 1e300;
-    const KnnSearch seeds(tree, pole, static_cast<unsigned>(params.neighbours), 0, true, distance);
-    for (const auto& [index, d2] : seeds)
-      best = std::min(best, std::sqrt(CGAL::squared_distance(q, centres[index])) - c.radius[index]);
-    for (std::size_t b = 0; b < band_tree.size(); ++b) {
-      IncrementalSearch search(*band_tree[b], q, 0, true, distance);
-      for (auto it = search.begin(); it != search.end(); ++it) {
-        const double d = std::sqrt(it->second);
-        if (d - band_max[b] >= best) break;
-        best = std::min(best, d - c.radius[it->first]);
-      }
-    }
-    worst = std::max(worst, std::abs(best));
-  }
+        for (std::size_t u = range.begin(); u != range.end(); ++u) {
+          const Eigen::Index s = untouched[u];
+          const Point3 q(surface.vertices(s, 0), surface.vertices(s, 1), surface.vertices(s, 2));
+          // Exact: per band, centres in increasing distance d from s; no ball beyond
+          // d - band_max >= best can do better. Seeded with the balls near s's inner pole, where
+          // the best one usually is.
+          const Point3 pole(inner_poles(s, 0), inner_poles(s, 1), inner_poles(s, 2));
+          double best = 1e300;
+          const KnnSearch seeds(tree, pole, static_cast<unsigned>(params.neighbours), 0, true,
+                                distance);
+          for (const auto& [index, d2] : seeds)
+            best = std::min(best,
+                            std::sqrt(CGAL::squared_distance(q, centres[index])) - c.radius[index]);
+          for (std::size_t b = 0; b < band_tree.size(); ++b) {
+            IncrementalSearch search(*band_tree[b], q, 0, true, distance);
+            for (auto it = search.begin(); it != search.end(); ++it) {
+              const double d = std::sqrt(it->second);
+              if (d - band_max[b] >= best) break;
+              best = std::min(best, d - c.radius[it->first]);
+            }
+          }
+          worst = std::max(worst, std::abs(best));
+        }
         return worst;
       },
       [](double a, double b) { return std::max(a, b); });
@@ -109,8 +118,12 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   // the nearest surface point lies on the triangles at those four samples.
   std::vector<std::vector<int>> vertex_triangles(static_cast<std::size_t>(surface.vertices.rows()));
   for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
-    for (int k = 0; k < 3; ++k) vertex_triangles[static_cast<std::size_t>(surface.triangles(t, k))].push_back(static_cast<int>(t));
-  auto point = [&](int i) { return Point3(surface.vertices(i, 0), surface.vertices(i, 1), surface.vertices(i, 2)); };
+    for (int k = 0; k < 3; ++k)
+      vertex_triangles[static_cast<std::size_t>(surface.triangles(t, k))].push_back(
+          static_cast<int>(t));
+  auto point = [&](int i) {
+    return Point3(surface.vertices(i, 0), surface.vertices(i, 1), surface.vertices(i, 2));
+  };
   out.balls_to_surface_mm = tbb::parallel_reduce(
       tbb::blocked_range<int>(0, nv), 0.0,
       [&](const tbb::blocked_range<int>& range, double worst) {
@@ -118,10 +131,11 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
           double d2 = 1e300;
           for (int s : c.vertex_samples[static_cast<std::size_t>(i)])
             for (int t : vertex_triangles[static_cast<std::size_t>(s)])
-              d2 = std::min(d2, CGAL::squared_distance(centres[static_cast<std::size_t>(i)],
-                                                       Kernel::Triangle_3(point(surface.triangles(t, 0)),
-                                                                          point(surface.triangles(t, 1)),
-                                                                          point(surface.triangles(t, 2)))));
+              d2 = std::min(
+                  d2, CGAL::squared_distance(centres[static_cast<std::size_t>(i)],
+                                             Kernel::Triangle_3(point(surface.triangles(t, 0)),
+                                                                point(surface.triangles(t, 1)),
+                                                                point(surface.triangles(t, 2)))));
           worst = std::max(worst, std::abs(std::sqrt(d2) - c.radius[static_cast<std::size_t>(i)]));
         }
         return worst;

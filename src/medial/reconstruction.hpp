@@ -19,13 +19,14 @@ struct ReconstructionError {
 
 // Two-sided Hausdorff-type distance between the boundary of the union of medial balls and
 // the surface. Surface to balls: zero for a sample on a ball's sphere (one of the ball's
-// Delaunay tetrahedron's vertices); for any other sample outside every ball, its distance to the union, and
-// inside one, its depth (a lower bound of its distance to the union's boundary); found
+// Delaunay tetrahedron's vertices); for any other sample outside every ball, its distance to the
+// union, and inside one, its depth (a lower bound of its distance to the union's boundary); found
 // exactly by an incremental nearest-centre search bounded by the largest radius, seeded by
 // the `neighbours` centres nearest to the sample's inner pole (InnerVoronoi).
 // Balls to surface: how far each sphere reaches past, or stops short of, the surface at its
 // nearest point, searched on the triangles at the ball's four samples.
 ReconstructionError reconstruction_error(const MedialComplex& complex, const TriangleMesh& surface,
-                                         const RowMatrix3d& inner_poles, const ReconstructionParams& params = {});
+                                         const RowMatrix3d& inner_poles,
+                                         const ReconstructionParams& params = {});
 
 }  // namespace rvmedial

@@ -15,7 +15,9 @@ namespace {
 
 constexpr char kUnknown = -1, kOut = 0, kIn = 1;
 
-char label_of(const std::vector<char>& label, DtCell c) { return c->info() < 0 ? kOut : label[static_cast<std::size_t>(c->info())]; }
+char label_of(const std::vector<char>& label, DtCell c) {
+  return c->info() < 0 ? kOut : label[static_cast<std::size_t>(c->info())];
+}
 
 // Euler characteristics of the inside cells (as a closed cell complex) and of its boundary
 // surface, and whether that boundary is a closed 2-manifold (every edge on two boundary
@@ -63,13 +65,15 @@ void topology_figures(const Triangulation& t, const std::vector<char>& label, Vo
 using Tri = std::array<int, 3>;
 
 std::uint64_t edge_key(int a, int b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+         static_cast<std::uint32_t>(std::max(a, b));
 }
 
 bool is_delaunay_facet(const Triangulation& t, const Tri& tri) {
   DtCell c;
   int i, j, k;
-  return t.dt.is_facet(t.vertex_of[static_cast<std::size_t>(tri[0])], t.vertex_of[static_cast<std::size_t>(tri[1])],
+  return t.dt.is_facet(t.vertex_of[static_cast<std::size_t>(tri[0])],
+                       t.vertex_of[static_cast<std::size_t>(tri[1])],
                        t.vertex_of[static_cast<std::size_t>(tri[2])], c, i, j, k);
 }
 
@@ -77,13 +81,16 @@ bool is_delaunay_facet(const Triangulation& t, const Tri& tri) {
 // fill. Such triangles sit on nearly flat quads whose other diagonal is Delaunay: flipping
 // the surface edge (which keeps the surface a closed manifold with the same samples)
 // closes the gap. Returns the wall triangles; `missing` gets those still not Delaunay.
-std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surface, std::vector<Tri>& missing) {
+std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surface,
+                                std::vector<Tri>& missing) {
   std::vector<Tri> tris(static_cast<std::size_t>(surface.triangles.rows()));
   std::unordered_map<std::uint64_t, std::array<int, 2>> edge_tris;
   for (std::size_t i = 0; i < tris.size(); ++i) {
-    for (int c = 0; c < 3; ++c) tris[i][static_cast<std::size_t>(c)] = surface.triangles(static_cast<Eigen::Index>(i), c);
+    for (int c = 0; c < 3; ++c)
+      tris[i][static_cast<std::size_t>(c)] = surface.triangles(static_cast<Eigen::Index>(i), c);
     for (int c = 0; c < 3; ++c) {
-      auto [it, fresh] = edge_tris.try_emplace(edge_key(tris[i][c], tris[i][(c + 1) % 3]), std::array<int, 2>{-1, -1});
+      auto [it, fresh] = edge_tris.try_emplace(edge_key(tris[i][c], tris[i][(c + 1) % 3]),
+                                               std::array<int, 2>{-1, -1});
       it->second[it->second[0] < 0 ? 0 : 1] = static_cast<int>(i);
     }
   }
@@ -94,8 +101,10 @@ std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surf
     for (std::size_t i = 0; i < tris.size(); ++i) {
       if (ok[i]) continue;
       for (int e = 0; e < 3 && !ok[i]; ++e) {
-        // tris[i] = (a, b, c) with shared edge b->c; neighbour (c, b, d). Flip to (a, b, d), (a, d, c).
-        const int a = tris[i][static_cast<std::size_t>(e)], b = tris[i][static_cast<std::size_t>((e + 1) % 3)],
+        // tris[i] = (a, b, c) with shared edge b->c; neighbour (c, b, d). Flip to (a, b, d), (a, d,
+        // c).
+        const int a = tris[i][static_cast<std::size_t>(e)],
+                  b = tris[i][static_cast<std::size_t>((e + 1) % 3)],
                   c = tris[i][static_cast<std::size_t>((e + 2) % 3)];
         const auto& pair = edge_tris.at(edge_key(b, c));
         const int j = pair[0] == static_cast<int>(i) ? pair[1] : pair[0];
@@ -129,8 +138,8 @@ std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surf
 
 }  // namespace
 
-std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface, const VoronoiParams& params,
-                              VoronoiStats& stats) {
+std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface,
+                              const VoronoiParams& params, VoronoiStats& stats) {
   const std::size_t nc = t.cells.size();
   std::vector<char> label(nc, kUnknown);
   std::vector<unsigned char> wall(nc, 0);  // bit i: facet opposite vertex i is a surface triangle
@@ -157,13 +166,16 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
     const DtCell other = cell->neighbor(l);
     // The triangle is counter-clockwise seen from outside: a positive orientation of
     // (a, b, c, d) puts d on the outer side, so `cell` is then outside.
-    const bool cell_outside = CGAL::orientation(a->point(), b->point(), c->point(), cell->vertex(l)->point()) == CGAL::POSITIVE;
-    const std::pair<DtCell, char> sides[2] = {{cell, cell_outside ? kOut : kIn}, {other, cell_outside ? kIn : kOut}};
+    const bool cell_outside = CGAL::orientation(a->point(), b->point(), c->point(),
+                                                cell->vertex(l)->point()) == CGAL::POSITIVE;
+    const std::pair<DtCell, char> sides[2] = {{cell, cell_outside ? kOut : kIn},
+                                              {other, cell_outside ? kIn : kOut}};
     for (const auto& [side, lab] : sides) {
       if (side->info() < 0) continue;
       const auto idx = static_cast<std::size_t>(side->info());
       wall[idx] |= static_cast<unsigned char>(1u << (side == cell ? l : other->index(cell)));
-      if (label[idx] != kUnknown && label[idx] != lab) fixed[idx] = 1;  // contradictory walls: decide exactly
+      if (label[idx] != kUnknown && label[idx] != lab)
+        fixed[idx] = 1;  // contradictory walls: decide exactly
       label[idx] = lab;
     }
   }
@@ -175,7 +187,8 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
     if (fixed[i]) exact.push_back(i);
   if (!missing_vertices.empty()) {
     std::sort(missing_vertices.begin(), missing_vertices.end());
-    missing_vertices.erase(std::unique(missing_vertices.begin(), missing_vertices.end()), missing_vertices.end());
+    missing_vertices.erase(std::unique(missing_vertices.begin(), missing_vertices.end()),
+                           missing_vertices.end());
     std::vector<DtVertex> ring;
     for (int v : missing_vertices) ring.push_back(t.vertex_of[static_cast<std::size_t>(v)]);
     for (int r = 1; r < params.repair_rings; ++r) {
@@ -197,8 +210,8 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
     const InsideTest inside(surface);
     for (std::size_t i : exact) {
       const DtCell c = t.cells[i];
-      const DtPoint g = CGAL::centroid(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-                                       c->vertex(3)->point());
+      const DtPoint g = CGAL::centroid(c->vertex(0)->point(), c->vertex(1)->point(),
+                                       c->vertex(2)->point(), c->vertex(3)->point());
       label[i] = inside.inside(Eigen::Vector3d(g.x(), g.y(), g.z())) ? kIn : kOut;
       fixed[i] = 1;
     }

@@ -16,8 +16,9 @@ namespace rvmedial::detail {
 using DtKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using DtPoint = DtKernel::Point_3;
 using DtVb = CGAL::Triangulation_vertex_base_with_info_3<int, DtKernel>;  // info: sample index
-using DtCb = CGAL::Triangulation_cell_base_with_info_3<int, DtKernel,
-                                                       CGAL::Delaunay_triangulation_cell_base_3<DtKernel>>;  // info: cell index, -1 infinite
+using DtCb = CGAL::Triangulation_cell_base_with_info_3<
+    int, DtKernel,
+    CGAL::Delaunay_triangulation_cell_base_3<DtKernel>>;  // info: cell index, -1 infinite
 using DtTds = CGAL::Triangulation_data_structure_3<DtVb, DtCb>;
 using Delaunay = CGAL::Delaunay_triangulation_3<DtKernel, DtTds>;
 using DtCell = Delaunay::Cell_handle;
@@ -39,7 +40,7 @@ void build_triangulation(const TriangleMesh& surface, Triangulation& t);
 // labels all cells, so the inside cells triangulate exactly the polyhedron whose boundary
 // is the surface. Around surface triangles that are not Delaunay facets the cells are
 // labelled by an exact test of their centroid instead. Fills the label figures of `stats`.
-std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface, const VoronoiParams& params,
-                              VoronoiStats& stats);
+std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface,
+                              const VoronoiParams& params, VoronoiStats& stats);
 
 }  // namespace rvmedial::detail

@@ -1,6 +1,7 @@
 #include "voronoi/voronoi.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -15,19 +16,30 @@ namespace {
 
 using namespace detail;
 
-Eigen::Vector3d eig(const DtPoint& p) { return {p.x(), p.y(), p.z()}; }
+Eigen::Vector3d eig(const DtPoint& p) {
+  return {p.x(), p.y(), p.z()};
+}
 
 int find_root(std::vector<int>& parent, int x) {
   while (parent[static_cast<std::size_t>(x)] != x)
-    x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    x = parent[static_cast<std::size_t>(x)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
   return x;
+}
+
+std::array<DtPoint, 4> cell_key(const Triangulation& t, int i) {
+  const DtCell c = t.cells[static_cast<std::size_t>(i)];
+  std::array<DtPoint, 4> p{c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                           c->vertex(3)->point()};
+  std::sort(p.begin(), p.end());
+  return p;
 }
 
 // Voronoi vertex id per inside cell (-1 for outside cells): cells that share one
 // circumsphere (an exact predicate decides) become one vertex, so that grid-like, massively
 // cospherical samples give no zero-length Voronoi edges and no spurious facets.
-std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<char>& inside, VoronoiStats& stats,
-                                   std::vector<int>& representative) {
+std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<char>& inside,
+                                   VoronoiStats& stats, std::vector<int>& representative) {
   const int nc = static_cast<int>(t.cells.size());
   std::vector<int> parent(static_cast<std::size_t>(nc));
   std::iota(parent.begin(), parent.end(), 0);
@@ -45,27 +57,38 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
       }
     }
   }
-  std::vector<int> vertex(static_cast<std::size_t>(nc), -1);
-  representative.clear();
+  // One representative per class, the cell with the smallest sorted vertex tuple, and
+  // vertex ids in that order: canonical, whatever order CGAL stores cells in.
+  std::vector<int> best(static_cast<std::size_t>(nc), -1);
   for (int i = 0; i < nc; ++i) {
     if (!inside[static_cast<std::size_t>(i)]) continue;
-    const int r = find_root(parent, i);
-    if (r == i) {
-      vertex[static_cast<std::size_t>(i)] = static_cast<int>(representative.size());
-      representative.push_back(i);
-    } else {
-      ++stats.merged_cells;
-    }
+    const auto r = static_cast<std::size_t>(find_root(parent, i));
+    if (best[r] < 0 || cell_key(t, i) < cell_key(t, best[r])) best[r] = i;
+    if (static_cast<int>(r) != i) ++stats.merged_cells;
   }
+  representative.clear();
   for (int i = 0; i < nc; ++i)
-    if (inside[static_cast<std::size_t>(i)]) vertex[static_cast<std::size_t>(i)] = vertex[static_cast<std::size_t>(find_root(parent, i))];
+    if (inside[static_cast<std::size_t>(i)] && find_root(parent, i) == i)
+      representative.push_back(best[static_cast<std::size_t>(i)]);
+  std::sort(representative.begin(), representative.end(),
+            [&](int a, int b) { return cell_key(t, a) < cell_key(t, b); });
+  std::vector<int> class_id(static_cast<std::size_t>(nc), -1);
+  for (std::size_t k = 0; k < representative.size(); ++k)
+    class_id[static_cast<std::size_t>(find_root(parent, representative[k]))] = static_cast<int>(k);
+  std::vector<int> vertex(static_cast<std::size_t>(nc), -1);
+  for (int i = 0; i < nc; ++i)
+    if (inside[static_cast<std::size_t>(i)])
+      vertex[static_cast<std::size_t>(i)] =
+          class_id[static_cast<std::size_t>(find_root(parent, i))];
   return vertex;
 }
 
-// Voronoi facets dual to Delaunay edges all of whose cells are inside, sorted by (p, q).
+// Voronoi facets dual to Delaunay edges all of whose cells are inside, sorted by their
+// generator points (not sample indices, so that shuffled samples give the same order).
 void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerVoronoi& out) {
   struct Facet {
     std::array<int, 2> pq;
+    std::pair<DtPoint, DtPoint> key;  // generator points, smaller first: a canonical order
     std::vector<int> ring;
   };
   std::vector<Facet> facets;
@@ -88,10 +111,16 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
       ++out.stats.degenerate_facets;
       continue;
     }
-    const int p = e->first->vertex(e->second)->info(), q = e->first->vertex(e->third)->info();
-    facets.push_back({{std::min(p, q), std::max(p, q)}, ring});
+    // Canonical ring: start at the smallest vertex id, go towards its smaller neighbour.
+    const auto first = std::min_element(ring.begin(), ring.end());
+    std::rotate(ring.begin(), first, ring.end());
+    if (ring.size() > 2 && ring.back() < ring[1]) std::reverse(ring.begin() + 1, ring.end());
+    const DtVertex a = e->first->vertex(e->second), b = e->first->vertex(e->third);
+    const int p = a->info(), q = b->info();
+    facets.push_back({{std::min(p, q), std::max(p, q)}, std::minmax(a->point(), b->point()), ring});
   }
-  std::sort(facets.begin(), facets.end(), [](const Facet& a, const Facet& b) { return a.pq < b.pq; });
+  std::sort(facets.begin(), facets.end(),
+            [](const Facet& a, const Facet& b) { return a.key < b.key; });
   out.generators.reserve(facets.size());
   out.ring_offsets.assign(1, 0);
   for (const Facet& f : facets) {
@@ -104,8 +133,8 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
 
 // Inner poles, and umbrellas: the Delaunay facets at p whose dual Voronoi edge crosses the
 // plane through p perpendicular to the pole vector (Dey & Zhao's cocone surface at p).
-void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside, const TriangleMesh& surface,
-                         InnerVoronoi& out) {
+void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside,
+                         const TriangleMesh& surface, InnerVoronoi& out) {
   const std::size_t ns = t.vertex_of.size();
   out.inner_pole.resize(static_cast<Eigen::Index>(ns), 3);
   std::vector<double> best(ns, -1.0);
@@ -124,9 +153,11 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
   std::vector<Eigen::Vector3d> axis(ns);  // unit, from p towards its inner pole
   for (std::size_t s = 0; s < ns; ++s) {
     const Eigen::Vector3d p = surface.vertices.row(static_cast<Eigen::Index>(s)).transpose();
-    if (best[s] > 0) axis[s] = (out.inner_pole.row(static_cast<Eigen::Index>(s)).transpose() - p).normalized();
+    if (best[s] > 0)
+      axis[s] = (out.inner_pole.row(static_cast<Eigen::Index>(s)).transpose() - p).normalized();
     else {
-      axis[s] = Eigen::Vector3d::UnitZ();  // no inside cell at p: cannot happen for a closed surface
+      axis[s] =
+          Eigen::Vector3d::UnitZ();  // no inside cell at p: cannot happen for a closed surface
       out.inner_pole.row(static_cast<Eigen::Index>(s)) = p.transpose();
     }
   }
@@ -140,9 +171,10 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
       std::swap(c, m);
       opp = c->index(m);
     }
-    const DtPoint& a = c->vertex((opp + 1) % 4)->point();
-    const DtPoint& b = c->vertex((opp + 2) % 4)->point();
-    const DtPoint& d = c->vertex((opp + 3) % 4)->point();
+    std::array<DtPoint, 3> tri{c->vertex((opp + 1) % 4)->point(), c->vertex((opp + 2) % 4)->point(),
+                               c->vertex((opp + 3) % 4)->point()};
+    std::sort(tri.begin(), tri.end());  // order-independent rounding (only |n . u| is used)
+    const DtPoint &a = tri[0], &b = tri[1], &d = tri[2];
     const Eigen::Vector3d A = eig(a), B = eig(b), D = eig(d);
     Eigen::Vector3d normal = (B - A).cross(D - A);
     const double len = normal.norm();
@@ -151,7 +183,8 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
     const Eigen::Vector3d c1 = eig(t.centre[static_cast<std::size_t>(c->info())]);
     // Voronoi edge: segment to the neighbour's circumcentre, or a ray away from c's apex.
     const bool ray = m->info() < 0;
-    Eigen::Vector3d c2 = ray ? Eigen::Vector3d::Zero() : eig(t.centre[static_cast<std::size_t>(m->info())]);
+    Eigen::Vector3d c2 =
+        ray ? Eigen::Vector3d::Zero() : eig(t.centre[static_cast<std::size_t>(m->info())]);
     Eigen::Vector3d ray_dir = normal;
     if (ray && ray_dir.dot(eig(c->vertex(opp)->point()) - A) > 0) ray_dir = -ray_dir;
     const double circumradius = std::sqrt(CGAL::squared_radius(a, b, d));
@@ -160,7 +193,8 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
       const Eigen::Vector3d p = surface.vertices.row(s).transpose();
       const Eigen::Vector3d& n = axis[static_cast<std::size_t>(s)];
       const double s1 = (c1 - p).dot(n);
-      const bool crosses = ray ? (s1 == 0 || (s1 > 0) != (ray_dir.dot(n) > 0)) : (s1 * (c2 - p).dot(n) <= 0);
+      const bool crosses =
+          ray ? (s1 == 0 || (s1 > 0) != (ray_dir.dot(n) > 0)) : (s1 * (c2 - p).dot(n) <= 0);
       if (crosses) umbrella[static_cast<std::size_t>(s)].emplace_back(normal, circumradius);
     }
   }
@@ -184,10 +218,13 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
 InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
   if (params.repair_rings < 1) throw ParameterError("repair rings must be >= 1");
   Triangulation t;
+  const auto start = std::chrono::steady_clock::now();
   build_triangulation(surface, t);
   InnerVoronoi out;
   out.stats.delaunay_vertices = static_cast<int>(t.dt.number_of_vertices());
   out.stats.delaunay_cells = static_cast<int>(t.cells.size());
+  out.stats.delaunay_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::vector<char> inside = label_cells(t, surface, params, out.stats);
   std::vector<int> representative;
   const std::vector<int> vertex = merge_cospherical(t, inside, out.stats, representative);

@@ -18,27 +18,30 @@ struct VoronoiParams {
 
 struct VoronoiStats {
   int delaunay_vertices = 0;
-  int delaunay_cells = 0;          // finite tetrahedra
-  int inside_cells = 0;            // tetrahedra labelled inside the solid
-  double inside_volume_mm3 = 0;    // their total volume (equals the surface's when labels are right)
-  int missing_surface_triangles = 0;  // surface triangles that are not Delaunay facets
-  int relabelled_cells = 0;        // cells labelled by the exact centroid test instead
-  int merged_cells = 0;            // cells merged into a cospherical neighbour's vertex
-  int inner_facets = 0;            // Voronoi facets whose every vertex is inside
-  int degenerate_facets = 0;       // facets collapsed to fewer than three vertices
-  int solid_euler_characteristic = 0;  // V - E + F - T of the inside tetrahedra
+  int delaunay_cells = 0;        // finite tetrahedra
+  int inside_cells = 0;          // tetrahedra labelled inside the solid
+  double inside_volume_mm3 = 0;  // their total volume (equals the surface's when labels are right)
+  int missing_surface_triangles = 0;      // surface triangles that are not Delaunay facets
+  int relabelled_cells = 0;               // cells labelled by the exact centroid test instead
+  int merged_cells = 0;                   // cells merged into a cospherical neighbour's vertex
+  int inner_facets = 0;                   // Voronoi facets whose every vertex is inside
+  int degenerate_facets = 0;              // facets collapsed to fewer than three vertices
+  int solid_euler_characteristic = 0;     // V - E + F - T of the inside tetrahedra
   int boundary_euler_characteristic = 0;  // of the inside region's boundary surface
-  bool boundary_manifold = false;  // the inside region's boundary is a closed 2-manifold
+  bool boundary_manifold = false;         // the inside region's boundary is a closed 2-manifold
+  double delaunay_seconds = 0;            // time of the Delaunay triangulation alone
 };
 
 // The part of the Voronoi diagram inside the solid.
 struct InnerVoronoi {
-  RowMatrix3d vertices;             // Voronoi vertices (circumcentres, cospherical cells merged), mm
-  std::vector<double> radius;       // circumradius of each vertex's tetrahedra, mm
+  RowMatrix3d vertices;        // Voronoi vertices (circumcentres, cospherical cells merged), mm
+  std::vector<double> radius;  // circumradius of each vertex's tetrahedra, mm
   std::vector<std::array<int, 4>> vertex_samples;  // the four samples on each vertex's ball
   // Facets: one per Delaunay edge pq all of whose tetrahedra are inside; a polygon given as
   // the ring of vertex indices ring[ring_offsets[f]] .. ring[ring_offsets[f + 1] - 1], in
-  // circular order, repeated vertices removed. Sorted by generator pair.
+  // circular order from its smallest vertex id, repeated vertices removed. Sorted by their
+  // generator points (lexicographically), vertices by their tetrahedra's sorted points: the
+  // same samples in any order give the same diagram.
   std::vector<std::array<int, 2>> generators;  // (p, q) sample indices, p < q
   std::vector<int> ring_offsets;               // size facets + 1
   std::vector<int> ring;
@@ -47,7 +50,7 @@ struct InnerVoronoi {
   // about one tetrahedron thick these bound no inner facet but still carry its topology.
   std::vector<std::array<int, 2>> edges;
   // Per sample p (in the surface's vertex order):
-  RowMatrix3d inner_pole;           // farthest inside Voronoi vertex, mm
+  RowMatrix3d inner_pole;               // farthest inside Voronoi vertex, mm
   std::vector<double> umbrella_radius;  // rho_p: largest circumradius of p's umbrella facets, mm
   // Unit normals of p's umbrella facets: rows umbrella_offsets[p] .. umbrella_offsets[p+1]-1.
   std::vector<int> umbrella_offsets;

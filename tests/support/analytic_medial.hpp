@@ -12,7 +12,8 @@ namespace rvmedial::testing {
 // and radius c * sqrt(1 - x^2/(a^2 - c^2) - y^2/(b^2 - c^2)).
 class EllipsoidSheet {
  public:
-  EllipsoidSheet(Eigen::Vector3d semi_axes, Eigen::Vector3d centre) : abc_(semi_axes), centre_(centre) {
+  EllipsoidSheet(Eigen::Vector3d semi_axes, Eigen::Vector3d centre)
+      : abc_(semi_axes), centre_(centre) {
     alpha_ = (a() * a() - c() * c()) / a();
     beta_ = (b() * b() - c() * c()) / b();
     const int n = 4000;  // boundary polygon, spacing far below the tolerances used
@@ -31,14 +32,16 @@ class EllipsoidSheet {
     const double e = d[0] * d[0] / (alpha_ * alpha_) + d[1] * d[1] / (beta_ * beta_);
     if (e <= 1) return std::abs(d[2]);
     double best = 1e300;
-    for (const auto& r : rim_) best = std::min(best, (Eigen::Vector2d(d[0], d[1]) - r).squaredNorm());
+    for (const auto& r : rim_)
+      best = std::min(best, (Eigen::Vector2d(d[0], d[1]) - r).squaredNorm());
     return std::sqrt(best + d[2] * d[2]);
   }
 
   // Analytic radius at the sheet point below/above x (clamped into the sheet).
   double radius_at(const Eigen::Vector3d& x) const {
     const Eigen::Vector3d d = x - centre_;
-    const double s = 1 - d[0] * d[0] / (a() * a() - c() * c()) - d[1] * d[1] / (b() * b() - c() * c());
+    const double s =
+        1 - d[0] * d[0] / (a() * a() - c() * c()) - d[1] * d[1] / (b() * b() - c() * c());
     return c() * std::sqrt(std::max(0.0, s));
   }
 
@@ -48,7 +51,8 @@ class EllipsoidSheet {
     for (int r = 1; r <= rings; ++r)
       for (int k = 0; k < per_ring; ++k) {
         const double s = static_cast<double>(r) / rings, t = 2 * M_PI * k / per_ring;
-        out.push_back(centre_ + Eigen::Vector3d(s * alpha_ * std::cos(t), s * beta_ * std::sin(t), 0));
+        out.push_back(centre_ +
+                      Eigen::Vector3d(s * alpha_ * std::cos(t), s * beta_ * std::sin(t), 0));
       }
     return out;
   }
@@ -60,7 +64,8 @@ class EllipsoidSheet {
 };
 
 // Solid torus around the z axis through `centre`: the medial axis is the core circle.
-inline double distance_to_circle(const Eigen::Vector3d& x, const Eigen::Vector3d& centre, double R) {
+inline double distance_to_circle(const Eigen::Vector3d& x, const Eigen::Vector3d& centre,
+                                 double R) {
   const Eigen::Vector3d d = x - centre;
   return std::hypot(std::hypot(d[0], d[1]) - R, d[2]);
 }

@@ -1,0 +1,50 @@
+// The medial axis of every phase of the example heart, from labels and from meshes: the RV
+// is a solid ball, so its medial axis must be one component with Euler characteristic 1.
+// Slow: CTest label "e2e".
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "io/image_io.hpp"
+#include "io/mesh_io.hpp"
+#include "support/pipeline.hpp"
+
+namespace rvmedial {
+namespace {
+
+std::string phase_file(const char* folder, int phase, const char* ext) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s/%s/phase_%03d.%s", RVMEDIAL_EXAMPLE_DIR, folder, phase, ext);
+  return buf;
+}
+
+void expect_ball_topology(const testing::MedialRun& r, const char* what, int phase) {
+  const ComplexTopology t = topology(r.complex);
+  EXPECT_EQ(r.voronoi.stats.solid_euler_characteristic, 1);
+  EXPECT_TRUE(r.voronoi.stats.boundary_manifold);
+  EXPECT_EQ(t.components, 1);
+  EXPECT_EQ(t.euler_characteristic, 1);
+  const ReconstructionError e = reconstruction_error(r.complex, r.surface, r.voronoi.inner_pole);
+  EXPECT_LT(e.relative, 0.01);
+  std::printf("%s phase %02d: %d faces, %d bare edges, %d kept for topology, Euler %d, %d component(s), "
+              "reconstruction %.2f %%\n",
+              what, phase, t.faces, t.bare_edges, r.complex.stats.kept_for_topology, t.euler_characteristic, t.components,
+              100 * e.relative);
+}
+
+class HeartMedial : public ::testing::TestWithParam<int> {};
+
+TEST_P(HeartMedial, FromLabels) {
+  const LabelImage img = io::read_label_phases(phase_file("labels_0p39x0p39x5mm", GetParam(), "nii.gz")).front();
+  expect_ball_topology(testing::run_medial(img), "labels", GetParam());
+}
+
+TEST_P(HeartMedial, FromMeshes) {
+  const TriangleMesh mesh = io::read_mesh(phase_file("meshes_closed", GetParam(), "vtk"));
+  expect_ball_topology(testing::run_medial(mesh), "meshes", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPhases, HeartMedial, ::testing::Range(0, 25));
+
+}  // namespace
+}  // namespace rvmedial

@@ -1,0 +1,140 @@
+// The inner Voronoi diagram: cell labels that triangulate exactly the solid, poles and
+// umbrellas that agree with the surface, and degeneracies merged.
+#include <gtest/gtest.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/mesh_measures.hpp"
+#include "phantom/phantom.hpp"
+#include "surface/surface.hpp"
+#include "voronoi/voronoi.hpp"
+
+namespace rvmedial {
+namespace {
+
+TriangleMesh ellipsoid_surface() {
+  PhantomParams p;
+  p.semi_axes = {20, 12.5, 7.5};
+  p.spacing = {0.5, 0.5, 0.5};
+  p.centre = {4, -3, 2};
+  return surface(make_phantom(p)).mesh;
+}
+
+TEST(Voronoi, InsideCellsTriangulateTheSolid) {
+  const TriangleMesh s = ellipsoid_surface();
+  const InnerVoronoi v = voronoi(s);
+  // Every surface triangle bounds the inside cells (after flips), so their volume is the
+  // surface's to rounding, the solid is a ball and its boundary a sphere.
+  EXPECT_EQ(v.stats.missing_surface_triangles, 0);
+  EXPECT_NEAR(v.stats.inside_volume_mm3, measure_mesh(s).volume_mm3, 1e-6 * measure_mesh(s).volume_mm3);
+  EXPECT_EQ(v.stats.solid_euler_characteristic, 1);
+  EXPECT_EQ(v.stats.boundary_euler_characteristic, 2);
+  EXPECT_TRUE(v.stats.boundary_manifold);
+  EXPECT_GT(v.facet_count(), 0);
+  // Facets are ordered by their generator points (lexicographically, smaller point first).
+  auto key = [&](std::size_t f) {
+    std::array<double, 6> k{};
+    Eigen::RowVector3d a = s.vertices.row(v.generators[f][0]), b = s.vertices.row(v.generators[f][1]);
+    if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3)) std::swap(a, b);
+    for (int i = 0; i < 3; ++i) k[static_cast<std::size_t>(i)] = a[i], k[static_cast<std::size_t>(i + 3)] = b[i];
+    return k;
+  };
+  for (std::size_t f = 0; f + 1 < v.generators.size(); ++f) {
+    EXPECT_LT(v.generators[f][0], v.generators[f][1]);
+    EXPECT_LT(key(f), key(f + 1));
+  }
+}
+
+TEST(Voronoi, PolesPointInwardAndUmbrellasAreSurfaceLike) {
+  const TriangleMesh s = ellipsoid_surface();
+  const InnerVoronoi v = voronoi(s);
+  const Surface reference = [] {
+    PhantomParams p;
+    p.semi_axes = {20, 12.5, 7.5};
+    p.spacing = {0.5, 0.5, 0.5};
+    p.centre = {4, -3, 2};
+    return surface(make_phantom(p));
+  }();
+  int aligned = 0, with_umbrella = 0;
+  for (Eigen::Index i = 0; i < s.vertices.rows(); ++i) {
+    const Eigen::Vector3d axis = (v.inner_pole.row(i) - s.vertices.row(i)).normalized().transpose();
+    aligned += axis.dot(-reference.normals.row(i).transpose()) > 0.9;
+    const int n = v.umbrella_offsets[static_cast<std::size_t>(i) + 1] - v.umbrella_offsets[static_cast<std::size_t>(i)];
+    with_umbrella += n >= 3;
+    // rho_p: umbrella triangles are about the sampling size (1 mm edges).
+    EXPECT_LT(v.umbrella_radius[static_cast<std::size_t>(i)], 3.0);
+  }
+  EXPECT_GT(aligned, 0.99 * s.vertices.rows());
+  EXPECT_EQ(with_umbrella, s.vertices.rows());
+}
+
+TEST(Voronoi, TorusSolidHasItsTopology) {
+  PhantomParams p;
+  p.shape = PhantomShape::Torus;
+  p.torus_major = 20;
+  p.torus_minor = 7;
+  p.spacing = {0.5, 0.5, 0.5};
+  const InnerVoronoi v = voronoi(surface(make_phantom(p)).mesh);
+  EXPECT_EQ(v.stats.solid_euler_characteristic, 0);
+  EXPECT_EQ(v.stats.boundary_euler_characteristic, 0);
+  EXPECT_TRUE(v.stats.boundary_manifold);
+}
+
+// Samples exactly on one sphere (integer points with x^2 + y^2 + z^2 = 15^2, closed by
+// their convex hull): every tetrahedron has the same circumsphere, so the exact
+// cosphericity test must merge all inside cells into one Voronoi vertex at the centre, and
+// every facet collapses. Floating-point points on a sphere would not be cospherical.
+TEST(Voronoi, CosphericalSamplesMergeIntoOneVertex) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<K::Point_3> pts;
+  const int R = 15;
+  for (int x = -R; x <= R; ++x)
+    for (int y = -R; y <= R; ++y)
+      for (int z = -R; z <= R; ++z)
+        if (x * x + y * y + z * z == R * R) pts.emplace_back(x + 100, y - 50, z + 7);
+  ASSERT_GT(pts.size(), 100u);
+  CGAL::Surface_mesh<K::Point_3> hull;
+  CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
+  TriangleMesh s;
+  s.vertices.resize(static_cast<Eigen::Index>(hull.number_of_vertices()), 3);
+  for (auto v : hull.vertices()) {
+    const auto& p = hull.point(v);
+    s.vertices.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
+  }
+  s.triangles.resize(static_cast<Eigen::Index>(hull.number_of_faces()), 3);
+  Eigen::Index t = 0;
+  for (auto f : hull.faces()) {
+    int c = 0;
+    for (auto v : CGAL::vertices_around_face(hull.halfedge(f), hull)) s.triangles(t, c++) = static_cast<int>(v.idx());
+    ++t;
+  }
+  ASSERT_GT(measure_mesh(s).volume_mm3, 0);
+  ASSERT_EQ(s.vertices.rows(), static_cast<Eigen::Index>(pts.size()));
+
+  const InnerVoronoi v = voronoi(s);
+  EXPECT_EQ(v.vertices.rows(), 1);
+  EXPECT_NEAR((v.vertices.row(0).transpose() - Eigen::Vector3d(100, -50, 7)).norm(), 0, 1e-9);
+  EXPECT_NEAR(v.radius[0], R, 1e-9);
+  EXPECT_EQ(v.facet_count(), 0);
+  EXPECT_EQ(v.stats.merged_cells + 1, v.stats.inside_cells);
+  EXPECT_GT(v.stats.degenerate_facets, 0);
+}
+
+TEST(Voronoi, RejectsTooFewOrFlatSamples) {
+  TriangleMesh flat;
+  flat.vertices.resize(4, 3);
+  flat.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0;
+  flat.triangles.resize(2, 3);
+  flat.triangles << 0, 1, 2, 1, 3, 2;
+  EXPECT_THROW(voronoi(flat), InputError);
+}
+
+}  // namespace
+}  // namespace rvmedial

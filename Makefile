@@ -28,6 +28,7 @@ demo: build
 
 bench: build
 	bash scripts/bench-surface.sh
+	bash scripts/bench-medial.sh
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

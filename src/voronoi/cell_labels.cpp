@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "core/mesh_measures.hpp"
 #include "surface/inside.hpp"
 #include "voronoi/delaunay_detail.hpp"
 
@@ -19,47 +20,39 @@ char label_of(const std::vector<char>& label, DtCell c) {
   return c->info() < 0 ? kOut : label[static_cast<std::size_t>(c->info())];
 }
 
-// Euler characteristics of the inside cells (as a closed cell complex) and of its boundary
-// surface, and whether that boundary is a closed 2-manifold (every edge on two boundary
-// facets). For a solid ball: 1 and 2.
+// Topology of the inside region from its boundary: the facets between inside and outside
+// cells, as a triangle mesh. When that is a closed 2-manifold, the inside region is a
+// 3-manifold whose Euler characteristic is half its boundary's (for a ball: 1 and 2).
 void topology_figures(const Triangulation& t, const std::vector<char>& label, VoronoiStats& stats) {
-  long long V = 0, E = 0, F = 0, T = 0, Vb = 0, Eb = 0, Fb = 0;
-  bool manifold = true;
-  for (char l : label) T += l == kIn;
-  for (auto f = t.dt.finite_facets_begin(); f != t.dt.finite_facets_end(); ++f) {
-    const char a = label_of(label, f->first), b = label_of(label, t.dt.mirror_facet(*f).first);
-    if (a == kIn || b == kIn) ++F;
-    if ((a == kIn) != (b == kIn)) ++Fb;
-  }
-  for (auto e = t.dt.finite_edges_begin(); e != t.dt.finite_edges_end(); ++e) {
-    int in = 0, transitions = 0;
-    auto c = t.dt.incident_cells(*e), done = c;
-    char prev = label_of(label, c);
-    do {
-      ++c;
-      const char cur = label_of(label, c);
-      in += cur == kIn;
-      transitions += cur != prev;
-      prev = cur;
-    } while (c != done);
-    if (in > 0) ++E;
-    if (transitions > 0) {
-      ++Eb;
-      if (transitions != 2) manifold = false;  // the boundary pinches along this edge
+  std::vector<std::array<int, 3>> tris;
+  int inside = 0;
+  for (std::size_t i = 0; i < t.cells.size(); ++i) {
+    if (label[i] != kIn) continue;
+    ++inside;
+    const DtCell c = t.cells[i];
+    for (int f = 0; f < 4; ++f) {
+      if (label_of(label, c->neighbor(f)) == kIn) continue;
+      // Vertices of facet f, counter-clockwise seen from outside the cell.
+      const int a = (f + 1) % 4, b = (f + 2) % 4, d = (f + 3) % 4;
+      if (f % 2 == 0)
+        tris.push_back({c->vertex(a)->info(), c->vertex(d)->info(), c->vertex(b)->info()});
+      else
+        tris.push_back({c->vertex(a)->info(), c->vertex(b)->info(), c->vertex(d)->info()});
     }
   }
-  for (auto v = t.dt.finite_vertices_begin(); v != t.dt.finite_vertices_end(); ++v) {
-    std::vector<DtCell> inc;
-    t.dt.incident_cells(v, std::back_inserter(inc));
-    bool in = false, out = false;
-    for (DtCell c : inc) (label_of(label, c) == kIn ? in : out) = true;
-    V += in;
-    Vb += in && out;
-  }
-  stats.inside_cells = static_cast<int>(T);
-  stats.solid_euler_characteristic = static_cast<int>(V - E + F - T);
-  stats.boundary_euler_characteristic = static_cast<int>(Vb - Eb + Fb);
-  stats.boundary_manifold = manifold;
+  TriangleMesh boundary;
+  boundary.vertices = RowMatrix3d::Zero(static_cast<Eigen::Index>(t.vertex_of.size()), 3);
+  boundary.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
+  for (std::size_t k = 0; k < tris.size(); ++k)
+    boundary.triangles.row(static_cast<Eigen::Index>(k)) << tris[k][0], tris[k][1], tris[k][2];
+  const MeshMeasures m = measure_mesh(boundary);
+  stats.inside_cells = inside;
+  stats.boundary_euler_characteristic = m.euler_characteristic;
+  stats.boundary_manifold = m.closed() && m.manifold();
+  // Not a manifold boundary: report the boundary's value, which then does not determine the
+  // solid's (the check that matters, boundary_manifold, has failed anyway).
+  stats.solid_euler_characteristic =
+      stats.boundary_manifold ? m.euler_characteristic / 2 : m.euler_characteristic;
 }
 
 using Tri = std::array<int, 3>;
@@ -67,6 +60,15 @@ using Tri = std::array<int, 3>;
 std::uint64_t edge_key(int a, int b) {
   return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
          static_cast<std::uint32_t>(std::max(a, b));
+}
+
+// Three sample indices (each below 2^21) as one key, independent of their order.
+std::uint64_t triple_key(int a, int b, int c) {
+  if (a > b) std::swap(a, b);
+  if (b > c) std::swap(b, c);
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 42) | (static_cast<std::uint64_t>(b) << 21) |
+         static_cast<std::uint64_t>(c);
 }
 
 bool is_delaunay_facet(const Triangulation& t, const Tri& tri) {
@@ -84,18 +86,32 @@ bool is_delaunay_facet(const Triangulation& t, const Tri& tri) {
 std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surface,
                                 std::vector<Tri>& missing) {
   std::vector<Tri> tris(static_cast<std::size_t>(surface.triangles.rows()));
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_tris;
-  for (std::size_t i = 0; i < tris.size(); ++i) {
+  for (std::size_t i = 0; i < tris.size(); ++i)
     for (int c = 0; c < 3; ++c)
       tris[i][static_cast<std::size_t>(c)] = surface.triangles(static_cast<Eigen::Index>(i), c);
+  // Which surface triangles are Delaunay facets: one pass over the cells with a hash of the
+  // triangles (much cheaper than CGAL's is_facet per triangle, which walks vertex stars).
+  std::unordered_map<std::uint64_t, int> tri_of;
+  tri_of.reserve(2 * tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    tri_of.emplace(triple_key(tris[i][0], tris[i][1], tris[i][2]), static_cast<int>(i));
+  std::vector<char> ok(tris.size(), 0);
+  for (const DtCell c : t.cells)
+    for (int f = 0; f < 4; ++f) {
+      const auto it =
+          tri_of.find(triple_key(c->vertex((f + 1) % 4)->info(), c->vertex((f + 2) % 4)->info(),
+                                 c->vertex((f + 3) % 4)->info()));
+      if (it != tri_of.end()) ok[static_cast<std::size_t>(it->second)] = 1;
+    }
+  missing.clear();
+  if (std::all_of(ok.begin(), ok.end(), [](char v) { return v != 0; })) return tris;
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_tris;
+  for (std::size_t i = 0; i < tris.size(); ++i)
     for (int c = 0; c < 3; ++c) {
       auto [it, fresh] = edge_tris.try_emplace(edge_key(tris[i][c], tris[i][(c + 1) % 3]),
                                                std::array<int, 2>{-1, -1});
       it->second[it->second[0] < 0 ? 0 : 1] = static_cast<int>(i);
     }
-  }
-  std::vector<char> ok(tris.size());
-  for (std::size_t i = 0; i < tris.size(); ++i) ok[i] = is_delaunay_facet(t, tris[i]);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i < tris.size(); ++i) {
@@ -150,19 +166,26 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
   stats.missing_surface_triangles = static_cast<int>(missing.size());
   for (const Tri& m : missing) missing_vertices.insert(missing_vertices.end(), m.begin(), m.end());
 
+  // Each wall triangle's finite cell and facet index, from one pass over the cells.
+  std::unordered_map<std::uint64_t, std::pair<int, int>> facet_of;
+  facet_of.reserve(2 * walls.size());
+  for (const Tri& tri : walls)
+    facet_of.emplace(triple_key(tri[0], tri[1], tri[2]), std::pair<int, int>{-1, -1});
+  for (std::size_t ci = 0; ci < nc; ++ci)
+    for (int f = 0; f < 4; ++f) {
+      const DtCell c = t.cells[ci];
+      const auto it =
+          facet_of.find(triple_key(c->vertex((f + 1) % 4)->info(), c->vertex((f + 2) % 4)->info(),
+                                   c->vertex((f + 3) % 4)->info()));
+      if (it != facet_of.end() && it->second.first < 0) it->second = {static_cast<int>(ci), f};
+    }
   for (const Tri& tri : walls) {
     const DtVertex a = t.vertex_of[static_cast<std::size_t>(tri[0])];
     const DtVertex b = t.vertex_of[static_cast<std::size_t>(tri[1])];
     const DtVertex c = t.vertex_of[static_cast<std::size_t>(tri[2])];
-    DtCell cell;
-    int i, j, k;
-    if (!t.dt.is_facet(a, b, c, cell, i, j, k)) continue;
-    int l = 6 - i - j - k;
-    if (t.dt.is_infinite(cell)) {  // orient against the finite side (a convex-hull facet)
-      const DtCell finite = cell->neighbor(l);
-      l = finite->index(cell);
-      cell = finite;
-    }
+    const auto [ci, l] = facet_of.at(triple_key(tri[0], tri[1], tri[2]));
+    if (ci < 0) continue;  // still missing after the flips
+    const DtCell cell = t.cells[static_cast<std::size_t>(ci)];
     const DtCell other = cell->neighbor(l);
     // The triangle is counter-clockwise seen from outside: a positive orientation of
     // (a, b, c, d) puts d on the outer side, so `cell` is then outside.

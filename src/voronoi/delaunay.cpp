@@ -1,3 +1,5 @@
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -36,7 +38,7 @@ void build_triangulation(const TriangleMesh& surface, Triangulation& t) {
   }
   t.centre.resize(t.cells.size());
   t.radius.resize(t.cells.size());
-  for (std::size_t i = 0; i < t.cells.size(); ++i) {
+  tbb::parallel_for(std::size_t{0}, t.cells.size(), [&](std::size_t i) {
     const DtCell c = t.cells[i];
     // Points in lexicographic order, so that the rounding of the construction does not
     // depend on the order CGAL stores them in (shuffled input gives identical output).
@@ -45,7 +47,7 @@ void build_triangulation(const TriangleMesh& surface, Triangulation& t) {
     std::sort(p.begin(), p.end());
     t.centre[i] = CGAL::circumcenter(p[0], p[1], p[2], p[3]);
     t.radius[i] = std::sqrt(CGAL::squared_distance(t.centre[i], p[0]));
-  }
+  });
 }
 
 }  // namespace rvmedial::detail

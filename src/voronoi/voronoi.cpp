@@ -1,5 +1,9 @@
 #include "voronoi/voronoi.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,19 +63,25 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
   }
   // One representative per class, the cell with the smallest sorted vertex tuple, and
   // vertex ids in that order: canonical, whatever order CGAL stores cells in.
+  std::vector<std::array<DtPoint, 4>> key(static_cast<std::size_t>(nc));
+  tbb::parallel_for(0, nc, [&](int i) {
+    if (inside[static_cast<std::size_t>(i)]) key[static_cast<std::size_t>(i)] = cell_key(t, i);
+  });
+  auto less = [&](int a, int b) {
+    return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+  };
   std::vector<int> best(static_cast<std::size_t>(nc), -1);
   for (int i = 0; i < nc; ++i) {
     if (!inside[static_cast<std::size_t>(i)]) continue;
     const auto r = static_cast<std::size_t>(find_root(parent, i));
-    if (best[r] < 0 || cell_key(t, i) < cell_key(t, best[r])) best[r] = i;
+    if (best[r] < 0 || less(i, best[r])) best[r] = i;
     if (static_cast<int>(r) != i) ++stats.merged_cells;
   }
   representative.clear();
   for (int i = 0; i < nc; ++i)
     if (inside[static_cast<std::size_t>(i)] && find_root(parent, i) == i)
       representative.push_back(best[static_cast<std::size_t>(i)]);
-  std::sort(representative.begin(), representative.end(),
-            [&](int a, int b) { return cell_key(t, a) < cell_key(t, b); });
+  tbb::parallel_sort(representative.begin(), representative.end(), less);
   std::vector<int> class_id(static_cast<std::size_t>(nc), -1);
   for (std::size_t k = 0; k < representative.size(); ++k)
     class_id[static_cast<std::size_t>(find_root(parent, representative[k]))] = static_cast<int>(k);
@@ -86,49 +96,68 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
 // Voronoi facets dual to Delaunay edges all of whose cells are inside, sorted by their
 // generator points (not sample indices, so that shuffled samples give the same order).
 void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerVoronoi& out) {
-  struct Facet {
-    std::array<int, 2> pq;
-    std::pair<DtPoint, DtPoint> key;  // generator points, smaller first: a canonical order
-    std::vector<int> ring;
-  };
-  std::vector<Facet> facets;
-  std::vector<int> ring;
-  for (auto e = t.dt.finite_edges_begin(); e != t.dt.finite_edges_end(); ++e) {
+  std::vector<Delaunay::Edge> edges(t.dt.finite_edges_begin(), t.dt.finite_edges_end());
+  const std::size_t ne = edges.size();
+  // Ring of edge e into `ring` (vertex ids, consecutive repeats removed, canonical start and
+  // direction); false when a cell around e is outside.
+  auto ring_of = [&](std::size_t e, std::vector<int>& ring) {
     ring.clear();
-    bool inner = true;
-    auto c = t.dt.incident_cells(*e), done = c;
+    auto c = t.dt.incident_cells(edges[e]), done = c;
     do {
       const int id = c->info() < 0 ? -1 : vertex[static_cast<std::size_t>(c->info())];
-      if (id < 0) {
-        inner = false;
-        break;
-      }
+      if (id < 0) return false;
       if (ring.empty() || ring.back() != id) ring.push_back(id);
     } while (++c != done);
-    if (!inner) continue;
     while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-    if (ring.size() < 3) {
+    if (ring.size() < 3) return true;
+    std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end()), ring.end());
+    if (ring.back() < ring[1]) std::reverse(ring.begin() + 1, ring.end());
+    return true;
+  };
+  // Two parallel passes (sizes, then rings into one flat buffer), each edge in its own slot.
+  std::vector<int> size(ne, -1);  // -1 not inner, 0 degenerate
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::vector<int> ring;
+                      for (std::size_t e = r.begin(); e != r.end(); ++e)
+                        if (ring_of(e, ring))
+                          size[e] = ring.size() >= 3 ? static_cast<int>(ring.size()) : 0;
+                    });
+  std::vector<std::size_t> kept;
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (size[e] > 0)
+      kept.push_back(e);
+    else if (size[e] == 0)
       ++out.stats.degenerate_facets;
-      continue;
-    }
-    // Canonical ring: start at the smallest vertex id, go towards its smaller neighbour.
-    const auto first = std::min_element(ring.begin(), ring.end());
-    std::rotate(ring.begin(), first, ring.end());
-    if (ring.size() > 2 && ring.back() < ring[1]) std::reverse(ring.begin() + 1, ring.end());
-    const DtVertex a = e->first->vertex(e->second), b = e->first->vertex(e->third);
-    const int p = a->info(), q = b->info();
-    facets.push_back({{std::min(p, q), std::max(p, q)}, std::minmax(a->point(), b->point()), ring});
   }
-  std::sort(facets.begin(), facets.end(),
-            [](const Facet& a, const Facet& b) { return a.key < b.key; });
-  out.generators.reserve(facets.size());
-  out.ring_offsets.assign(1, 0);
-  for (const Facet& f : facets) {
-    out.generators.push_back(f.pq);
-    out.ring.insert(out.ring.end(), f.ring.begin(), f.ring.end());
-    out.ring_offsets.push_back(static_cast<int>(out.ring.size()));
-  }
-  out.stats.inner_facets = static_cast<int>(facets.size());
+  auto key = [&](std::size_t e) {
+    return std::minmax(edges[e].first->vertex(edges[e].second)->point(),
+                       edges[e].first->vertex(edges[e].third)->point());
+  };
+  std::vector<std::pair<std::pair<DtPoint, DtPoint>, std::size_t>> order(kept.size());
+  tbb::parallel_for(std::size_t{0}, kept.size(), [&](std::size_t i) {
+    order[i] = {key(kept[i]), kept[i]};
+  });
+  tbb::parallel_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+  out.generators.resize(order.size());
+  out.ring_offsets.assign(order.size() + 1, 0);
+  for (std::size_t f = 0; f < order.size(); ++f)
+    out.ring_offsets[f + 1] = out.ring_offsets[f] + size[order[f].second];
+  out.ring.resize(static_cast<std::size_t>(out.ring_offsets.back()));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size()),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::vector<int> ring;
+                      for (std::size_t f = r.begin(); f != r.end(); ++f) {
+                        const Delaunay::Edge& e = edges[order[f].second];
+                        ring_of(order[f].second, ring);
+                        std::copy(ring.begin(), ring.end(), out.ring.begin() + out.ring_offsets[f]);
+                        const int p = e.first->vertex(e.second)->info(),
+                                  q = e.first->vertex(e.third)->info();
+                        out.generators[f] = {std::min(p, q), std::max(p, q)};
+                      }
+                    });
+  out.stats.inner_facets = static_cast<int>(order.size());
 }
 
 // Inner poles, and umbrellas: the Delaunay facets at p whose dual Voronoi edge crosses the
@@ -225,7 +254,13 @@ InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
   out.stats.delaunay_cells = static_cast<int>(t.cells.size());
   out.stats.delaunay_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  auto lap = [&, last = std::chrono::steady_clock::now()](double& slot) mutable {
+    const auto now = std::chrono::steady_clock::now();
+    slot = std::chrono::duration<double>(now - last).count();
+    last = now;
+  };
   const std::vector<char> inside = label_cells(t, surface, params, out.stats);
+  lap(out.stats.labels_seconds);
   std::vector<int> representative;
   const std::vector<int> vertex = merge_cospherical(t, inside, out.stats, representative);
   out.vertices.resize(static_cast<Eigen::Index>(representative.size()), 3);
@@ -238,6 +273,7 @@ InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
     for (int k = 0; k < 4; ++k) s[static_cast<std::size_t>(k)] = t.cells[cell]->vertex(k)->info();
     out.vertex_samples.push_back(s);
   }
+  lap(out.stats.merge_seconds);
   inner_facets(t, vertex, out);
   for (std::size_t i = 0; i < t.cells.size(); ++i) {
     if (vertex[i] < 0) continue;
@@ -248,9 +284,11 @@ InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
       if (a < b) out.edges.push_back({a, b});
     }
   }
-  std::sort(out.edges.begin(), out.edges.end());
+  tbb::parallel_sort(out.edges.begin(), out.edges.end());
   out.edges.erase(std::unique(out.edges.begin(), out.edges.end()), out.edges.end());
+  lap(out.stats.facets_seconds);
   poles_and_umbrellas(t, inside, surface, out);
+  lap(out.stats.umbrella_seconds);
   return out;
 }
 

@@ -30,6 +30,10 @@ struct VoronoiStats {
   int boundary_euler_characteristic = 0;  // of the inside region's boundary surface
   bool boundary_manifold = false;         // the inside region's boundary is a closed 2-manifold
   double delaunay_seconds = 0;            // time of the Delaunay triangulation alone
+  double labels_seconds = 0;              // inside/outside labels and their topology check
+  double merge_seconds = 0;               // cospherical merging
+  double facets_seconds = 0;              // inner facets and edges
+  double umbrella_seconds = 0;            // poles and umbrellas
 };
 
 // The part of the Voronoi diagram inside the solid.

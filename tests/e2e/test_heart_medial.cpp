@@ -26,16 +26,18 @@ void expect_ball_topology(const testing::MedialRun& r, const char* what, int pha
   EXPECT_EQ(t.euler_characteristic, 1);
   const ReconstructionError e = reconstruction_error(r.complex, r.surface, r.voronoi.inner_pole);
   EXPECT_LT(e.relative, 0.01);
-  std::printf("%s phase %02d: %d faces, %d bare edges, %d kept for topology, Euler %d, %d component(s), "
-              "reconstruction %.2f %%\n",
-              what, phase, t.faces, t.bare_edges, r.complex.stats.kept_for_topology, t.euler_characteristic, t.components,
-              100 * e.relative);
+  std::printf(
+      "%s phase %02d: %d faces, %d bare edges, %d kept for topology, Euler %d, %d component(s), "
+      "reconstruction %.2f %%\n",
+      what, phase, t.faces, t.bare_edges, r.complex.stats.kept_for_topology, t.euler_characteristic,
+      t.components, 100 * e.relative);
 }
 
 class HeartMedial : public ::testing::TestWithParam<int> {};
 
 TEST_P(HeartMedial, FromLabels) {
-  const LabelImage img = io::read_label_phases(phase_file("labels_0p39x0p39x5mm", GetParam(), "nii.gz")).front();
+  const LabelImage img =
+      io::read_label_phases(phase_file("labels_0p39x0p39x5mm", GetParam(), "nii.gz")).front();
   expect_ball_topology(testing::run_medial(img), "labels", GetParam());
 }
 

@@ -28,7 +28,8 @@ SheetFigures compare(const MedialRun& r, const EllipsoidSheet& sheet) {
   const auto& V = r.triangles.vertices;
   double area = 0, far = 0;
   for (Eigen::Index t = 0; t < r.triangles.triangles.rows(); ++t) {
-    const Eigen::Vector3d a = V.row(r.triangles.triangles(t, 0)), b = V.row(r.triangles.triangles(t, 1)),
+    const Eigen::Vector3d a = V.row(r.triangles.triangles(t, 0)),
+                          b = V.row(r.triangles.triangles(t, 1)),
                           c = V.row(r.triangles.triangles(t, 2));
     const double ar = 0.5 * (b - a).cross(c - a).norm();
     area += ar;
@@ -41,7 +42,8 @@ SheetFigures compare(const MedialRun& r, const EllipsoidSheet& sheet) {
     const double d = sheet.distance(V.row(i).transpose());
     f.worst_vertex = std::max(f.worst_vertex, d / r.diagonal);
     if (d < 0.01 * r.diagonal) {
-      radius_error += std::abs(r.complex.radius[static_cast<std::size_t>(i)] - sheet.radius_at(V.row(i).transpose()));
+      radius_error += std::abs(r.complex.radius[static_cast<std::size_t>(i)] -
+                               sheet.radius_at(V.row(i).transpose()));
       ++near;
     }
   }
@@ -71,16 +73,23 @@ void expect_ellipsoid_medial_axis(const Eigen::Vector3d& spacing) {
   EXPECT_EQ(t.components, 1);
   const ReconstructionError e = reconstruction_error(r.complex, r.surface, r.voronoi.inner_pole);
   EXPECT_LT(e.relative, 0.01);
-  std::printf("ellipsoid %.2fx%.2fx%.2f: far area %.4f %%, worst vertex %.2f %%, coverage %.2f %%, radius error %.3f %%, "
-              "reconstruction %.3f %% of the diagonal; %d faces, %d edges with 3+ faces\n",
-              spacing[0], spacing[1], spacing[2], 100 * f.far_area_fraction, 100 * f.worst_vertex, 100 * f.worst_coverage,
-              100 * f.mean_radius_error, 100 * e.relative, t.faces, t.edges_by_face_count[2] + t.edges_by_face_count[3]);
+  std::printf(
+      "ellipsoid %.2fx%.2fx%.2f: far area %.4f %%, worst vertex %.2f %%, coverage %.2f %%, radius "
+      "error %.3f %%, "
+      "reconstruction %.3f %% of the diagonal; %d faces, %d edges with 3+ faces\n",
+      spacing[0], spacing[1], spacing[2], 100 * f.far_area_fraction, 100 * f.worst_vertex,
+      100 * f.worst_coverage, 100 * f.mean_radius_error, 100 * e.relative, t.faces,
+      t.edges_by_face_count[2] + t.edges_by_face_count[3]);
 }
 
-TEST(MedialAnalytic, EllipsoidIsotropicVoxels) { expect_ellipsoid_medial_axis({0.5, 0.5, 0.5}); }
+TEST(MedialAnalytic, EllipsoidIsotropicVoxels) {
+  expect_ellipsoid_medial_axis({0.5, 0.5, 0.5});
+}
 
 // Coarse axis along the long semi-axis (1 mm against 0.39 mm in plane).
-TEST(MedialAnalytic, EllipsoidAnisotropicVoxels) { expect_ellipsoid_medial_axis({1.0, 0.39, 0.39}); }
+TEST(MedialAnalytic, EllipsoidAnisotropicVoxels) {
+  expect_ellipsoid_medial_axis({1.0, 0.39, 0.39});
+}
 
 // The core circle is 1D, so the Voronoi axis is a thin band around it. The ratio condition
 // (rho = 8) also keeps short fins in the equatorial plane on the outer side: there the
@@ -101,13 +110,15 @@ TEST(MedialAnalytic, TorusCoreCircle) {
   EXPECT_EQ(t.components, 1);
   std::vector<double> d;
   for (Eigen::Index i = 0; i < r.complex.vertices.rows(); ++i)
-    d.push_back(testing::distance_to_circle(r.complex.vertices.row(i).transpose(), p.centre, 30) / r.diagonal);
+    d.push_back(testing::distance_to_circle(r.complex.vertices.row(i).transpose(), p.centre, 30) /
+                r.diagonal);
   std::sort(d.begin(), d.end());
   const double q999 = d[static_cast<std::size_t>(0.999 * static_cast<double>(d.size()))];
   EXPECT_LT(q999, 0.01);
   EXPECT_LT(d.back(), 0.015);
-  std::printf("torus: 99.9 %% of vertices within %.2f %%, worst %.2f %% of the diagonal; %d faces\n", 100 * q999,
-              100 * d.back(), t.faces);
+  std::printf(
+      "torus: 99.9 %% of vertices within %.2f %%, worst %.2f %% of the diagonal; %d faces\n",
+      100 * q999, 100 * d.back(), t.faces);
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ std::pair<std::vector<Face>, std::vector<double>> canonical(const MedialComplex&
   std::vector<Face> faces;
   for (int f = 0; f < c.face_count(); ++f) {
     Face face;
-    for (int k = c.face_offsets[static_cast<std::size_t>(f)]; k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
+    for (int k = c.face_offsets[static_cast<std::size_t>(f)];
+         k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
       const int v = c.face_vertices[static_cast<std::size_t>(k)];
       face.push_back({c.vertices(v, 0), c.vertices(v, 1), c.vertices(v, 2)});
     }
@@ -45,7 +46,8 @@ TriangleMesh ellipsoid_surface(double spacing = 0.6) {
 
 TEST(MedialProperties, SameInputSameOutput) {
   const TriangleMesh s = ellipsoid_surface();
-  const MedialComplex a = testing::run_medial_on_surface(s).complex, b = testing::run_medial_on_surface(s).complex;
+  const MedialComplex a = testing::run_medial_on_surface(s).complex,
+                      b = testing::run_medial_on_surface(s).complex;
   EXPECT_EQ(a.vertices, b.vertices);
   EXPECT_EQ(a.face_vertices, b.face_vertices);
   EXPECT_EQ(a.generators, b.generators);
@@ -58,16 +60,19 @@ TEST(MedialProperties, ShuffledSamplesGiveTheIdenticalComplex) {
   std::shuffle(perm.begin(), perm.end(), std::mt19937(7));
   TriangleMesh shuffled;
   shuffled.vertices.resize(s.vertices.rows(), 3);
-  for (std::size_t i = 0; i < perm.size(); ++i) shuffled.vertices.row(perm[i]) = s.vertices.row(static_cast<Eigen::Index>(i));
+  for (std::size_t i = 0; i < perm.size(); ++i)
+    shuffled.vertices.row(perm[i]) = s.vertices.row(static_cast<Eigen::Index>(i));
   shuffled.triangles.resize(s.triangles.rows(), 3);
   for (Eigen::Index t = 0; t < s.triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c) shuffled.triangles(t, c) = perm[static_cast<std::size_t>(s.triangles(t, c))];
+    for (int c = 0; c < 3; ++c)
+      shuffled.triangles(t, c) = perm[static_cast<std::size_t>(s.triangles(t, c))];
   // Triangles in another order too.
   std::vector<Eigen::Index> order(static_cast<std::size_t>(s.triangles.rows()));
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), std::mt19937(11));
   TriangleMesh reordered = shuffled;
-  for (std::size_t t = 0; t < order.size(); ++t) reordered.triangles.row(static_cast<Eigen::Index>(t)) = shuffled.triangles.row(order[t]);
+  for (std::size_t t = 0; t < order.size(); ++t)
+    reordered.triangles.row(static_cast<Eigen::Index>(t)) = shuffled.triangles.row(order[t]);
 
   const auto a = canonical(testing::run_medial_on_surface(s).complex);
   const auto b = canonical(testing::run_medial_on_surface(reordered).complex);
@@ -85,7 +90,8 @@ TEST(MedialProperties, EveryChosenFacetSurvivesAndTopologyIsKept) {
   // Every radius is the distance from the ball centre to its four samples.
   for (int i = 0; i < r.complex.vertex_count(); ++i)
     for (int s : r.complex.vertex_samples[static_cast<std::size_t>(i)])
-      EXPECT_NEAR((r.complex.vertices.row(i) - r.surface.vertices.row(s)).norm(), r.complex.radius[static_cast<std::size_t>(i)], 1e-6);
+      EXPECT_NEAR((r.complex.vertices.row(i) - r.surface.vertices.row(s)).norm(),
+                  r.complex.radius[static_cast<std::size_t>(i)], 1e-6);
 }
 
 // Marching-cubes vertices of a solid voxelised on a grid symmetric about its centre, with no
@@ -103,8 +109,9 @@ TEST(MedialProperties, CosphericalGridSamplesKeepTopology) {
   EXPECT_GT(r.voronoi.stats.merged_cells, 100);
   EXPECT_EQ(t.euler_characteristic, 1);
   EXPECT_EQ(t.components, 1);
-  std::printf("grid samples: %d cells merged, %d faces, %d edges with 3+ faces of %d\n", r.voronoi.stats.merged_cells,
-              t.faces, t.edges_by_face_count[2] + t.edges_by_face_count[3], t.edges);
+  std::printf("grid samples: %d cells merged, %d faces, %d edges with 3+ faces of %d\n",
+              r.voronoi.stats.merged_cells, t.faces,
+              t.edges_by_face_count[2] + t.edges_by_face_count[3], t.edges);
 }
 
 }  // namespace

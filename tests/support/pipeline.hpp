@@ -17,7 +17,8 @@ struct MedialRun {
 };
 
 // On samples that are already a final surface (no surface stage).
-inline MedialRun run_medial_on_surface(const TriangleMesh& surface_mesh, const MedialParams& mp = {}) {
+inline MedialRun run_medial_on_surface(const TriangleMesh& surface_mesh,
+                                       const MedialParams& mp = {}) {
   MedialRun r;
   r.surface = surface_mesh;
   r.voronoi = voronoi(r.surface);
@@ -28,7 +29,8 @@ inline MedialRun run_medial_on_surface(const TriangleMesh& surface_mesh, const M
 }
 
 template <typename Input>
-MedialRun run_medial(const Input& input, const SurfaceParams& sp = {}, const MedialParams& mp = {}) {
+MedialRun run_medial(const Input& input, const SurfaceParams& sp = {},
+                     const MedialParams& mp = {}) {
   return run_medial_on_surface(surface(input, sp).mesh, mp);
 }
 

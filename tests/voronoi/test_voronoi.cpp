@@ -33,7 +33,8 @@ TEST(Voronoi, InsideCellsTriangulateTheSolid) {
   // Every surface triangle bounds the inside cells (after flips), so their volume is the
   // surface's to rounding, the solid is a ball and its boundary a sphere.
   EXPECT_EQ(v.stats.missing_surface_triangles, 0);
-  EXPECT_NEAR(v.stats.inside_volume_mm3, measure_mesh(s).volume_mm3, 1e-6 * measure_mesh(s).volume_mm3);
+  EXPECT_NEAR(v.stats.inside_volume_mm3, measure_mesh(s).volume_mm3,
+              1e-6 * measure_mesh(s).volume_mm3);
   EXPECT_EQ(v.stats.solid_euler_characteristic, 1);
   EXPECT_EQ(v.stats.boundary_euler_characteristic, 2);
   EXPECT_TRUE(v.stats.boundary_manifold);
@@ -41,9 +42,12 @@ TEST(Voronoi, InsideCellsTriangulateTheSolid) {
   // Facets are ordered by their generator points (lexicographically, smaller point first).
   auto key = [&](std::size_t f) {
     std::array<double, 6> k{};
-    Eigen::RowVector3d a = s.vertices.row(v.generators[f][0]), b = s.vertices.row(v.generators[f][1]);
-    if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3)) std::swap(a, b);
-    for (int i = 0; i < 3; ++i) k[static_cast<std::size_t>(i)] = a[i], k[static_cast<std::size_t>(i + 3)] = b[i];
+    Eigen::RowVector3d a = s.vertices.row(v.generators[f][0]),
+                       b = s.vertices.row(v.generators[f][1]);
+    if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3))
+      std::swap(a, b);
+    for (int i = 0; i < 3; ++i)
+      k[static_cast<std::size_t>(i)] = a[i], k[static_cast<std::size_t>(i + 3)] = b[i];
     return k;
   };
   for (std::size_t f = 0; f + 1 < v.generators.size(); ++f) {
@@ -66,7 +70,8 @@ TEST(Voronoi, PolesPointInwardAndUmbrellasAreSurfaceLike) {
   for (Eigen::Index i = 0; i < s.vertices.rows(); ++i) {
     const Eigen::Vector3d axis = (v.inner_pole.row(i) - s.vertices.row(i)).normalized().transpose();
     aligned += axis.dot(-reference.normals.row(i).transpose()) > 0.9;
-    const int n = v.umbrella_offsets[static_cast<std::size_t>(i) + 1] - v.umbrella_offsets[static_cast<std::size_t>(i)];
+    const int n = v.umbrella_offsets[static_cast<std::size_t>(i) + 1] -
+                  v.umbrella_offsets[static_cast<std::size_t>(i)];
     with_umbrella += n >= 3;
     // rho_p: umbrella triangles are about the sampling size (1 mm edges).
     EXPECT_LT(v.umbrella_radius[static_cast<std::size_t>(i)], 3.0);
@@ -112,7 +117,8 @@ TEST(Voronoi, CosphericalSamplesMergeIntoOneVertex) {
   Eigen::Index t = 0;
   for (auto f : hull.faces()) {
     int c = 0;
-    for (auto v : CGAL::vertices_around_face(hull.halfedge(f), hull)) s.triangles(t, c++) = static_cast<int>(v.idx());
+    for (auto v : CGAL::vertices_around_face(hull.halfedge(f), hull))
+      s.triangles(t, c++) = static_cast<int>(v.idx());
     ++t;
   }
   ASSERT_GT(measure_mesh(s).volume_mm3, 0);

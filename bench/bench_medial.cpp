@@ -1,0 +1,69 @@
+// Google Benchmark of the medial stage (Delaunay + labels + poles + umbrellas + selection +
+// peel: voronoi() then medial()) against CGAL's bare Delaunay triangulation of the same
+// samples, on ellipsoid surfaces (40 x 25 x 15 mm) of about 20k, 50k, 100k and 200k samples.
+// The ratio medial / Delaunay per size is the figure to watch; scripts/bench-medial.sh runs
+// each size in its own process and reports peak memory too.
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cmath>
+#include <map>
+
+#include "medial/medial.hpp"
+#include "phantom/phantom.hpp"
+#include "surface/surface.hpp"
+#include "voronoi/voronoi.hpp"
+
+namespace {
+
+using namespace rvmedial;
+
+// Samples per mm^-2 at 1 mm edges on this ellipsoid: 12.8k; edge = sqrt(12.8k / target).
+const TriangleMesh& ellipsoid(int target_samples) {
+  static std::map<int, TriangleMesh> cache;
+  auto it = cache.find(target_samples);
+  if (it != cache.end()) return it->second;
+  PhantomParams p;
+  p.semi_axes = {40, 25, 15};
+  p.spacing = {0.5, 0.5, 0.5};
+  SurfaceParams sp;
+  sp.target_edge_mm = std::sqrt(12800.0 / target_samples);
+  return cache.emplace(target_samples, surface(make_phantom(p), sp).mesh).first->second;
+}
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+void BM_BareDelaunay(benchmark::State& state) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const TriangleMesh& s = ellipsoid(static_cast<int>(state.range(0)));
+  std::vector<K::Point_3> pts;
+  for (Eigen::Index i = 0; i < s.vertices.rows(); ++i) pts.emplace_back(s.vertices(i, 0), s.vertices(i, 1), s.vertices(i, 2));
+  for (auto _ : state) {
+    CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
+    benchmark::DoNotOptimize(dt.number_of_cells());
+  }
+  state.counters["samples"] = static_cast<double>(pts.size());
+}
+
+void BM_MedialStage(benchmark::State& state) {
+  const TriangleMesh& s = ellipsoid(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const InnerVoronoi v = voronoi(s);
+    benchmark::DoNotOptimize(medial(v, s).face_count());
+  }
+  state.counters["samples"] = static_cast<double>(s.vertices.rows());
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+}
+
+BENCHMARK(BM_BareDelaunay)->Arg(20000)->Arg(50000)->Arg(100000)->Arg(200000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MedialStage)->Arg(20000)->Arg(50000)->Arg(100000)->Arg(200000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

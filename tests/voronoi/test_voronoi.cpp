@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
 #include "core/mesh_measures.hpp"
 #include "phantom/phantom.hpp"
@@ -105,22 +106,9 @@ TEST(Voronoi, CosphericalSamplesMergeIntoOneVertex) {
       for (int z = -R; z <= R; ++z)
         if (x * x + y * y + z * z == R * R) pts.emplace_back(x + 100, y - 50, z + 7);
   ASSERT_GT(pts.size(), 100u);
-  CGAL::Surface_mesh<K::Point_3> hull;
+  detail::SurfaceMesh hull;
   CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
-  TriangleMesh s;
-  s.vertices.resize(static_cast<Eigen::Index>(hull.number_of_vertices()), 3);
-  for (auto v : hull.vertices()) {
-    const auto& p = hull.point(v);
-    s.vertices.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
-  }
-  s.triangles.resize(static_cast<Eigen::Index>(hull.number_of_faces()), 3);
-  Eigen::Index t = 0;
-  for (auto f : hull.faces()) {
-    int c = 0;
-    for (auto v : CGAL::vertices_around_face(hull.halfedge(f), hull))
-      s.triangles(t, c++) = static_cast<int>(v.idx());
-    ++t;
-  }
+  const TriangleMesh s = detail::from_surface_mesh(hull);
   ASSERT_GT(measure_mesh(s).volume_mm3, 0);
   ASSERT_EQ(s.vertices.rows(), static_cast<Eigen::Index>(pts.size()));
 

@@ -43,7 +43,8 @@ void BM_BareDelaunay(benchmark::State& state) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const TriangleMesh& s = ellipsoid(static_cast<int>(state.range(0)));
   std::vector<K::Point_3> pts;
-  for (Eigen::Index i = 0; i < s.vertices.rows(); ++i) pts.emplace_back(s.vertices(i, 0), s.vertices(i, 1), s.vertices(i, 2));
+  for (Eigen::Index i = 0; i < s.vertices.rows(); ++i)
+    pts.emplace_back(s.vertices(i, 0), s.vertices(i, 1), s.vertices(i, 2));
   for (auto _ : state) {
     CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
     benchmark::DoNotOptimize(dt.number_of_cells());
@@ -61,8 +62,18 @@ void BM_MedialStage(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
 
-BENCHMARK(BM_BareDelaunay)->Arg(20000)->Arg(50000)->Arg(100000)->Arg(200000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MedialStage)->Arg(20000)->Arg(50000)->Arg(100000)->Arg(200000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BareDelaunay)
+    ->Arg(20000)
+    ->Arg(50000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MedialStage)
+    ->Arg(20000)
+    ->Arg(50000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

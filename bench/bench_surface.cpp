@@ -65,7 +65,8 @@ BENCHMARK(BM_Step3_Contour)->Unit(benchmark::kMillisecond);
 
 void BM_Step4_Remesh(benchmark::State& state) {
   // Stride 2: what the stage contours with its defaults (docs/surface.md, step 8).
-  const TriangleMesh raw = contour(smooth_signed_distance(select_label(heart_labels()).mask), 0.0, 2);
+  const TriangleMesh raw =
+      contour(smooth_signed_distance(select_label(heart_labels()).mask), 0.0, 2);
   state.counters["input_triangles"] = static_cast<double>(raw.triangles.rows());
   for (auto _ : state) benchmark::DoNotOptimize(remesh_evenly(raw));
 }

@@ -21,6 +21,13 @@ void add_surface_options(CLI::App& cmd, SurfaceParams& p) {
                  "creases; 0: off)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd.add_flag("!--no-slice-interpolation", p.shape_based_slices,
+               "Use 3D distances even for a stack of coarse slices");
+  cmd.add_option(
+         "--slice-anisotropy", p.slice_anisotropy,
+         "An axis whose spacing exceeds this times the finest is interpolated slice by slice")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e9));
   cmd.add_option("--edge", p.target_edge_mm, "Target edge length of the even resampling, mm")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -67,6 +67,8 @@ nlohmann::json to_json(const SurfaceParams& p) {
           {"grid_spacing_mm", p.grid_spacing_mm},
           {"smoothing_sigma_mm", p.smoothing_sigma_mm},
           {"slice_sigma_ratio", p.slice_sigma_ratio},
+          {"shape_based_slices", p.shape_based_slices},
+          {"slice_anisotropy", p.slice_anisotropy},
           {"target_edge_mm", p.target_edge_mm},
           {"remesh_iterations", p.remesh_iterations},
           {"margin_mm", p.margin_mm},

@@ -8,6 +8,11 @@ namespace rvmedial {
 struct SignedDistanceParams {
   double grid_spacing_mm = 0.5;     // spacing of the isotropic output grid, mm
   double smoothing_sigma_mm = 1.0;  // Gaussian sigma applied on that grid, mm; 0 = none
+  bool shape_based_slices = true;   // for a stack of slices (see slice_anisotropy), distances
+                                    // within each slice, linearly interpolated between slices:
+                                    // oblique walls without terraces, domed caps
+  double slice_anisotropy = 3.0;    // an axis is the slice axis when its spacing exceeds this
+                                    // times the smallest spacing
   double slice_sigma_ratio = 0.5;   // along each image axis, sigma is at least this times the
                                     // input voxel spacing on that axis: linear interpolation
                                     // between coarse slices leaves a crease at every slice,

@@ -48,23 +48,33 @@ int contour_stride(const SurfaceParams& p) {
 // The part common to both inputs: a clean binary mask to the final surface.
 void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surface& out) {
   const ScalarGrid phi = smooth_signed_distance(
-      mask, {params.grid_spacing_mm, params.smoothing_sigma_mm, params.slice_sigma_ratio});
+      mask, {params.grid_spacing_mm, params.smoothing_sigma_mm, params.shape_based_slices,
+             params.slice_anisotropy, params.slice_sigma_ratio});
   const int stride = contour_stride(params);
   TriangleMesh raw = contour(phi, 0.0, stride);
   if (raw.triangles.rows() == 0)
     throw InputError(
         "the object is too small to give a surface at this grid spacing and smoothing");
   if (params.preserve_volume) {
-    // phi grows outward at about 1 mm per mm, so a level c moves the surface out by c: one
-    // Newton step V(c) = V(0) + A c towards the voxel volume.
+    // Contour at the level c whose surface encloses the voxel volume. phi grows outward by
+    // about 1 mm per mm (less between coarse slices), so a level c moves the surface out by
+    // about c: a Newton step from c = 0, then secant steps until the volume matches.
     std::size_t inside = 0;
     for (auto v : mask.voxels) inside += v != 0;
-    const MeshMeasures m0 = measure_mesh(raw);
     const double target = static_cast<double>(inside) * mask.voxel_volume_mm3();
-    const double c = (target - std::abs(m0.volume_mm3)) / m0.area_mm2;
-    if (std::abs(c) < 2 * params.grid_spacing_mm) {
-      raw = contour(phi, c, stride);
+    const MeshMeasures m0 = measure_mesh(raw);
+    double c_prev = 0, v_prev = std::abs(m0.volume_mm3);
+    double c = (target - v_prev) / m0.area_mm2;
+    for (int step = 0; step < 4 && std::abs(c) < 2 * params.grid_spacing_mm; ++step) {
+      TriangleMesh candidate = contour(phi, c, stride);
+      const double v = std::abs(measure_mesh(candidate).volume_mm3);
+      raw = std::move(candidate);
       out.contour_level_mm = c;
+      if (std::abs(v - target) < 1e-4 * target || v == v_prev) break;
+      const double next = c + (target - v) * (c - c_prev) / (v - v_prev);
+      c_prev = c;
+      v_prev = v;
+      c = next;
     }
   }
   out.mesh = remesh_evenly(raw, {params.target_edge_mm, params.remesh_iterations});

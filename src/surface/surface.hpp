@@ -15,6 +15,12 @@ struct SurfaceParams {
   double smoothing_sigma_mm = 1.0;  // Gaussian sigma on the signed distance, mm; 0 = none
   double slice_sigma_ratio = 0.5;   // per image axis, sigma >= this x the voxel spacing
                                     // there (smooths the creases between coarse slices)
+  bool shape_based_slices = true;   // a stack of slices (an axis over slice_anisotropy times
+                                    // the finest spacing) is interpolated from in-slice
+                                    // distances: no terraces on oblique walls, domed caps
+  double slice_anisotropy = 3.0;    // spacing ratio that makes an axis the slice axis; below
+                                    // it the 3D distance is used (measured: better for mild
+                                    // anisotropy such as 1 x 0.39 x 0.39 mm)
   double target_edge_mm = 1.0;      // edge length of the even resampling, mm
   int remesh_iterations = 3;        // isotropic remeshing rounds; 0 keeps flying-edges vertices
   double margin_mm = 5.0;           // background kept around the object, mm (must exceed

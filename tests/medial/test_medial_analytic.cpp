@@ -86,9 +86,16 @@ TEST(MedialAnalytic, EllipsoidIsotropicVoxels) {
   expect_ellipsoid_medial_axis({0.5, 0.5, 0.5});
 }
 
-// Coarse axis along the long semi-axis (1 mm against 0.39 mm in plane).
-TEST(MedialAnalytic, EllipsoidAnisotropicVoxels) {
+// Mild anisotropy, coarse along the long semi-axis (1 mm against 0.39 mm): 3D distances.
+TEST(MedialAnalytic, EllipsoidMildlyAnisotropicVoxels) {
   expect_ellipsoid_medial_axis({1.0, 0.39, 0.39});
+}
+
+// The paper's in-plane spacing with 2.5 mm slices across the thin axis: slice-by-slice
+// (shape-based) interpolation. With 3D distances this case had a third of the medial-axis
+// area off the sheet (flat caps and terraces between slices).
+TEST(MedialAnalytic, EllipsoidThickSlices) {
+  expect_ellipsoid_medial_axis({0.39, 0.39, 2.5});
 }
 
 // The core circle is 1D, so the Voronoi axis is a thin band around it. The ratio condition

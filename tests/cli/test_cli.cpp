@@ -85,6 +85,18 @@ TEST(Cli, RunWritesOneFolderPerPhase) {
     for (const char* key : {"samples", "triangles", "volume_ml", "area_mm2", "bbox_diagonal_mm"})
       EXPECT_TRUE(report["surface"].contains(key)) << key;
     EXPECT_TRUE(report["timings_s"].contains("surface"));
+    EXPECT_TRUE(std::filesystem::exists(out / phase / "medial.vtp")) << phase;
+    for (const char* key :
+         {"vertices", "faces", "euler_characteristic", "components", "reconstruction_error"})
+      EXPECT_TRUE(report["medial"].contains(key)) << key;
+    EXPECT_EQ(report["medial"]["euler_characteristic"], 1);
+    EXPECT_EQ(report["medial"]["components"], 1);
+    EXPECT_LT(report["medial"]["reconstruction_error"].get<double>(), 0.01);
+    for (const char* key : {"delaunay", "medial"})
+      EXPECT_TRUE(report["timings_s"].contains(key)) << key;
+    // medial.vtp holds the triangulated polygons with their radii.
+    const TriangleMesh ma = io::read_mesh(out / phase / "medial.vtp");
+    EXPECT_GE(ma.triangles.rows(), report["medial"]["faces"].get<int>());
   }
   const auto r0 = read_json(out / "phase_000" / "report.json");
   const auto r1 = read_json(out / "phase_001" / "report.json");

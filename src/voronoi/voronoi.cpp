@@ -47,20 +47,27 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
   const int nc = static_cast<int>(t.cells.size());
   std::vector<int> parent(static_cast<std::size_t>(nc));
   std::iota(parent.begin(), parent.end(), 0);
-  for (int i = 0; i < nc; ++i) {
-    if (!inside[static_cast<std::size_t>(i)]) continue;
+  // The exact tests in parallel (bit f of cospherical[i]: cell i and its neighbour f share a
+  // sphere), the unions in order.
+  std::vector<unsigned char> cospherical(static_cast<std::size_t>(nc), 0);
+  tbb::parallel_for(0, nc, [&](int i) {
+    if (!inside[static_cast<std::size_t>(i)]) return;
     const DtCell c = t.cells[static_cast<std::size_t>(i)];
     for (int f = 0; f < 4; ++f) {
       const DtCell n = c->neighbor(f);
       const int j = n->info();
       if (j <= i || !inside[static_cast<std::size_t>(j)]) continue;
-      const DtPoint& opposite = n->vertex(n->index(c))->point();
-      if (t.dt.side_of_sphere(c, opposite) == CGAL::ON_BOUNDARY) {
-        const int a = find_root(parent, i), b = find_root(parent, j);
+      if (t.dt.side_of_sphere(c, n->vertex(n->index(c))->point()) == CGAL::ON_BOUNDARY)
+        cospherical[static_cast<std::size_t>(i)] |= static_cast<unsigned char>(1u << f);
+    }
+  });
+  for (int i = 0; i < nc; ++i)
+    for (int f = 0; f < 4; ++f)
+      if (cospherical[static_cast<std::size_t>(i)] & (1u << f)) {
+        const int a = find_root(parent, i),
+                  b = find_root(parent, t.cells[static_cast<std::size_t>(i)]->neighbor(f)->info());
         parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
       }
-    }
-  }
   // One representative per class, the cell with the smallest sorted vertex tuple, and
   // vertex ids in that order: canonical, whatever order CGAL stores cells in.
   std::vector<std::array<DtPoint, 4>> key(static_cast<std::size_t>(nc));
@@ -191,10 +198,18 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
     }
   }
 
-  std::vector<std::vector<std::pair<Eigen::Vector3d, double>>> umbrella(ns);
-  for (auto f = t.dt.finite_facets_begin(); f != t.dt.finite_facets_end(); ++f) {
-    DtCell c = f->first;
-    int opp = f->second;
+  // Per facet (in parallel, one slot each): its unit normal, circumradius, and which of its
+  // three samples have it in their umbrella; then a scatter into per-sample lists.
+  const std::vector<Delaunay::Facet> facets(t.dt.finite_facets_begin(), t.dt.finite_facets_end());
+  struct FacetData {
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    double radius = 0;
+    std::array<int, 3> sample{-1, -1, -1};  // samples whose umbrella holds the facet, or -1
+  };
+  std::vector<FacetData> data(facets.size());
+  tbb::parallel_for(std::size_t{0}, facets.size(), [&](std::size_t fi) {
+    DtCell c = facets[fi].first;
+    int opp = facets[fi].second;
     DtCell m = c->neighbor(opp);
     if (c->info() < 0) {  // keep the finite cell in c
       std::swap(c, m);
@@ -207,39 +222,43 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
     const Eigen::Vector3d A = eig(a), B = eig(b), D = eig(d);
     Eigen::Vector3d normal = (B - A).cross(D - A);
     const double len = normal.norm();
-    if (len == 0) continue;
+    if (len == 0) return;
     normal /= len;
     const Eigen::Vector3d c1 = eig(t.centre[static_cast<std::size_t>(c->info())]);
     // Voronoi edge: segment to the neighbour's circumcentre, or a ray away from c's apex.
     const bool ray = m->info() < 0;
-    Eigen::Vector3d c2 =
+    const Eigen::Vector3d c2 =
         ray ? Eigen::Vector3d::Zero() : eig(t.centre[static_cast<std::size_t>(m->info())]);
     Eigen::Vector3d ray_dir = normal;
     if (ray && ray_dir.dot(eig(c->vertex(opp)->point()) - A) > 0) ray_dir = -ray_dir;
-    const double circumradius = std::sqrt(CGAL::squared_radius(a, b, d));
+    FacetData& out_f = data[fi];
+    out_f.normal = normal;
+    out_f.radius = std::sqrt(CGAL::squared_radius(a, b, d));
     for (int k = 1; k <= 3; ++k) {
-      const int s = c->vertex((opp + k) % 4)->info();
-      const Eigen::Vector3d p = surface.vertices.row(s).transpose();
-      const Eigen::Vector3d& n = axis[static_cast<std::size_t>(s)];
+      const int sidx = c->vertex((opp + k) % 4)->info();
+      const Eigen::Vector3d p = surface.vertices.row(sidx).transpose();
+      const Eigen::Vector3d& n = axis[static_cast<std::size_t>(sidx)];
       const double s1 = (c1 - p).dot(n);
       const bool crosses =
           ray ? (s1 == 0 || (s1 > 0) != (ray_dir.dot(n) > 0)) : (s1 * (c2 - p).dot(n) <= 0);
-      if (crosses) umbrella[static_cast<std::size_t>(s)].emplace_back(normal, circumradius);
+      if (crosses) out_f.sample[static_cast<std::size_t>(k - 1)] = sidx;
     }
-  }
+  });
   out.umbrella_radius.assign(ns, 0.0);
-  out.umbrella_offsets.assign(1, 0);
-  std::size_t total = 0;
-  for (const auto& u : umbrella) total += u.size();
-  out.umbrella_normals.resize(static_cast<Eigen::Index>(total), 3);
-  Eigen::Index row = 0;
-  for (std::size_t s = 0; s < ns; ++s) {
-    for (const auto& [n, r] : umbrella[s]) {
-      out.umbrella_normals.row(row++) = n.transpose();
-      out.umbrella_radius[s] = std::max(out.umbrella_radius[s], r);
+  out.umbrella_offsets.assign(ns + 1, 0);
+  for (const FacetData& f : data)
+    for (int sidx : f.sample)
+      if (sidx >= 0) ++out.umbrella_offsets[static_cast<std::size_t>(sidx) + 1];
+  for (std::size_t i = 0; i < ns; ++i) out.umbrella_offsets[i + 1] += out.umbrella_offsets[i];
+  out.umbrella_normals.resize(out.umbrella_offsets.back(), 3);
+  std::vector<int> fill(out.umbrella_offsets.begin(), out.umbrella_offsets.end() - 1);
+  for (const FacetData& f : data)
+    for (int sidx : f.sample) {
+      if (sidx < 0) continue;
+      out.umbrella_normals.row(fill[static_cast<std::size_t>(sidx)]++) = f.normal.transpose();
+      out.umbrella_radius[static_cast<std::size_t>(sidx)] =
+          std::max(out.umbrella_radius[static_cast<std::size_t>(sidx)], f.radius);
     }
-    out.umbrella_offsets.push_back(static_cast<int>(row));
-  }
 }
 
 }  // namespace

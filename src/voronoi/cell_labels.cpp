@@ -79,30 +79,42 @@ bool is_delaunay_facet(const Triangulation& t, const Tri& tri) {
                        t.vertex_of[static_cast<std::size_t>(tri[2])], c, i, j, k);
 }
 
+// Per triangle, a finite cell having it as a facet and that facet's index, or (-1, -1):
+// one pass over the cells with a hash of the triangles (much cheaper than CGAL's is_facet
+// per triangle, which walks vertex stars).
+std::vector<std::pair<int, int>> locate_facets(const Triangulation& t,
+                                               const std::vector<Tri>& tris) {
+  std::unordered_map<std::uint64_t, int> tri_of;
+  tri_of.reserve(2 * tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    tri_of.emplace(triple_key(tris[i][0], tris[i][1], tris[i][2]), static_cast<int>(i));
+  std::vector<std::pair<int, int>> where(tris.size(), {-1, -1});
+  for (std::size_t ci = 0; ci < t.cells.size(); ++ci)
+    for (int f = 0; f < 4; ++f) {
+      const DtCell c = t.cells[ci];
+      const auto it =
+          tri_of.find(triple_key(c->vertex((f + 1) % 4)->info(), c->vertex((f + 2) % 4)->info(),
+                                 c->vertex((f + 3) % 4)->info()));
+      if (it != tri_of.end() && where[static_cast<std::size_t>(it->second)].first < 0)
+        where[static_cast<std::size_t>(it->second)] = {static_cast<int>(ci), f};
+    }
+  return where;
+}
+
 // A surface triangle that is not a Delaunay facet leaves a gap in the walls of the flood
 // fill. Such triangles sit on nearly flat quads whose other diagonal is Delaunay: flipping
 // the surface edge (which keeps the surface a closed manifold with the same samples)
 // closes the gap. Returns the wall triangles; `missing` gets those still not Delaunay.
 std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surface,
-                                std::vector<Tri>& missing) {
+                                std::vector<Tri>& missing,
+                                std::vector<std::pair<int, int>>& where) {
   std::vector<Tri> tris(static_cast<std::size_t>(surface.triangles.rows()));
   for (std::size_t i = 0; i < tris.size(); ++i)
     for (int c = 0; c < 3; ++c)
       tris[i][static_cast<std::size_t>(c)] = surface.triangles(static_cast<Eigen::Index>(i), c);
-  // Which surface triangles are Delaunay facets: one pass over the cells with a hash of the
-  // triangles (much cheaper than CGAL's is_facet per triangle, which walks vertex stars).
-  std::unordered_map<std::uint64_t, int> tri_of;
-  tri_of.reserve(2 * tris.size());
-  for (std::size_t i = 0; i < tris.size(); ++i)
-    tri_of.emplace(triple_key(tris[i][0], tris[i][1], tris[i][2]), static_cast<int>(i));
-  std::vector<char> ok(tris.size(), 0);
-  for (const DtCell c : t.cells)
-    for (int f = 0; f < 4; ++f) {
-      const auto it =
-          tri_of.find(triple_key(c->vertex((f + 1) % 4)->info(), c->vertex((f + 2) % 4)->info(),
-                                 c->vertex((f + 3) % 4)->info()));
-      if (it != tri_of.end()) ok[static_cast<std::size_t>(it->second)] = 1;
-    }
+  where = locate_facets(t, tris);
+  std::vector<char> ok(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i) ok[i] = where[i].first >= 0;
   missing.clear();
   if (std::all_of(ok.begin(), ok.end(), [](char v) { return v != 0; })) return tris;
   std::unordered_map<std::uint64_t, std::array<int, 2>> edge_tris;
@@ -149,6 +161,7 @@ std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surf
   missing.clear();
   for (std::size_t i = 0; i < tris.size(); ++i)
     if (!ok[i]) missing.push_back(tris[i]);
+  where = locate_facets(t, tris);  // after flips
   return tris;
 }
 
@@ -162,28 +175,17 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
   std::vector<char> fixed(nc, 0);
   std::vector<int> missing_vertices;
   std::vector<Tri> missing;
-  const std::vector<Tri> walls = delaunay_walls(t, surface, missing);
+  std::vector<std::pair<int, int>> where;
+  const std::vector<Tri> walls = delaunay_walls(t, surface, missing, where);
   stats.missing_surface_triangles = static_cast<int>(missing.size());
   for (const Tri& m : missing) missing_vertices.insert(missing_vertices.end(), m.begin(), m.end());
 
-  // Each wall triangle's finite cell and facet index, from one pass over the cells.
-  std::unordered_map<std::uint64_t, std::pair<int, int>> facet_of;
-  facet_of.reserve(2 * walls.size());
-  for (const Tri& tri : walls)
-    facet_of.emplace(triple_key(tri[0], tri[1], tri[2]), std::pair<int, int>{-1, -1});
-  for (std::size_t ci = 0; ci < nc; ++ci)
-    for (int f = 0; f < 4; ++f) {
-      const DtCell c = t.cells[ci];
-      const auto it =
-          facet_of.find(triple_key(c->vertex((f + 1) % 4)->info(), c->vertex((f + 2) % 4)->info(),
-                                   c->vertex((f + 3) % 4)->info()));
-      if (it != facet_of.end() && it->second.first < 0) it->second = {static_cast<int>(ci), f};
-    }
-  for (const Tri& tri : walls) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const Tri& tri = walls[w];
     const DtVertex a = t.vertex_of[static_cast<std::size_t>(tri[0])];
     const DtVertex b = t.vertex_of[static_cast<std::size_t>(tri[1])];
     const DtVertex c = t.vertex_of[static_cast<std::size_t>(tri[2])];
-    const auto [ci, l] = facet_of.at(triple_key(tri[0], tri[1], tri[2]));
+    const auto [ci, l] = where[w];
     if (ci < 0) continue;  // still missing after the flips
     const DtCell cell = t.cells[static_cast<std::size_t>(ci)];
     const DtCell other = cell->neighbor(l);

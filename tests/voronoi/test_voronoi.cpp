@@ -20,12 +20,16 @@
 namespace rvmedial {
 namespace {
 
-TriangleMesh ellipsoid_surface() {
+Surface ellipsoid() {
   PhantomParams p;
   p.semi_axes = {20, 12.5, 7.5};
   p.spacing = {0.5, 0.5, 0.5};
   p.centre = {4, -3, 2};
-  return surface(make_phantom(p)).mesh;
+  return surface(make_phantom(p));
+}
+
+TriangleMesh ellipsoid_surface() {
+  return ellipsoid().mesh;
 }
 
 TEST(Voronoi, InsideCellsTriangulateTheSolid) {
@@ -58,15 +62,9 @@ TEST(Voronoi, InsideCellsTriangulateTheSolid) {
 }
 
 TEST(Voronoi, PolesPointInwardAndUmbrellasAreSurfaceLike) {
-  const TriangleMesh s = ellipsoid_surface();
+  const Surface reference = ellipsoid();
+  const TriangleMesh& s = reference.mesh;
   const InnerVoronoi v = voronoi(s);
-  const Surface reference = [] {
-    PhantomParams p;
-    p.semi_axes = {20, 12.5, 7.5};
-    p.spacing = {0.5, 0.5, 0.5};
-    p.centre = {4, -3, 2};
-    return surface(make_phantom(p));
-  }();
   int aligned = 0, with_umbrella = 0;
   for (Eigen::Index i = 0; i < s.vertices.rows(); ++i) {
     const Eigen::Vector3d axis = (v.inner_pole.row(i) - s.vertices.row(i)).normalized().transpose();

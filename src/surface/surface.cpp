@@ -27,6 +27,8 @@ void check(const SurfaceParams& p) {
   if (p.remesh_iterations < 0) throw ParameterError("remeshing iterations must be >= 0");
   if (!(p.margin_mm >= 0)) throw ParameterError("margin must be >= 0 mm");
   if (p.label < 0) throw ParameterError("label must be >= 0");
+  if (!(p.slice_anisotropy >= 1)) throw ParameterError("slice anisotropy must be >= 1");
+  if (!(p.slice_sigma_ratio >= 0)) throw ParameterError("slice sigma ratio must be >= 0");
 }
 
 std::string fmt(double v) {

@@ -19,6 +19,7 @@ add_library(rvmedial_lib STATIC
   voronoi/delaunay.cpp
   voronoi/cell_labels.cpp
   voronoi/voronoi.cpp
+  voronoi/umbrellas.cpp
   medial/complex_edges.cpp
   medial/medial.cpp
   medial/reconstruction.cpp

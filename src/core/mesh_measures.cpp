@@ -1,5 +1,9 @@
 #include "core/mesh_measures.hpp"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -102,7 +106,7 @@ MeshMeasures measure_mesh(const TriangleMesh& mesh) {
       const int a = T(t, c), b = T(t, (c + 1) % 3);
       edges.push_back({std::min(a, b), std::max(a, b), t});
     }
-  std::sort(edges.begin(), edges.end());
+  tbb::parallel_sort(edges.begin(), edges.end());  // a total order: same result
 
   std::vector<int> parent(T.rows());
   std::iota(parent.begin(), parent.end(), 0);
@@ -133,6 +137,56 @@ MeshMeasures measure_mesh(const TriangleMesh& mesh) {
   }
   m.nonmanifold_vertices = count_nonmanifold_vertices(mesh, edges);
   return m;
+}
+
+ClosedManifold closed_manifold(const std::vector<std::array<int, 3>>& triangles, int vertex_count) {
+  std::vector<int> offsets(static_cast<std::size_t>(vertex_count) + 1, 0);
+  for (const auto& t : triangles)
+    for (int v : t) {
+      if (v < 0 || v >= vertex_count) return {};
+      ++offsets[static_cast<std::size_t>(v) + 1];
+    }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  // Per corner at vertex v: the next and the previous vertex of its triangle.
+  std::vector<std::array<int, 2>> fan(3 * triangles.size());
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (const auto& t : triangles)
+      for (int c = 0; c < 3; ++c)
+        fan[static_cast<std::size_t>(
+            fill[static_cast<std::size_t>(t[static_cast<std::size_t>(c)])]++)] = {
+            t[static_cast<std::size_t>((c + 1) % 3)], t[static_cast<std::size_t>((c + 2) % 3)]};
+  }
+  const int bad = tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, vertex_count), 0,
+      [&](const tbb::blocked_range<int>& r, int n) {
+        for (int v = r.begin(); v != r.end(); ++v) {
+          const int b = offsets[static_cast<std::size_t>(v)],
+                    e = offsets[static_cast<std::size_t>(v) + 1];
+          if (b == e) continue;
+          // Walk the fan: from a corner to the one whose previous vertex is this one's next.
+          int at = b, steps = 0;
+          do {
+            int next = -1;
+            for (int k = b; k < e; ++k)
+              if (fan[static_cast<std::size_t>(k)][1] == fan[static_cast<std::size_t>(at)][0]) {
+                if (next >= 0) next = -2;  // two candidates: not a manifold fan
+                if (next == -1) next = k;
+              }
+            if (next < 0) break;
+            at = next;
+            ++steps;
+          } while (at != b && steps <= e - b);
+          if (at != b || steps != e - b) ++n;
+        }
+        return n;
+      },
+      std::plus<int>());
+  if (bad > 0) return {};
+  int used = 0;
+  for (int v = 0; v < vertex_count; ++v)
+    used += offsets[static_cast<std::size_t>(v) + 1] > offsets[static_cast<std::size_t>(v)];
+  return {true, used - static_cast<int>(triangles.size()) / 2};
 }
 
 }  // namespace rvmedial

@@ -1,5 +1,7 @@
 // Measures of a triangle mesh on plain arrays: volume, area, topology, sampling quality.
 #pragma once
+#include <array>
+#include <vector>
 #include "core/types.hpp"
 
 namespace rvmedial {
@@ -29,5 +31,15 @@ struct MeshMeasures {
 
 // Computes every figure above in one pass over the edges; O(F log F).
 MeshMeasures measure_mesh(const TriangleMesh& mesh);
+
+// Whether triangles (vertex indices below vertex_count) form a closed, consistently
+// oriented 2-manifold: around every used vertex one fan in which each directed edge occurs
+// once and is followed by its reverse. If so, its Euler characteristic V - F/2. O(F),
+// parallel: the cheap check for the large meshes of the voronoi stage.
+struct ClosedManifold {
+  bool closed_manifold = false;
+  int euler_characteristic = 0;  // 0 unless closed_manifold
+};
+ClosedManifold closed_manifold(const std::vector<std::array<int, 3>>& triangles, int vertex_count);
 
 }  // namespace rvmedial

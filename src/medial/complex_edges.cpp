@@ -1,53 +1,103 @@
 #include "medial/complex_edges.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
-#include <array>
+#include <numeric>
 
 namespace rvmedial::detail {
 
 ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vector<int>& ring) {
   ComplexEdges out;
   const std::size_t nf = ring_offsets.empty() ? 0 : ring_offsets.size() - 1;
-  struct Corner {
-    std::uint64_t key;
-    int corner, face;
-  };
-  std::vector<Corner> corners;
-  corners.reserve(ring.size());
+  const std::size_t nk = ring.size();
+  int nv = 0;
+  for (int v : ring) nv = std::max(nv, v + 1);
+  // Corner k runs from ring[k] to the next ring vertex; bucket the corners by their smaller
+  // end (a counting sort), then sort each small bucket by (larger end, corner). Edge ids
+  // follow (smaller end, larger end).
+  std::vector<int> corner_face(nk), lower(nk), other(nk);
+  std::vector<int> offsets(static_cast<std::size_t>(nv) + 1, 0);
   for (std::size_t f = 0; f < nf; ++f) {
     const int b = ring_offsets[f], e = ring_offsets[f + 1];
     for (int k = b; k < e; ++k) {
       const int u = ring[static_cast<std::size_t>(k)],
                 w = ring[static_cast<std::size_t>(k + 1 < e ? k + 1 : b)];
-      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(u, w)) << 32) |
-                                static_cast<std::uint32_t>(std::max(u, w));
-      corners.push_back({key, k, static_cast<int>(f)});
+      corner_face[static_cast<std::size_t>(k)] = static_cast<int>(f);
+      lower[static_cast<std::size_t>(k)] = std::min(u, w);
+      other[static_cast<std::size_t>(k)] = std::max(u, w);
+      ++offsets[static_cast<std::size_t>(std::min(u, w)) + 1];
     }
   }
-  std::sort(corners.begin(), corners.end(), [](const Corner& a, const Corner& b) {
-    return a.key != b.key ? a.key < b.key : a.corner < b.corner;
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<int> sorted(nk);
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t k = 0; k < nk; ++k)
+      sorted[static_cast<std::size_t>(fill[static_cast<std::size_t>(lower[k])]++)] =
+          static_cast<int>(k);
+  }
+  // Per bucket: sort, and count its distinct edges.
+  std::vector<int> edges_in(static_cast<std::size_t>(nv) + 1, 0);
+  tbb::parallel_for(0, nv, [&](int v) {
+    const auto b = sorted.begin() + offsets[static_cast<std::size_t>(v)],
+               e = sorted.begin() + offsets[static_cast<std::size_t>(v) + 1];
+    std::sort(b, e, [&](int x, int y) {
+      return other[static_cast<std::size_t>(x)] != other[static_cast<std::size_t>(y)]
+                 ? other[static_cast<std::size_t>(x)] < other[static_cast<std::size_t>(y)]
+                 : x < y;
+    });
+    int n = 0;
+    for (auto it = b; it != e; ++it)
+      n += it == b ||
+           other[static_cast<std::size_t>(*it)] != other[static_cast<std::size_t>(*(it - 1))];
+    edges_in[static_cast<std::size_t>(v) + 1] = n;
   });
-  out.edge_of_corner.assign(ring.size(), -1);
-  out.face_offsets.assign(1, 0);
-  for (std::size_t i = 0; i < corners.size();) {
-    std::size_t j = i;
-    const int edge = static_cast<int>(out.face_count.size());
-    int last_face = -1, n = 0;
-    while (j < corners.size() && corners[j].key == corners[i].key) {
-      out.edge_of_corner[static_cast<std::size_t>(corners[j].corner)] = edge;
-      if (corners[j].face != last_face) {  // a face that uses an edge twice counts once
-        out.faces.push_back(corners[j].face);
-        last_face = corners[j].face;
-        ++n;
+  std::partial_sum(edges_in.begin(), edges_in.end(), edges_in.begin());
+  const auto ne = static_cast<std::size_t>(edges_in.back());
+  out.edge_of_corner.assign(nk, -1);
+  out.face_count.assign(ne, 0);
+  out.ends.resize(ne);
+  // Faces per edge: a face that uses an edge twice counts once.
+  tbb::parallel_for(0, nv, [&](int v) {
+    int edge = edges_in[static_cast<std::size_t>(v)] - 1;
+    int last_face = -1;
+    for (int i = offsets[static_cast<std::size_t>(v)]; i < offsets[static_cast<std::size_t>(v) + 1];
+         ++i) {
+      const int k = sorted[static_cast<std::size_t>(i)];
+      if (i == offsets[static_cast<std::size_t>(v)] ||
+          other[static_cast<std::size_t>(k)] !=
+              other[static_cast<std::size_t>(sorted[static_cast<std::size_t>(i) - 1])]) {
+        ++edge;
+        out.ends[static_cast<std::size_t>(edge)] = {v, other[static_cast<std::size_t>(k)]};
+        last_face = -1;
       }
-      ++j;
+      out.edge_of_corner[static_cast<std::size_t>(k)] = edge;
+      if (corner_face[static_cast<std::size_t>(k)] != last_face) {
+        ++out.face_count[static_cast<std::size_t>(edge)];
+        last_face = corner_face[static_cast<std::size_t>(k)];
+      }
     }
-    out.face_count.push_back(n);
-    out.face_offsets.push_back(static_cast<int>(out.faces.size()));
-    out.ends.push_back(
-        {static_cast<int>(corners[i].key >> 32), static_cast<int>(corners[i].key & 0xffffffffu)});
-    i = j;
-  }
+  });
+  out.face_offsets.assign(ne + 1, 0);
+  std::partial_sum(out.face_count.begin(), out.face_count.end(), out.face_offsets.begin() + 1);
+  out.faces.resize(static_cast<std::size_t>(out.face_offsets.back()));
+  tbb::parallel_for(0, nv, [&](int v) {
+    int edge = edges_in[static_cast<std::size_t>(v)] - 1, pos = 0, last_face = -1;
+    for (int i = offsets[static_cast<std::size_t>(v)]; i < offsets[static_cast<std::size_t>(v) + 1];
+         ++i) {
+      const int k = sorted[static_cast<std::size_t>(i)];
+      if (out.edge_of_corner[static_cast<std::size_t>(k)] != edge) {
+        edge = out.edge_of_corner[static_cast<std::size_t>(k)];
+        pos = out.face_offsets[static_cast<std::size_t>(edge)];
+        last_face = -1;
+      }
+      if (corner_face[static_cast<std::size_t>(k)] != last_face) {
+        out.faces[static_cast<std::size_t>(pos++)] = corner_face[static_cast<std::size_t>(k)];
+        last_face = corner_face[static_cast<std::size_t>(k)];
+      }
+    }
+  });
   return out;
 }
 

@@ -25,7 +25,7 @@ struct ComplexEdges {
   }
 };
 
-// Edges numbered in order of (smaller vertex, larger vertex). O(corners log corners).
+// Edges numbered in order of (smaller vertex, larger vertex). O(corners), parallel.
 ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vector<int>& ring);
 
 }  // namespace rvmedial::detail

@@ -1,5 +1,7 @@
 #include "medial/medial.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -35,22 +37,23 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
   MedialComplex out;
   out.stats.inner_facets = nf;
 
+  // 1 chosen by the angle condition, 2 by the ratio condition only, 0 not chosen.
   std::vector<char> chosen(static_cast<std::size_t>(nf), 0);
-  for (int f = 0; f < nf; ++f) {
+  tbb::parallel_for(0, nf, [&](int f) {
     const auto [p, q] = v.generators[static_cast<std::size_t>(f)];
     const Eigen::Vector3d d =
         surface.vertices.row(q).transpose() - surface.vertices.row(p).transpose();
     const double len = d.norm();
     const Eigen::Vector3d u = d / len;
-    if (steep_at(v, p, u, sin_theta) && steep_at(v, q, u, sin_theta)) {
+    if (steep_at(v, p, u, sin_theta) && steep_at(v, q, u, sin_theta))
       chosen[static_cast<std::size_t>(f)] = 1;
-      ++out.stats.chosen_angle;
-    } else if (len > params.rho * v.umbrella_radius[static_cast<std::size_t>(p)] &&
-               len > params.rho * v.umbrella_radius[static_cast<std::size_t>(q)]) {
-      chosen[static_cast<std::size_t>(f)] = 1;
-      ++out.stats.chosen_ratio;
-    }
-  }
+    else if (len > params.rho * v.umbrella_radius[static_cast<std::size_t>(p)] &&
+             len > params.rho * v.umbrella_radius[static_cast<std::size_t>(q)])
+      chosen[static_cast<std::size_t>(f)] = 2;
+  });
+  out.stats.chosen_angle = static_cast<int>(std::count(chosen.begin(), chosen.end(), 1));
+  out.stats.chosen_ratio = static_cast<int>(std::count(chosen.begin(), chosen.end(), 2));
+  for (char& c : chosen) c = c != 0;
 
   // The peel, on the whole inner Voronoi complex (vertices, edges, facets): elementary
   // collapses keep the homotopy type. An unchosen facet with a free edge (no other facet on
@@ -70,13 +73,18 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
   std::vector<int> count(static_cast<std::size_t>(ne), 0);
   std::copy(edges.face_count.begin(), edges.face_count.end(), count.begin());
   std::vector<char> edge_alive(static_cast<std::size_t>(ne), 1);
-  std::vector<int> degree(static_cast<std::size_t>(v.vertices.rows()), 0);
-  std::vector<std::vector<int>> vertex_edges(static_cast<std::size_t>(v.vertices.rows()));
-  for (int e = 0; e < ne; ++e)
-    for (int end : all_edges[static_cast<std::size_t>(e)]) {
-      ++degree[static_cast<std::size_t>(end)];
-      vertex_edges[static_cast<std::size_t>(end)].push_back(e);
-    }
+  const auto nv = static_cast<std::size_t>(v.vertices.rows());
+  std::vector<int> degree(nv, 0);
+  for (const auto& e : all_edges)
+    for (int end : e) ++degree[static_cast<std::size_t>(end)];
+  std::vector<int> vertex_edge_offsets(nv + 1, 0), vertex_edges(2 * all_edges.size());
+  std::partial_sum(degree.begin(), degree.end(), vertex_edge_offsets.begin() + 1);
+  {
+    std::vector<int> fill(vertex_edge_offsets.begin(), vertex_edge_offsets.end() - 1);
+    for (int e = 0; e < ne; ++e)
+      for (int end : all_edges[static_cast<std::size_t>(e)])
+        vertex_edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(end)]++)] = e;
+  }
   std::vector<char> alive(static_cast<std::size_t>(nf), 1);
   std::vector<char> vertex_alive(static_cast<std::size_t>(v.vertices.rows()), 1);
   auto corners = [&](int f) {
@@ -100,8 +108,10 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
     edge_alive[static_cast<std::size_t>(e)] = 0;
     for (int end : all_edges[static_cast<std::size_t>(e)])
       if (--degree[static_cast<std::size_t>(end)] == 1)
-        for (int other : vertex_edges[static_cast<std::size_t>(end)])
-          if (edge_alive[static_cast<std::size_t>(other)]) edge_queue.push_back(other);
+        for (int k = vertex_edge_offsets[static_cast<std::size_t>(end)];
+             k < vertex_edge_offsets[static_cast<std::size_t>(end) + 1]; ++k)
+          if (edge_alive[static_cast<std::size_t>(vertex_edges[static_cast<std::size_t>(k)])])
+            edge_queue.push_back(vertex_edges[static_cast<std::size_t>(k)]);
   };
   while (!face_queue.empty() || !edge_queue.empty()) {
     if (!face_queue.empty()) {

@@ -1,9 +1,13 @@
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
-#include <map>
+#include <numeric>
 #include <unordered_map>
+
+#include <Eigen/Dense>
 
 #include "core/error.hpp"
 #include "core/mesh_measures.hpp"
@@ -14,91 +18,97 @@ namespace rvmedial::detail {
 
 namespace {
 
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 constexpr char kUnknown = -1, kOut = 0, kIn = 1;
+using Tri = std::array<int, 3>;
 
-char label_of(const std::vector<char>& label, DtCell c) {
-  return c->info() < 0 ? kOut : label[static_cast<std::size_t>(c->info())];
+K::Point_3 pt(const Triangulation& t, int s) {
+  const Vec3& p = t.point[static_cast<std::size_t>(s)];
+  return {p[0], p[1], p[2]};
+}
+
+Eigen::Vector3d vec(const Triangulation& t, int s) {
+  const Vec3& p = t.point[static_cast<std::size_t>(s)];
+  return {p[0], p[1], p[2]};
+}
+
+char label_of(const std::vector<char>& label, int c) {
+  return c < 0 ? kOut : label[static_cast<std::size_t>(c)];
 }
 
 // Topology of the inside region from its boundary: the facets between inside and outside
 // cells, as a triangle mesh. When that is a closed 2-manifold, the inside region is a
 // 3-manifold whose Euler characteristic is half its boundary's (for a ball: 1 and 2).
 void topology_figures(const Triangulation& t, const std::vector<char>& label, VoronoiStats& stats) {
-  std::vector<std::array<int, 3>> tris;
+  std::vector<Tri> tris;
   int inside = 0;
-  for (std::size_t i = 0; i < t.cells.size(); ++i) {
-    if (label[i] != kIn) continue;
+  for (int i = 0; i < t.cell_count(); ++i) {
+    if (label[static_cast<std::size_t>(i)] != kIn) continue;
     ++inside;
-    const DtCell c = t.cells[i];
+    const auto& v = t.cell_vertex[static_cast<std::size_t>(i)];
     for (int f = 0; f < 4; ++f) {
-      if (label_of(label, c->neighbor(f)) == kIn) continue;
-      // Vertices of facet f, counter-clockwise seen from outside the cell.
-      const int a = (f + 1) % 4, b = (f + 2) % 4, d = (f + 3) % 4;
-      if (f % 2 == 0)
-        tris.push_back({c->vertex(a)->info(), c->vertex(d)->info(), c->vertex(b)->info()});
-      else
-        tris.push_back({c->vertex(a)->info(), c->vertex(b)->info(), c->vertex(d)->info()});
+      if (label_of(label,
+                   t.cell_neighbor[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)]) ==
+          kIn)
+        continue;
+      // Vertices of facet f, counter-clockwise seen from outside the (positive) cell.
+      const auto a = static_cast<std::size_t>((f + 1) % 4),
+                 b = static_cast<std::size_t>((f + 2) % 4),
+                 d = static_cast<std::size_t>((f + 3) % 4);
+      tris.push_back(f % 2 == 0 ? Tri{v[a], v[d], v[b]} : Tri{v[a], v[b], v[d]});
     }
   }
-  TriangleMesh boundary;
-  boundary.vertices = RowMatrix3d::Zero(static_cast<Eigen::Index>(t.vertex_of.size()), 3);
-  boundary.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
-  for (std::size_t k = 0; k < tris.size(); ++k)
-    boundary.triangles.row(static_cast<Eigen::Index>(k)) << tris[k][0], tris[k][1], tris[k][2];
-  const MeshMeasures m = measure_mesh(boundary);
+  const ClosedManifold m = closed_manifold(tris, t.sample_count());
   stats.inside_cells = inside;
+  stats.boundary_manifold = m.closed_manifold;
   stats.boundary_euler_characteristic = m.euler_characteristic;
-  stats.boundary_manifold = m.closed() && m.manifold();
-  // Not a manifold boundary: report the boundary's value, which then does not determine the
-  // solid's (the check that matters, boundary_manifold, has failed anyway).
-  stats.solid_euler_characteristic =
-      stats.boundary_manifold ? m.euler_characteristic / 2 : m.euler_characteristic;
+  stats.solid_euler_characteristic = m.euler_characteristic / 2;
 }
 
-using Tri = std::array<int, 3>;
-
-std::uint64_t edge_key(int a, int b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-         static_cast<std::uint32_t>(std::max(a, b));
-}
-
-// Three sample indices (each below 2^21) as one key, independent of their order.
-std::uint64_t triple_key(int a, int b, int c) {
-  if (a > b) std::swap(a, b);
-  if (b > c) std::swap(b, c);
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 42) | (static_cast<std::uint64_t>(b) << 21) |
-         static_cast<std::uint64_t>(c);
+// Per triangle, a cell having it as a facet and that facet's local index, or (-1, -1).
+// Batched by the triangle's first sample: one pass over that sample's cells serves all of
+// its triangles.
+std::vector<std::pair<int, int>> locate_facets(const Triangulation& t,
+                                               const std::vector<Tri>& tris) {
+  const int ns = t.sample_count();
+  std::vector<int> offsets(static_cast<std::size_t>(ns) + 1, 0), owned(tris.size());
+  for (const Tri& tri : tris) ++offsets[static_cast<std::size_t>(tri[0]) + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      owned[static_cast<std::size_t>(fill[static_cast<std::size_t>(tris[i][0])]++)] =
+          static_cast<int>(i);
+  }
+  std::vector<std::pair<int, int>> where(tris.size(), {-1, -1});
+  tbb::parallel_for(0, ns, [&](int a) {
+    const int tb = offsets[static_cast<std::size_t>(a)],
+              te = offsets[static_cast<std::size_t>(a) + 1];
+    if (tb == te) return;
+    for (int k = t.vertex_cell_offsets[static_cast<std::size_t>(a)];
+         k < t.vertex_cell_offsets[static_cast<std::size_t>(a) + 1]; ++k) {
+      const int cell = t.vertex_cells[static_cast<std::size_t>(k)];
+      const auto& v = t.cell_vertex[static_cast<std::size_t>(cell)];
+      for (int i = tb; i < te; ++i) {
+        const auto tri = static_cast<std::size_t>(owned[static_cast<std::size_t>(i)]);
+        if (where[tri].first >= 0) continue;
+        int hits = 0, other = -1;
+        for (int l = 0; l < 4; ++l) {
+          const int s = v[static_cast<std::size_t>(l)];
+          if (s == tris[tri][0] || s == tris[tri][1] || s == tris[tri][2])
+            ++hits;
+          else
+            other = l;
+        }
+        if (hits == 3) where[tri] = {cell, other};
+      }
+    }
+  });
+  return where;
 }
 
 bool is_delaunay_facet(const Triangulation& t, const Tri& tri) {
-  DtCell c;
-  int i, j, k;
-  return t.dt.is_facet(t.vertex_of[static_cast<std::size_t>(tri[0])],
-                       t.vertex_of[static_cast<std::size_t>(tri[1])],
-                       t.vertex_of[static_cast<std::size_t>(tri[2])], c, i, j, k);
-}
-
-// Per triangle, a finite cell having it as a facet and that facet's index, or (-1, -1):
-// one pass over the cells with a hash of the triangles (much cheaper than CGAL's is_facet
-// per triangle, which walks vertex stars).
-std::vector<std::pair<int, int>> locate_facets(const Triangulation& t,
-                                               const std::vector<Tri>& tris) {
-  std::unordered_map<std::uint64_t, int> tri_of;
-  tri_of.reserve(2 * tris.size());
-  for (std::size_t i = 0; i < tris.size(); ++i)
-    tri_of.emplace(triple_key(tris[i][0], tris[i][1], tris[i][2]), static_cast<int>(i));
-  std::vector<std::pair<int, int>> where(tris.size(), {-1, -1});
-  for (std::size_t ci = 0; ci < t.cells.size(); ++ci)
-    for (int f = 0; f < 4; ++f) {
-      const DtCell c = t.cells[ci];
-      const auto it =
-          tri_of.find(triple_key(c->vertex((f + 1) % 4)->info(), c->vertex((f + 2) % 4)->info(),
-                                 c->vertex((f + 3) % 4)->info()));
-      if (it != tri_of.end() && where[static_cast<std::size_t>(it->second)].first < 0)
-        where[static_cast<std::size_t>(it->second)] = {static_cast<int>(ci), f};
-    }
-  return where;
+  return find_facet(t, tri[0], tri[1], tri[2]).first >= 0;
 }
 
 // A surface triangle that is not a Delaunay facet leaves a gap in the walls of the flood
@@ -117,150 +127,181 @@ std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surf
   for (std::size_t i = 0; i < tris.size(); ++i) ok[i] = where[i].first >= 0;
   missing.clear();
   if (std::all_of(ok.begin(), ok.end(), [](char v) { return v != 0; })) return tris;
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_tris;
-  for (std::size_t i = 0; i < tris.size(); ++i)
-    for (int c = 0; c < 3; ++c) {
-      auto [it, fresh] = edge_tris.try_emplace(edge_key(tris[i][c], tris[i][(c + 1) % 3]),
-                                               std::array<int, 2>{-1, -1});
-      it->second[it->second[0] < 0 ? 0 : 1] = static_cast<int>(i);
-    }
-  for (bool changed = true; changed;) {
-    changed = false;
+  // Triangles at each sample: a CSR of the input, and the changed lists after flips.
+  std::vector<int> offsets(static_cast<std::size_t>(t.sample_count()) + 1, 0), at(3 * tris.size());
+  for (const Tri& tri : tris)
+    for (int v : tri) ++offsets[static_cast<std::size_t>(v) + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      for (int v : tris[i])
+        at[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(i);
+  }
+  std::unordered_map<int, std::vector<int>> changed;
+  auto triangles_at = [&](int v) {
+    const auto it = changed.find(v);
+    if (it != changed.end()) return it->second;
+    return std::vector<int>(at.begin() + offsets[static_cast<std::size_t>(v)],
+                            at.begin() + offsets[static_cast<std::size_t>(v) + 1]);
+  };
+  auto has = [](const Tri& tri, int v) { return tri[0] == v || tri[1] == v || tri[2] == v; };
+  std::vector<int> flipped;
+  for (bool again = true; again;) {
+    again = false;
     for (std::size_t i = 0; i < tris.size(); ++i) {
       if (ok[i]) continue;
       for (int e = 0; e < 3 && !ok[i]; ++e) {
-        // tris[i] = (a, b, c) with shared edge b->c; neighbour (c, b, d). Flip to (a, b, d), (a, d,
-        // c).
+        // tris[i] = (a, b, c) with shared edge b->c; neighbour (c, b, d). Flip to (a, b, d),
+        // (a, d, c).
         const int a = tris[i][static_cast<std::size_t>(e)],
                   b = tris[i][static_cast<std::size_t>((e + 1) % 3)],
                   c = tris[i][static_cast<std::size_t>((e + 2) % 3)];
-        const auto& pair = edge_tris.at(edge_key(b, c));
-        const int j = pair[0] == static_cast<int>(i) ? pair[1] : pair[0];
+        int j = -1;
+        for (int k : triangles_at(b))
+          if (k != static_cast<int>(i) && has(tris[static_cast<std::size_t>(k)], c)) j = k;
         if (j < 0) continue;
         int d = -1;
         for (int v : tris[static_cast<std::size_t>(j)])
           if (v != b && v != c) d = v;
-        if (d < 0 || d == a || edge_tris.count(edge_key(a, d))) continue;
+        bool edge_ad = false;
+        for (int k : triangles_at(a))
+          edge_ad = edge_ad || has(tris[static_cast<std::size_t>(k)], d);
+        if (d < 0 || d == a || edge_ad) continue;
         const Tri t1{a, b, d}, t2{a, d, c};
         if (!is_delaunay_facet(t, t1) || !is_delaunay_facet(t, t2)) continue;
-        edge_tris.erase(edge_key(b, c));
-        edge_tris[edge_key(a, d)] = {static_cast<int>(i), j};
-        auto retarget = [&](int u, int v, int from, int to) {
-          auto& p = edge_tris.at(edge_key(u, v));
-          (p[0] == from ? p[0] : p[1]) = to;
+        // a gains j, d gains i, b loses j, c loses i.
+        const int ii = static_cast<int>(i);
+        auto edit = [&](int v, int add, int remove) {
+          std::vector<int> list = triangles_at(v);
+          if (remove >= 0) list.erase(std::remove(list.begin(), list.end(), remove), list.end());
+          if (add >= 0) list.push_back(add);
+          changed[v] = std::move(list);
         };
-        retarget(b, d, j, static_cast<int>(i));  // edge b-d moves from the neighbour to t1
-        retarget(a, c, static_cast<int>(i), j);  // edge a-c moves from tris[i] to t2
+        edit(a, j, -1);
+        edit(d, ii, -1);
+        edit(b, -1, j);
+        edit(c, -1, ii);
         tris[i] = t1;
         tris[static_cast<std::size_t>(j)] = t2;
         ok[i] = ok[static_cast<std::size_t>(j)] = 1;
-        changed = true;
+        flipped.push_back(ii);
+        flipped.push_back(j);
+        again = true;
       }
     }
   }
-  missing.clear();
   for (std::size_t i = 0; i < tris.size(); ++i)
     if (!ok[i]) missing.push_back(tris[i]);
-  where = locate_facets(t, tris);  // after flips
+  for (int i : flipped)
+    where[static_cast<std::size_t>(i)] =
+        find_facet(t, tris[static_cast<std::size_t>(i)][0], tris[static_cast<std::size_t>(i)][1],
+                   tris[static_cast<std::size_t>(i)][2]);
   return tris;
+}
+
+// Cells labelled by the exact centroid test: those around the missing triangles'
+// samples (`rings` rings of neighbours) and those whose walls disagree.
+std::vector<int> exact_cells(const Triangulation& t, const std::vector<Tri>& missing, int rings,
+                             const std::vector<char>& contradictory) {
+  std::vector<int> exact;
+  for (int i = 0; i < t.cell_count(); ++i)
+    if (contradictory[static_cast<std::size_t>(i)]) exact.push_back(i);
+  std::vector<int> ring;
+  for (const Tri& m : missing) ring.insert(ring.end(), m.begin(), m.end());
+  auto sort_unique = [](std::vector<int>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  sort_unique(ring);
+  auto cells_of = [&](int s) {
+    return std::make_pair(
+        t.vertex_cells.begin() + t.vertex_cell_offsets[static_cast<std::size_t>(s)],
+        t.vertex_cells.begin() + t.vertex_cell_offsets[static_cast<std::size_t>(s) + 1]);
+  };
+  for (int r = 1; r < rings; ++r) {
+    std::vector<int> next = ring;
+    for (int s : ring) {
+      const auto [b, e] = cells_of(s);
+      for (auto it = b; it != e; ++it)
+        for (int v : t.cell_vertex[static_cast<std::size_t>(*it)]) next.push_back(v);
+    }
+    sort_unique(next);
+    ring.swap(next);
+  }
+  for (int s : ring) {
+    const auto [b, e] = cells_of(s);
+    exact.insert(exact.end(), b, e);
+  }
+  sort_unique(exact);
+  return exact;
 }
 
 }  // namespace
 
 std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface,
                               const VoronoiParams& params, VoronoiStats& stats) {
-  const std::size_t nc = t.cells.size();
+  const std::size_t nc = t.cell_vertex.size();
   std::vector<char> label(nc, kUnknown);
   std::vector<unsigned char> wall(nc, 0);  // bit i: facet opposite vertex i is a surface triangle
-  std::vector<char> fixed(nc, 0);
-  std::vector<int> missing_vertices;
+  std::vector<char> contradictory(nc, 0);
   std::vector<Tri> missing;
   std::vector<std::pair<int, int>> where;
   const std::vector<Tri> walls = delaunay_walls(t, surface, missing, where);
   stats.missing_surface_triangles = static_cast<int>(missing.size());
-  for (const Tri& m : missing) missing_vertices.insert(missing_vertices.end(), m.begin(), m.end());
 
   for (std::size_t w = 0; w < walls.size(); ++w) {
+    const auto [cell, l] = where[w];
+    if (cell < 0) continue;  // still missing after the flips
     const Tri& tri = walls[w];
-    const DtVertex a = t.vertex_of[static_cast<std::size_t>(tri[0])];
-    const DtVertex b = t.vertex_of[static_cast<std::size_t>(tri[1])];
-    const DtVertex c = t.vertex_of[static_cast<std::size_t>(tri[2])];
-    const auto [ci, l] = where[w];
-    if (ci < 0) continue;  // still missing after the flips
-    const DtCell cell = t.cells[static_cast<std::size_t>(ci)];
-    const DtCell other = cell->neighbor(l);
+    const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
     // The triangle is counter-clockwise seen from outside: a positive orientation of
     // (a, b, c, d) puts d on the outer side, so `cell` is then outside.
-    const bool cell_outside = CGAL::orientation(a->point(), b->point(), c->point(),
-                                                cell->vertex(l)->point()) == CGAL::POSITIVE;
-    const std::pair<DtCell, char> sides[2] = {{cell, cell_outside ? kOut : kIn},
-                                              {other, cell_outside ? kIn : kOut}};
+    const bool cell_outside =
+        CGAL::orientation(
+            pt(t, tri[0]), pt(t, tri[1]), pt(t, tri[2]),
+            pt(t, t.cell_vertex[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)])) ==
+        CGAL::POSITIVE;
+    const std::array<std::pair<int, char>, 2> sides{
+        {{cell, cell_outside ? kOut : kIn}, {other, cell_outside ? kIn : kOut}}};
     for (const auto& [side, lab] : sides) {
-      if (side->info() < 0) continue;
-      const auto idx = static_cast<std::size_t>(side->info());
-      wall[idx] |= static_cast<unsigned char>(1u << (side == cell ? l : other->index(cell)));
-      if (label[idx] != kUnknown && label[idx] != lab)
-        fixed[idx] = 1;  // contradictory walls: decide exactly
+      if (side < 0) continue;
+      const auto idx = static_cast<std::size_t>(side);
+      const int local = side == cell ? l : t.mirror(other, cell);
+      wall[idx] |= static_cast<unsigned char>(1u << local);
+      if (label[idx] != kUnknown && label[idx] != lab) contradictory[idx] = 1;
       label[idx] = lab;
     }
   }
-
   // Exact labels around surface triangles missing from the triangulation (and for cells
   // whose walls disagree): the flood fill would leak through the gap.
-  std::vector<std::size_t> exact;
-  for (std::size_t i = 0; i < nc; ++i)
-    if (fixed[i]) exact.push_back(i);
-  if (!missing_vertices.empty()) {
-    std::sort(missing_vertices.begin(), missing_vertices.end());
-    missing_vertices.erase(std::unique(missing_vertices.begin(), missing_vertices.end()),
-                           missing_vertices.end());
-    std::vector<DtVertex> ring;
-    for (int v : missing_vertices) ring.push_back(t.vertex_of[static_cast<std::size_t>(v)]);
-    for (int r = 1; r < params.repair_rings; ++r) {
-      std::vector<DtVertex> next = ring;
-      for (DtVertex v : ring) t.dt.finite_adjacent_vertices(v, std::back_inserter(next));
-      std::sort(next.begin(), next.end());
-      next.erase(std::unique(next.begin(), next.end()), next.end());
-      ring.swap(next);
-    }
-    for (DtVertex v : ring) {
-      std::vector<DtCell> inc;
-      t.dt.finite_incident_cells(v, std::back_inserter(inc));
-      for (DtCell c : inc) exact.push_back(static_cast<std::size_t>(c->info()));
-    }
-  }
-  std::sort(exact.begin(), exact.end());
-  exact.erase(std::unique(exact.begin(), exact.end()), exact.end());
+  const std::vector<int> exact = exact_cells(t, missing, params.repair_rings, contradictory);
   if (!exact.empty()) {
     const InsideTest inside(surface);
-    for (std::size_t i : exact) {
-      const DtCell c = t.cells[i];
-      const DtPoint g = CGAL::centroid(c->vertex(0)->point(), c->vertex(1)->point(),
-                                       c->vertex(2)->point(), c->vertex(3)->point());
-      label[i] = inside.inside(Eigen::Vector3d(g.x(), g.y(), g.z())) ? kIn : kOut;
-      fixed[i] = 1;
+    for (int i : exact) {
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
+      for (int s : t.cell_vertex[static_cast<std::size_t>(i)]) g += vec(t, s) / 4;
+      label[static_cast<std::size_t>(i)] = inside.inside(g) ? kIn : kOut;
     }
   }
   stats.relabelled_cells = static_cast<int>(exact.size());
 
   // Flood fill across non-wall facets, breadth first from every labelled cell in index
-  // order (deterministic); exactly labelled cells keep their label.
-  std::deque<std::size_t> queue;
+  // order; exactly labelled cells keep their label. The labels do not depend on the order:
+  // every cell a fill reaches is connected without crossing a wall to its seeds, which all
+  // carry the same label on a consistent surface.
+  std::vector<int> queue;
+  queue.reserve(nc);
   for (std::size_t i = 0; i < nc; ++i)
-    if (label[i] != kUnknown) queue.push_back(i);
-  while (!queue.empty()) {
-    const std::size_t i = queue.front();
-    queue.pop_front();
-    const DtCell c = t.cells[i];
+    if (label[i] != kUnknown) queue.push_back(static_cast<int>(i));
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const auto i = static_cast<std::size_t>(queue[head]);
     for (int f = 0; f < 4; ++f) {
       if (wall[i] & (1u << f)) continue;
-      const DtCell n = c->neighbor(f);
-      if (n->info() < 0) continue;
-      const auto j = static_cast<std::size_t>(n->info());
-      if (label[j] == kUnknown) {
-        label[j] = label[i];
-        queue.push_back(j);
-      }
+      const int j = t.cell_neighbor[i][static_cast<std::size_t>(f)];
+      if (j < 0 || label[static_cast<std::size_t>(j)] != kUnknown) continue;
+      label[static_cast<std::size_t>(j)] = label[i];
+      queue.push_back(j);
     }
   }
   // Cells no flood reached lie in pockets between walls; hull cells without a wall touch
@@ -269,8 +310,15 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
     if (label[i] == kUnknown) label[i] = kOut;
   topology_figures(t, label, stats);
   stats.inside_volume_mm3 = 0;
-  for (std::size_t i = 0; i < nc; ++i)
-    if (label[i] == kIn) stats.inside_volume_mm3 += std::abs(t.dt.tetrahedron(t.cells[i]).volume());
+  for (std::size_t i = 0; i < nc; ++i) {
+    if (label[i] != kIn) continue;
+    const auto& v = t.cell_vertex[i];
+    const Eigen::Vector3d p0 = vec(t, v[0]);
+    Eigen::Matrix3d m;
+    for (int k = 1; k < 4; ++k)
+      m.row(k - 1) = (vec(t, v[static_cast<std::size_t>(k)]) - p0).transpose();
+    stats.inside_volume_mm3 += std::abs(m.determinant()) / 6.0;
+  }
   return label;
 }
 

@@ -1,53 +1,134 @@
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <numeric>
 
 #include "core/error.hpp"
 #include "voronoi/delaunay_detail.hpp"
 
 namespace rvmedial::detail {
 
-void build_triangulation(const TriangleMesh& surface, Triangulation& t) {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;  // info: sample index
+using Cb = CGAL::Triangulation_cell_base_with_info_3<
+    int, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;  // info: finite cell index
+using Delaunay = CGAL::Delaunay_triangulation_3<K, CGAL::Triangulation_data_structure_3<Vb, Cb>>;
+
+Point to_point(const Vec3& p) {
+  return {p[0], p[1], p[2]};
+}
+
+}  // namespace
+
+Triangulation build_triangulation(const TriangleMesh& surface) {
   const auto n = surface.vertices.rows();
   if (n < 4) throw InputError("the surface has fewer than 4 samples");
-  std::vector<std::pair<DtPoint, int>> pts;
-  pts.reserve(static_cast<std::size_t>(n));
+  if (n > kMaxSamples)
+    throw InputError("the surface has " + std::to_string(n) + " samples, more than the " +
+                     std::to_string(kMaxSamples) +
+                     " supported: use a coarser surface (--edge, in mm)");
+  Triangulation t;
+  t.point.resize(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i)
-    pts.emplace_back(
-        DtPoint(surface.vertices(i, 0), surface.vertices(i, 1), surface.vertices(i, 2)),
-        static_cast<int>(i));
-  // Range insertion sorts spatially; CGAL's symbolic perturbation makes the triangulation of
-  // cospherical points independent of the insertion order.
-  t.dt.insert(pts.begin(), pts.end());
-  if (t.dt.dimension() < 3) throw InputError("the surface samples are coplanar: there is no solid");
-  if (static_cast<Eigen::Index>(t.dt.number_of_vertices()) != n)
-    throw InputError("the surface has " +
-                     std::to_string(n - static_cast<Eigen::Index>(t.dt.number_of_vertices())) +
-                     " coincident samples");
-  t.vertex_of.resize(static_cast<std::size_t>(n));
-  for (DtVertex v : t.dt.finite_vertex_handles())
-    t.vertex_of[static_cast<std::size_t>(v->info())] = v;
-  for (DtCell c : t.dt.all_cell_handles()) c->info() = -1;
-  t.cells.clear();
-  t.cells.reserve(t.dt.number_of_finite_cells());
-  for (DtCell c : t.dt.finite_cell_handles()) {
-    c->info() = static_cast<int>(t.cells.size());
-    t.cells.push_back(c);
-  }
-  t.centre.resize(t.cells.size());
-  t.radius.resize(t.cells.size());
-  tbb::parallel_for(std::size_t{0}, t.cells.size(), [&](std::size_t i) {
-    const DtCell c = t.cells[i];
+    t.point[static_cast<std::size_t>(i)] = {surface.vertices(i, 0), surface.vertices(i, 1),
+                                            surface.vertices(i, 2)};
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  tbb::parallel_sort(order.begin(), order.end(), [&](int a, int b) {
+    return t.point[static_cast<std::size_t>(a)] < t.point[static_cast<std::size_t>(b)];
+  });
+  t.rank.resize(static_cast<std::size_t>(n));
+  for (std::size_t r = 0; r < order.size(); ++r)
+    t.rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
+  std::vector<Delaunay::Cell_handle> cells;
+  {
+    Delaunay dt;
+    std::vector<std::pair<Point, int>> pts;
+    pts.reserve(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < t.point.size(); ++i)
+      pts.emplace_back(to_point(t.point[i]), static_cast<int>(i));
+    // Range insertion sorts spatially; CGAL's symbolic perturbation makes the triangulation
+    // of cospherical points independent of the insertion order.
+    dt.insert(pts.begin(), pts.end());
+    if (dt.dimension() < 3) throw InputError("the surface samples are coplanar: there is no solid");
+    if (static_cast<Eigen::Index>(dt.number_of_vertices()) != n)
+      throw InputError("the surface has " +
+                       std::to_string(n - static_cast<Eigen::Index>(dt.number_of_vertices())) +
+                       " coincident samples");
+    cells.reserve(dt.number_of_finite_cells());
+    for (Delaunay::Cell_handle c : dt.finite_cell_handles()) {
+      c->info() = static_cast<int>(cells.size());
+      cells.push_back(c);
+    }
+    t.cell_vertex.resize(cells.size());
+    t.cell_neighbor.resize(cells.size());
+    tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t i) {
+      const Delaunay::Cell_handle c = cells[i];
+      for (int k = 0; k < 4; ++k) {
+        t.cell_vertex[i][static_cast<std::size_t>(k)] = c->vertex(k)->info();
+        const Delaunay::Cell_handle m = c->neighbor(k);
+        t.cell_neighbor[i][static_cast<std::size_t>(k)] = dt.is_infinite(m) ? -1 : m->info();
+      }
+    });
+  }  // the CGAL triangulation is no longer needed
+
+  const std::size_t nc = t.cell_vertex.size();
+  t.centre.resize(nc);
+  t.radius.resize(nc);
+  tbb::parallel_for(std::size_t{0}, nc, [&](std::size_t i) {
     // Points in lexicographic order, so that the rounding of the construction does not
     // depend on the order CGAL stores them in (shuffled input gives identical output).
-    std::array<DtPoint, 4> p{c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-                             c->vertex(3)->point()};
-    std::sort(p.begin(), p.end());
-    t.centre[i] = CGAL::circumcenter(p[0], p[1], p[2], p[3]);
-    t.radius[i] = std::sqrt(CGAL::squared_distance(t.centre[i], p[0]));
+    std::array<int, 4> v = t.cell_vertex[i];
+    std::sort(v.begin(), v.end(), [&](int a, int b) {
+      return t.rank[static_cast<std::size_t>(a)] < t.rank[static_cast<std::size_t>(b)];
+    });
+    const Point p0 = to_point(t.point[static_cast<std::size_t>(v[0])]);
+    const Point c = CGAL::circumcenter(p0, to_point(t.point[static_cast<std::size_t>(v[1])]),
+                                       to_point(t.point[static_cast<std::size_t>(v[2])]),
+                                       to_point(t.point[static_cast<std::size_t>(v[3])]));
+    t.centre[i] = {c.x(), c.y(), c.z()};
+    t.radius[i] = std::sqrt(CGAL::squared_distance(c, p0));
   });
+
+  t.vertex_cell_offsets.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (const auto& cv : t.cell_vertex)
+    for (int s : cv) ++t.vertex_cell_offsets[static_cast<std::size_t>(s) + 1];
+  std::partial_sum(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end(),
+                   t.vertex_cell_offsets.begin());
+  t.vertex_cells.resize(4 * nc);
+  std::vector<int> fill(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end() - 1);
+  for (std::size_t c = 0; c < nc; ++c)
+    for (int s : t.cell_vertex[c])
+      t.vertex_cells[static_cast<std::size_t>(fill[static_cast<std::size_t>(s)]++)] =
+          static_cast<int>(c);
+  return t;
+}
+
+std::pair<int, int> find_facet(const Triangulation& t, int a, int b, int c) {
+  for (int k = t.vertex_cell_offsets[static_cast<std::size_t>(a)];
+       k < t.vertex_cell_offsets[static_cast<std::size_t>(a) + 1]; ++k) {
+    const int cell = t.vertex_cells[static_cast<std::size_t>(k)];
+    const auto& v = t.cell_vertex[static_cast<std::size_t>(cell)];
+    int hits = 0, other = -1;
+    for (int i = 0; i < 4; ++i) {
+      const int s = v[static_cast<std::size_t>(i)];
+      if (s == a || s == b || s == c)
+        ++hits;
+      else
+        other = i;
+    }
+    if (hits == 3) return {cell, other};
+  }
+  return {-1, -1};
 }
 
 }  // namespace rvmedial::detail

@@ -1,11 +1,9 @@
-// Internal to the voronoi stage: the CGAL Delaunay triangulation and per-cell data.
-// Included by src/voronoi/*.cpp only (CGAL types stay out of public headers).
+// Internal to the voronoi stage: the Delaunay triangulation as flat arrays.
+// CGAL builds it (delaunay.cpp) and is then dropped: every later pass reads these arrays,
+// which is several times faster than walking CGAL's handles (cache-friendly, parallel).
 #pragma once
-#include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_cell_base_with_info_3.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
-
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/types.hpp"
@@ -13,34 +11,63 @@
 
 namespace rvmedial::detail {
 
-using DtKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using DtPoint = DtKernel::Point_3;
-using DtVb = CGAL::Triangulation_vertex_base_with_info_3<int, DtKernel>;  // info: sample index
-using DtCb = CGAL::Triangulation_cell_base_with_info_3<
-    int, DtKernel,
-    CGAL::Delaunay_triangulation_cell_base_3<DtKernel>>;  // info: cell index, -1 infinite
-using DtTds = CGAL::Triangulation_data_structure_3<DtVb, DtCb>;
-using Delaunay = CGAL::Delaunay_triangulation_3<DtKernel, DtTds>;
-using DtCell = Delaunay::Cell_handle;
-using DtVertex = Delaunay::Vertex_handle;
+using Vec3 = std::array<double, 3>;
 
 struct Triangulation {
-  Delaunay dt;
-  std::vector<DtCell> cells;        // finite cells; cells[i]->info() == i
-  std::vector<DtVertex> vertex_of;  // by sample index
-  std::vector<DtPoint> centre;      // circumcentre per finite cell
-  std::vector<double> radius;       // circumradius per finite cell, mm
+  std::vector<Vec3> point;  // per sample, mm
+  // Per sample: its place in the lexicographic (x, y, z) order of the points. Keys built
+  // from ranks order things by the points themselves, so that shuffled samples give the
+  // same diagram.
+  std::vector<int> rank;
+  // Finite cells, positively oriented (as CGAL stores them). cell_neighbor[c][i] is the
+  // cell across the facet opposite cell_vertex[c][i], or -1 for the infinite cells beyond
+  // the convex hull.
+  std::vector<std::array<int, 4>> cell_vertex;
+  std::vector<std::array<int, 4>> cell_neighbor;
+  std::vector<Vec3> centre;    // circumcentre per cell, mm
+  std::vector<double> radius;  // circumradius per cell, mm
+  // Cells at each sample: vertex_cells[vertex_cell_offsets[s] .. vertex_cell_offsets[s+1]).
+  std::vector<int> vertex_cell_offsets;
+  std::vector<int> vertex_cells;
+
+  int cell_count() const { return static_cast<int>(cell_vertex.size()); }
+  int sample_count() const { return static_cast<int>(point.size()); }
+  // Local index (0..3) of sample s in cell c, or -1.
+  int local(int c, int s) const {
+    const auto& v = cell_vertex[static_cast<std::size_t>(c)];
+    for (int i = 0; i < 4; ++i)
+      if (v[static_cast<std::size_t>(i)] == s) return i;
+    return -1;
+  }
+  // Local index in cell n of its neighbour c (n and c adjacent finite cells).
+  int mirror(int n, int c) const {
+    const auto& nb = cell_neighbor[static_cast<std::size_t>(n)];
+    for (int i = 0; i < 4; ++i)
+      if (nb[static_cast<std::size_t>(i)] == c) return i;
+    return -1;
+  }
 };
 
-// Delaunay triangulation of the mesh vertices, cells indexed, circumcentres computed.
-void build_triangulation(const TriangleMesh& surface, Triangulation& t);
+// Samples are limited to 2^21 so that three or four ranks pack into one 64-bit key.
+constexpr int kMaxSamples = 1 << 21;
 
-// Labels every finite cell inside (1) or outside (0) the solid bounded by `surface`.
+// Delaunay triangulation of the mesh vertices (CGAL, exact predicates), as flat arrays.
+Triangulation build_triangulation(const TriangleMesh& surface);
+
+// A cell having triangle (a, b, c) as a facet, and that facet's local index; (-1, -1) when
+// the triangle is not a Delaunay facet.
+std::pair<int, int> find_facet(const Triangulation& t, int a, int b, int c);
+
+// Labels every cell inside (1) or outside (0) the solid bounded by `surface`.
 // Surface triangles that are Delaunay facets are walls: a flood fill from their two sides
 // labels all cells, so the inside cells triangulate exactly the polyhedron whose boundary
 // is the surface. Around surface triangles that are not Delaunay facets the cells are
 // labelled by an exact test of their centroid instead. Fills the label figures of `stats`.
 std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface,
                               const VoronoiParams& params, VoronoiStats& stats);
+
+// Inner poles, umbrellas and umbrella radii of every sample (umbrellas.cpp).
+void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside,
+                         InnerVoronoi& out);
 
 }  // namespace rvmedial::detail

@@ -1,6 +1,8 @@
 #include "voronoi/voronoi.hpp"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
@@ -8,8 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
-
-#include <Eigen/Geometry>
 
 #include "core/error.hpp"
 #include "voronoi/delaunay_detail.hpp"
@@ -19,9 +19,12 @@ namespace rvmedial {
 namespace {
 
 using namespace detail;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using u128 = unsigned __int128;
 
-Eigen::Vector3d eig(const DtPoint& p) {
-  return {p.x(), p.y(), p.z()};
+K::Point_3 pt(const Triangulation& t, int s) {
+  const Vec3& p = t.point[static_cast<std::size_t>(s)];
+  return {p[0], p[1], p[2]};
 }
 
 int find_root(std::vector<int>& parent, int x) {
@@ -31,12 +34,24 @@ int find_root(std::vector<int>& parent, int x) {
   return x;
 }
 
-std::array<DtPoint, 4> cell_key(const Triangulation& t, int i) {
-  const DtCell c = t.cells[static_cast<std::size_t>(i)];
-  std::array<DtPoint, 4> p{c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-                           c->vertex(3)->point()};
-  std::sort(p.begin(), p.end());
-  return p;
+// The cell's four point ranks, sorted, packed: orders cells by their sorted points.
+u128 cell_key(const Triangulation& t, int c) {
+  std::array<int, 4> r{};
+  for (int k = 0; k < 4; ++k)
+    r[static_cast<std::size_t>(k)] = t.rank[static_cast<std::size_t>(
+        t.cell_vertex[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)])];
+  std::sort(r.begin(), r.end());
+  u128 key = 0;
+  for (int v : r) key = (key << 21) | static_cast<u128>(v);
+  return key;
+}
+
+// Concatenation of per-thread vectors (their order does not matter: callers sort).
+template <typename T>
+std::vector<T> gather(tbb::enumerable_thread_specific<std::vector<T>>& parts) {
+  std::vector<T> all;
+  for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  return all;
 }
 
 // Voronoi vertex id per inside cell (-1 for outside cells): cells that share one
@@ -44,54 +59,61 @@ std::array<DtPoint, 4> cell_key(const Triangulation& t, int i) {
 // cospherical samples give no zero-length Voronoi edges and no spurious facets.
 std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<char>& inside,
                                    VoronoiStats& stats, std::vector<int>& representative) {
-  const int nc = static_cast<int>(t.cells.size());
-  std::vector<int> parent(static_cast<std::size_t>(nc));
-  std::iota(parent.begin(), parent.end(), 0);
+  const int nc = t.cell_count();
   // The exact tests in parallel (bit f of cospherical[i]: cell i and its neighbour f share a
   // sphere), the unions in order.
   std::vector<unsigned char> cospherical(static_cast<std::size_t>(nc), 0);
   tbb::parallel_for(0, nc, [&](int i) {
     if (!inside[static_cast<std::size_t>(i)]) return;
-    const DtCell c = t.cells[static_cast<std::size_t>(i)];
+    const auto& v = t.cell_vertex[static_cast<std::size_t>(i)];
     for (int f = 0; f < 4; ++f) {
-      const DtCell n = c->neighbor(f);
-      const int j = n->info();
+      const int j = t.cell_neighbor[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)];
       if (j <= i || !inside[static_cast<std::size_t>(j)]) continue;
-      if (t.dt.side_of_sphere(c, n->vertex(n->index(c))->point()) == CGAL::ON_BOUNDARY)
+      const int q =
+          t.cell_vertex[static_cast<std::size_t>(j)][static_cast<std::size_t>(t.mirror(j, i))];
+      if (CGAL::side_of_oriented_sphere(pt(t, v[0]), pt(t, v[1]), pt(t, v[2]), pt(t, v[3]),
+                                        pt(t, q)) == CGAL::ON_ORIENTED_BOUNDARY)
         cospherical[static_cast<std::size_t>(i)] |= static_cast<unsigned char>(1u << f);
     }
   });
+  std::vector<int> parent(static_cast<std::size_t>(nc));
+  std::iota(parent.begin(), parent.end(), 0);
   for (int i = 0; i < nc; ++i)
     for (int f = 0; f < 4; ++f)
       if (cospherical[static_cast<std::size_t>(i)] & (1u << f)) {
         const int a = find_root(parent, i),
-                  b = find_root(parent, t.cells[static_cast<std::size_t>(i)]->neighbor(f)->info());
+                  b = find_root(
+                      parent,
+                      t.cell_neighbor[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)]);
         parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
       }
-  // One representative per class, the cell with the smallest sorted vertex tuple, and
-  // vertex ids in that order: canonical, whatever order CGAL stores cells in.
-  std::vector<std::array<DtPoint, 4>> key(static_cast<std::size_t>(nc));
+  // One representative per class, the cell with the smallest sorted point tuple, and vertex
+  // ids in that order: canonical, whatever order CGAL stores cells in.
+  std::vector<u128> key(static_cast<std::size_t>(nc), 0);
   tbb::parallel_for(0, nc, [&](int i) {
     if (inside[static_cast<std::size_t>(i)]) key[static_cast<std::size_t>(i)] = cell_key(t, i);
   });
-  auto less = [&](int a, int b) {
-    return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
-  };
   std::vector<int> best(static_cast<std::size_t>(nc), -1);
   for (int i = 0; i < nc; ++i) {
     if (!inside[static_cast<std::size_t>(i)]) continue;
     const auto r = static_cast<std::size_t>(find_root(parent, i));
-    if (best[r] < 0 || less(i, best[r])) best[r] = i;
+    if (best[r] < 0 || key[static_cast<std::size_t>(i)] < key[static_cast<std::size_t>(best[r])])
+      best[r] = i;
     if (static_cast<int>(r) != i) ++stats.merged_cells;
   }
-  representative.clear();
+  std::vector<std::pair<u128, int>> order;
+  order.reserve(static_cast<std::size_t>(nc));
   for (int i = 0; i < nc; ++i)
-    if (inside[static_cast<std::size_t>(i)] && find_root(parent, i) == i)
-      representative.push_back(best[static_cast<std::size_t>(i)]);
-  tbb::parallel_sort(representative.begin(), representative.end(), less);
+    if (inside[static_cast<std::size_t>(i)] && parent[static_cast<std::size_t>(i)] == i)
+      order.emplace_back(key[static_cast<std::size_t>(best[static_cast<std::size_t>(i)])],
+                         best[static_cast<std::size_t>(i)]);
+  tbb::parallel_sort(order.begin(), order.end());
+  representative.resize(order.size());
   std::vector<int> class_id(static_cast<std::size_t>(nc), -1);
-  for (std::size_t k = 0; k < representative.size(); ++k)
-    class_id[static_cast<std::size_t>(find_root(parent, representative[k]))] = static_cast<int>(k);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    representative[k] = order[k].second;
+    class_id[static_cast<std::size_t>(find_root(parent, order[k].second))] = static_cast<int>(k);
+  }
   std::vector<int> vertex(static_cast<std::size_t>(nc), -1);
   for (int i = 0; i < nc; ++i)
     if (inside[static_cast<std::size_t>(i)])
@@ -100,177 +122,152 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
   return vertex;
 }
 
+constexpr int kEdgeEnds[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                                 {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+
+// The Voronoi polygon dual to local edge e of cell c: the vertex ids of the cells around
+// the edge, in circulation order, consecutive repeats removed, from the smallest id and in
+// the direction of its smaller neighbour. False when a cell around the edge is outside or
+// has a smaller index than c (each edge is taken from its smallest cell only).
+bool facet_ring(const Triangulation& t, const std::vector<int>& vertex, int c, int e,
+                std::vector<int>& ring) {
+  ring.clear();
+  const auto& cv = t.cell_vertex[static_cast<std::size_t>(c)];
+  const int a = cv[static_cast<std::size_t>(kEdgeEnds[e][0])],
+            b = cv[static_cast<std::size_t>(kEdgeEnds[e][1])];
+  int shared = cv[static_cast<std::size_t>(kEdgeEnds[e][2])];
+  int cur = c;
+  do {
+    const int id = vertex[static_cast<std::size_t>(cur)];
+    if (ring.empty() || ring.back() != id) ring.push_back(id);
+    // Leave through the other facet at edge ab; the next cell shares it.
+    const auto& v = t.cell_vertex[static_cast<std::size_t>(cur)];
+    int out = -1, next_shared = -1;
+    for (int k = 0; k < 4; ++k) {
+      const int s = v[static_cast<std::size_t>(k)];
+      if (s == shared)
+        out = k;
+      else if (s != a && s != b)
+        next_shared = s;
+    }
+    const int next = t.cell_neighbor[static_cast<std::size_t>(cur)][static_cast<std::size_t>(out)];
+    if (next < c || vertex[static_cast<std::size_t>(next)] < 0) return false;  // also next == -1
+    shared = next_shared;
+    cur = next;
+  } while (cur != c);
+  while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+  if (ring.size() < 3) return true;
+  std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end()), ring.end());
+  if (ring.back() < ring[1]) std::reverse(ring.begin() + 1, ring.end());
+  return true;
+}
+
 // Voronoi facets dual to Delaunay edges all of whose cells are inside, sorted by their
 // generator points (not sample indices, so that shuffled samples give the same order).
 void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerVoronoi& out) {
-  std::vector<Delaunay::Edge> edges(t.dt.finite_edges_begin(), t.dt.finite_edges_end());
-  const std::size_t ne = edges.size();
-  // Ring of edge e into `ring` (vertex ids, consecutive repeats removed, canonical start and
-  // direction); false when a cell around e is outside.
-  auto ring_of = [&](std::size_t e, std::vector<int>& ring) {
-    ring.clear();
-    auto c = t.dt.incident_cells(edges[e]), done = c;
-    do {
-      const int id = c->info() < 0 ? -1 : vertex[static_cast<std::size_t>(c->info())];
-      if (id < 0) return false;
-      if (ring.empty() || ring.back() != id) ring.push_back(id);
-    } while (++c != done);
-    while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-    if (ring.size() < 3) return true;
-    std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end()), ring.end());
-    if (ring.back() < ring[1]) std::reverse(ring.begin() + 1, ring.end());
-    return true;
+  struct Found {
+    std::uint64_t key;  // generator ranks (smaller, larger)
+    int slot;           // 6 * cell + local edge
+    int size;           // ring size, 0 when degenerate
   };
-  // Two parallel passes (sizes, then rings into one flat buffer), each edge in its own slot.
-  std::vector<int> size(ne, -1);  // -1 not inner, 0 degenerate
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ne),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      std::vector<int> ring;
-                      for (std::size_t e = r.begin(); e != r.end(); ++e)
-                        if (ring_of(e, ring))
-                          size[e] = ring.size() >= 3 ? static_cast<int>(ring.size()) : 0;
-                    });
-  std::vector<std::size_t> kept;
-  for (std::size_t e = 0; e < ne; ++e) {
-    if (size[e] > 0)
-      kept.push_back(e);
-    else if (size[e] == 0)
-      ++out.stats.degenerate_facets;
-  }
-  auto key = [&](std::size_t e) {
-    return std::minmax(edges[e].first->vertex(edges[e].second)->point(),
-                       edges[e].first->vertex(edges[e].third)->point());
-  };
-  std::vector<std::pair<std::pair<DtPoint, DtPoint>, std::size_t>> order(kept.size());
-  tbb::parallel_for(std::size_t{0}, kept.size(), [&](std::size_t i) {
-    order[i] = {key(kept[i]), kept[i]};
-  });
-  tbb::parallel_sort(order.begin(), order.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-  out.generators.resize(order.size());
-  out.ring_offsets.assign(order.size() + 1, 0);
-  for (std::size_t f = 0; f < order.size(); ++f)
-    out.ring_offsets[f + 1] = out.ring_offsets[f] + size[order[f].second];
+  tbb::enumerable_thread_specific<std::vector<Found>> parts;
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, t.cell_count()), [&](const tbb::blocked_range<int>& r) {
+        std::vector<int> ring;
+        auto& found = parts.local();
+        for (int c = r.begin(); c != r.end(); ++c) {
+          if (vertex[static_cast<std::size_t>(c)] < 0) continue;
+          for (int e = 0; e < 6; ++e) {
+            if (!facet_ring(t, vertex, c, e, ring)) continue;
+            const auto& cv = t.cell_vertex[static_cast<std::size_t>(c)];
+            const auto ra = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(
+                           cv[static_cast<std::size_t>(kEdgeEnds[e][0])])]),
+                       rb = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(
+                           cv[static_cast<std::size_t>(kEdgeEnds[e][1])])]);
+            found.push_back({(std::min(ra, rb) << 32) | std::max(ra, rb), 6 * c + e,
+                             ring.size() >= 3 ? static_cast<int>(ring.size()) : 0});
+          }
+        }
+      });
+  std::vector<Found> all = gather(parts);
+  const auto degenerate =
+      std::stable_partition(all.begin(), all.end(), [](const Found& f) { return f.size > 0; });
+  out.stats.degenerate_facets = static_cast<int>(all.end() - degenerate);
+  all.erase(degenerate, all.end());
+  tbb::parallel_sort(all.begin(), all.end(),
+                     [](const Found& a, const Found& b) { return a.key < b.key; });
+  const std::size_t nf = all.size();
+  out.generators.resize(nf);
+  out.ring_offsets.assign(nf + 1, 0);
+  for (std::size_t f = 0; f < nf; ++f) out.ring_offsets[f + 1] = out.ring_offsets[f] + all[f].size;
   out.ring.resize(static_cast<std::size_t>(out.ring_offsets.back()));
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size()),
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       std::vector<int> ring;
                       for (std::size_t f = r.begin(); f != r.end(); ++f) {
-                        const Delaunay::Edge& e = edges[order[f].second];
-                        ring_of(order[f].second, ring);
+                        const int c = all[f].slot / 6, e = all[f].slot % 6;
+                        facet_ring(t, vertex, c, e, ring);
                         std::copy(ring.begin(), ring.end(), out.ring.begin() + out.ring_offsets[f]);
-                        const int p = e.first->vertex(e.second)->info(),
-                                  q = e.first->vertex(e.third)->info();
+                        const auto& cv = t.cell_vertex[static_cast<std::size_t>(c)];
+                        const int p = cv[static_cast<std::size_t>(kEdgeEnds[e][0])],
+                                  q = cv[static_cast<std::size_t>(kEdgeEnds[e][1])];
                         out.generators[f] = {std::min(p, q), std::max(p, q)};
                       }
                     });
-  out.stats.inner_facets = static_cast<int>(order.size());
+  out.stats.inner_facets = static_cast<int>(nf);
 }
 
-// Inner poles, and umbrellas: the Delaunay facets at p whose dual Voronoi edge crosses the
-// plane through p perpendicular to the pole vector (Dey & Zhao's cocone surface at p).
-void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside,
-                         const TriangleMesh& surface, InnerVoronoi& out) {
-  const std::size_t ns = t.vertex_of.size();
-  out.inner_pole.resize(static_cast<Eigen::Index>(ns), 3);
-  std::vector<double> best(ns, -1.0);
-  for (std::size_t i = 0; i < t.cells.size(); ++i) {
-    if (!inside[i]) continue;
-    for (int k = 0; k < 4; ++k) {
-      const DtVertex v = t.cells[i]->vertex(k);
-      const auto s = static_cast<std::size_t>(v->info());
-      const double d = CGAL::squared_distance(v->point(), t.centre[i]);
-      if (d > best[s]) {
-        best[s] = d;
-        out.inner_pole.row(static_cast<Eigen::Index>(s)) = eig(t.centre[i]).transpose();
+// Every Voronoi edge between two inside vertices, smaller id first, sorted, unique: bucketed
+// by the smaller id, each small bucket sorted.
+std::vector<std::array<int, 2>> voronoi_edges(const Triangulation& t,
+                                              const std::vector<int>& vertex, int vertex_count) {
+  std::vector<int> offsets(static_cast<std::size_t>(vertex_count) + 1, 0);
+  auto for_each_pair = [&](auto&& visit) {
+    for (int c = 0; c < t.cell_count(); ++c) {
+      const int a = vertex[static_cast<std::size_t>(c)];
+      if (a < 0) continue;
+      for (int j : t.cell_neighbor[static_cast<std::size_t>(c)]) {
+        const int b = j < 0 ? -1 : vertex[static_cast<std::size_t>(j)];
+        if (b > a) visit(a, b);
       }
     }
-  }
-  std::vector<Eigen::Vector3d> axis(ns);  // unit, from p towards its inner pole
-  for (std::size_t s = 0; s < ns; ++s) {
-    const Eigen::Vector3d p = surface.vertices.row(static_cast<Eigen::Index>(s)).transpose();
-    if (best[s] > 0)
-      axis[s] = (out.inner_pole.row(static_cast<Eigen::Index>(s)).transpose() - p).normalized();
-    else {
-      axis[s] =
-          Eigen::Vector3d::UnitZ();  // no inside cell at p: cannot happen for a closed surface
-      out.inner_pole.row(static_cast<Eigen::Index>(s)) = p.transpose();
-    }
-  }
-
-  // Per facet (in parallel, one slot each): its unit normal, circumradius, and which of its
-  // three samples have it in their umbrella; then a scatter into per-sample lists.
-  const std::vector<Delaunay::Facet> facets(t.dt.finite_facets_begin(), t.dt.finite_facets_end());
-  struct FacetData {
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    double radius = 0;
-    std::array<int, 3> sample{-1, -1, -1};  // samples whose umbrella holds the facet, or -1
   };
-  std::vector<FacetData> data(facets.size());
-  tbb::parallel_for(std::size_t{0}, facets.size(), [&](std::size_t fi) {
-    DtCell c = facets[fi].first;
-    int opp = facets[fi].second;
-    DtCell m = c->neighbor(opp);
-    if (c->info() < 0) {  // keep the finite cell in c
-      std::swap(c, m);
-      opp = c->index(m);
-    }
-    std::array<DtPoint, 3> tri{c->vertex((opp + 1) % 4)->point(), c->vertex((opp + 2) % 4)->point(),
-                               c->vertex((opp + 3) % 4)->point()};
-    std::sort(tri.begin(), tri.end());  // order-independent rounding (only |n . u| is used)
-    const DtPoint &a = tri[0], &b = tri[1], &d = tri[2];
-    const Eigen::Vector3d A = eig(a), B = eig(b), D = eig(d);
-    Eigen::Vector3d normal = (B - A).cross(D - A);
-    const double len = normal.norm();
-    if (len == 0) return;
-    normal /= len;
-    const Eigen::Vector3d c1 = eig(t.centre[static_cast<std::size_t>(c->info())]);
-    // Voronoi edge: segment to the neighbour's circumcentre, or a ray away from c's apex.
-    const bool ray = m->info() < 0;
-    const Eigen::Vector3d c2 =
-        ray ? Eigen::Vector3d::Zero() : eig(t.centre[static_cast<std::size_t>(m->info())]);
-    Eigen::Vector3d ray_dir = normal;
-    if (ray && ray_dir.dot(eig(c->vertex(opp)->point()) - A) > 0) ray_dir = -ray_dir;
-    FacetData& out_f = data[fi];
-    out_f.normal = normal;
-    out_f.radius = std::sqrt(CGAL::squared_radius(a, b, d));
-    for (int k = 1; k <= 3; ++k) {
-      const int sidx = c->vertex((opp + k) % 4)->info();
-      const Eigen::Vector3d p = surface.vertices.row(sidx).transpose();
-      const Eigen::Vector3d& n = axis[static_cast<std::size_t>(sidx)];
-      const double s1 = (c1 - p).dot(n);
-      const bool crosses =
-          ray ? (s1 == 0 || (s1 > 0) != (ray_dir.dot(n) > 0)) : (s1 * (c2 - p).dot(n) <= 0);
-      if (crosses) out_f.sample[static_cast<std::size_t>(k - 1)] = sidx;
-    }
+  for_each_pair([&](int a, int) { ++offsets[static_cast<std::size_t>(a) + 1]; });
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<int> other(static_cast<std::size_t>(offsets.back()));
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for_each_pair([&](int a, int b) {
+      other[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = b;
+    });
+  }
+  std::vector<int> distinct(static_cast<std::size_t>(vertex_count) + 1, 0);
+  tbb::parallel_for(0, vertex_count, [&](int a) {
+    const auto b = other.begin() + offsets[static_cast<std::size_t>(a)],
+               e = other.begin() + offsets[static_cast<std::size_t>(a) + 1];
+    std::sort(b, e);
+    distinct[static_cast<std::size_t>(a) + 1] = static_cast<int>(std::unique(b, e) - b);
   });
-  out.umbrella_radius.assign(ns, 0.0);
-  out.umbrella_offsets.assign(ns + 1, 0);
-  for (const FacetData& f : data)
-    for (int sidx : f.sample)
-      if (sidx >= 0) ++out.umbrella_offsets[static_cast<std::size_t>(sidx) + 1];
-  for (std::size_t i = 0; i < ns; ++i) out.umbrella_offsets[i + 1] += out.umbrella_offsets[i];
-  out.umbrella_normals.resize(out.umbrella_offsets.back(), 3);
-  std::vector<int> fill(out.umbrella_offsets.begin(), out.umbrella_offsets.end() - 1);
-  for (const FacetData& f : data)
-    for (int sidx : f.sample) {
-      if (sidx < 0) continue;
-      out.umbrella_normals.row(fill[static_cast<std::size_t>(sidx)]++) = f.normal.transpose();
-      out.umbrella_radius[static_cast<std::size_t>(sidx)] =
-          std::max(out.umbrella_radius[static_cast<std::size_t>(sidx)], f.radius);
-    }
+  std::partial_sum(distinct.begin(), distinct.end(), distinct.begin());
+  std::vector<std::array<int, 2>> edges(static_cast<std::size_t>(distinct.back()));
+  tbb::parallel_for(0, vertex_count, [&](int a) {
+    for (int k = 0;
+         k < distinct[static_cast<std::size_t>(a) + 1] - distinct[static_cast<std::size_t>(a)]; ++k)
+      edges[static_cast<std::size_t>(distinct[static_cast<std::size_t>(a)] + k)] = {
+          a, other[static_cast<std::size_t>(offsets[static_cast<std::size_t>(a)] + k)]};
+  });
+  return edges;
 }
 
 }  // namespace
 
 InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
   if (params.repair_rings < 1) throw ParameterError("repair rings must be >= 1");
-  Triangulation t;
   const auto start = std::chrono::steady_clock::now();
-  build_triangulation(surface, t);
+  const Triangulation t = build_triangulation(surface);
   InnerVoronoi out;
-  out.stats.delaunay_vertices = static_cast<int>(t.dt.number_of_vertices());
-  out.stats.delaunay_cells = static_cast<int>(t.cells.size());
+  out.stats.delaunay_vertices = t.sample_count();
+  out.stats.delaunay_cells = t.cell_count();
   out.stats.delaunay_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   auto lap = [&, last = std::chrono::steady_clock::now()](double& slot) mutable {
@@ -284,29 +281,19 @@ InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
   const std::vector<int> vertex = merge_cospherical(t, inside, out.stats, representative);
   out.vertices.resize(static_cast<Eigen::Index>(representative.size()), 3);
   out.radius.resize(representative.size());
+  out.vertex_samples.resize(representative.size());
   for (std::size_t v = 0; v < representative.size(); ++v) {
     const auto cell = static_cast<std::size_t>(representative[v]);
-    out.vertices.row(static_cast<Eigen::Index>(v)) = eig(t.centre[cell]).transpose();
+    for (int k = 0; k < 3; ++k)
+      out.vertices(static_cast<Eigen::Index>(v), k) = t.centre[cell][static_cast<std::size_t>(k)];
     out.radius[v] = t.radius[cell];
-    std::array<int, 4> s{};
-    for (int k = 0; k < 4; ++k) s[static_cast<std::size_t>(k)] = t.cells[cell]->vertex(k)->info();
-    out.vertex_samples.push_back(s);
+    out.vertex_samples[v] = t.cell_vertex[cell];
   }
   lap(out.stats.merge_seconds);
   inner_facets(t, vertex, out);
-  for (std::size_t i = 0; i < t.cells.size(); ++i) {
-    if (vertex[i] < 0) continue;
-    for (int f = 0; f < 4; ++f) {
-      const int j = t.cells[i]->neighbor(f)->info();
-      if (j < 0 || vertex[static_cast<std::size_t>(j)] < 0) continue;
-      const int a = vertex[i], b = vertex[static_cast<std::size_t>(j)];
-      if (a < b) out.edges.push_back({a, b});
-    }
-  }
-  tbb::parallel_sort(out.edges.begin(), out.edges.end());
-  out.edges.erase(std::unique(out.edges.begin(), out.edges.end()), out.edges.end());
+  out.edges = voronoi_edges(t, vertex, static_cast<int>(representative.size()));
   lap(out.stats.facets_seconds);
-  poles_and_umbrellas(t, inside, surface, out);
+  poles_and_umbrellas(t, inside, out);
   lap(out.stats.umbrella_seconds);
   return out;
 }

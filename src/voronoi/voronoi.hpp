@@ -21,19 +21,20 @@ struct VoronoiStats {
   int delaunay_cells = 0;        // finite tetrahedra
   int inside_cells = 0;          // tetrahedra labelled inside the solid
   double inside_volume_mm3 = 0;  // their total volume (equals the surface's when labels are right)
-  int missing_surface_triangles = 0;      // surface triangles that are not Delaunay facets
-  int relabelled_cells = 0;               // cells labelled by the exact centroid test instead
-  int merged_cells = 0;                   // cells merged into a cospherical neighbour's vertex
-  int inner_facets = 0;                   // Voronoi facets whose every vertex is inside
-  int degenerate_facets = 0;              // facets collapsed to fewer than three vertices
-  int solid_euler_characteristic = 0;     // V - E + F - T of the inside tetrahedra
-  int boundary_euler_characteristic = 0;  // of the inside region's boundary surface
-  bool boundary_manifold = false;         // the inside region's boundary is a closed 2-manifold
-  double delaunay_seconds = 0;            // time of the Delaunay triangulation alone
-  double labels_seconds = 0;              // inside/outside labels and their topology check
-  double merge_seconds = 0;               // cospherical merging
-  double facets_seconds = 0;              // inner facets and edges
-  double umbrella_seconds = 0;            // poles and umbrellas
+  int missing_surface_triangles = 0;   // surface triangles that are not Delaunay facets
+  int relabelled_cells = 0;            // cells labelled by the exact centroid test instead
+  int merged_cells = 0;                // cells merged into a cospherical neighbour's vertex
+  int inner_facets = 0;                // Voronoi facets whose every vertex is inside
+  int degenerate_facets = 0;           // facets collapsed to fewer than three vertices
+  int solid_euler_characteristic = 0;  // V - E + F - T of the inside tetrahedra
+  // Of the inside region's boundary surface; both Euler figures are 0 unless it is manifold.
+  int boundary_euler_characteristic = 0;
+  bool boundary_manifold = false;  // the inside region's boundary is a closed 2-manifold
+  double delaunay_seconds = 0;     // time of the Delaunay triangulation alone
+  double labels_seconds = 0;       // inside/outside labels and their topology check
+  double merge_seconds = 0;        // cospherical merging
+  double facets_seconds = 0;       // inner facets and edges
+  double umbrella_seconds = 0;     // poles and umbrellas
 };
 
 // The part of the Voronoi diagram inside the solid.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/allocator.hpp"
 #include "medial/medial.hpp"
 #include "phantom/phantom.hpp"
 #include "surface/surface.hpp"
@@ -77,4 +78,9 @@ BENCHMARK(BM_MedialStage)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  rvmedial::keep_freed_memory();  // as the CLI does (both sides of the ratio alike)
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}

@@ -2,12 +2,14 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "core/allocator.hpp"
 #include "core/error.hpp"
 #include "io/image_io.hpp"
 #include "io/mesh_io.hpp"
 
 int main(int argc, char** argv) {
   using namespace rvmedial;
+  keep_freed_memory();
   // Library diagnostics become exceptions with messages of our own; no VTK pop-up output.
   io::silence_itk_output();
   io::silence_vtk_output();

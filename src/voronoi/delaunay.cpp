@@ -65,9 +65,9 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
                        std::to_string(n - static_cast<Eigen::Index>(dt.number_of_vertices())) +
                        " coincident samples");
     cells.reserve(dt.number_of_finite_cells());
-    for (Delaunay::Cell_handle c : dt.finite_cell_handles()) {
-      c->info() = static_cast<int>(cells.size());
-      cells.push_back(c);
+    for (Delaunay::Cell_handle c : dt.all_cell_handles()) {
+      c->info() = dt.is_infinite(c) ? -1 : static_cast<int>(cells.size());
+      if (c->info() >= 0) cells.push_back(c);
     }
     t.cell_vertex.resize(cells.size());
     t.cell_neighbor.resize(cells.size());
@@ -75,8 +75,7 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
       const Delaunay::Cell_handle c = cells[i];
       for (int k = 0; k < 4; ++k) {
         t.cell_vertex[i][static_cast<std::size_t>(k)] = c->vertex(k)->info();
-        const Delaunay::Cell_handle m = c->neighbor(k);
-        t.cell_neighbor[i][static_cast<std::size_t>(k)] = dt.is_infinite(m) ? -1 : m->info();
+        t.cell_neighbor[i][static_cast<std::size_t>(k)] = c->neighbor(k)->info();  // -1: infinite
       }
     });
   }  // the CGAL triangulation is no longer needed

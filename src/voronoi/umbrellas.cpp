@@ -5,8 +5,8 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <numeric>
 #include <cmath>
+#include <numeric>
 
 #include <Eigen/Geometry>
 
@@ -59,7 +59,8 @@ std::vector<Eigen::Vector3d> inner_poles(const Triangulation& t, const std::vect
 // Facet f of cell c: its three samples in rank order (order-independent rounding).
 std::array<int, 3> facet_samples(const Triangulation& t, int c, int f) {
   const auto& v = t.cell_vertex[static_cast<std::size_t>(c)];
-  std::array<int, 3> s{v[static_cast<std::size_t>((f + 1) % 4)], v[static_cast<std::size_t>((f + 2) % 4)],
+  std::array<int, 3> s{v[static_cast<std::size_t>((f + 1) % 4)],
+                       v[static_cast<std::size_t>((f + 2) % 4)],
                        v[static_cast<std::size_t>((f + 3) % 4)]};
   std::sort(s.begin(), s.end(), [&](int a, int b) {
     return t.rank[static_cast<std::size_t>(a)] < t.rank[static_cast<std::size_t>(b)];
@@ -115,7 +116,9 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
     in_umbrella[static_cast<std::size_t>(c)] = bits;
   });
   // Normal and circumradius once per umbrella facet (any of its samples), in cell order.
-  auto has_facet = [&](int c, int f) { return ((in_umbrella[static_cast<std::size_t>(c)] >> (3 * f)) & 7u) != 0; };
+  auto has_facet = [&](int c, int f) {
+    return ((in_umbrella[static_cast<std::size_t>(c)] >> (3 * f)) & 7u) != 0;
+  };
   std::vector<int> first_facet(static_cast<std::size_t>(nc) + 1, 0);
   for (int c = 0; c < nc; ++c) {
     int n = 0;
@@ -134,7 +137,8 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
         return K::Point_3(p[0], p[1], p[2]);
       };
       facet_normal[static_cast<std::size_t>(slot)] = unit_normal(t, tri);
-      facet_radius[static_cast<std::size_t>(slot)] = std::sqrt(CGAL::squared_radius(P(0), P(1), P(2)));
+      facet_radius[static_cast<std::size_t>(slot)] =
+          std::sqrt(CGAL::squared_radius(P(0), P(1), P(2)));
       ++slot;
     }
   });
@@ -152,19 +156,24 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
         if (facet_normal[static_cast<std::size_t>(slot)].squaredNorm() > 0)
           for (int k = 0; k < 3; ++k)
             if (bits & (1u << (3 * f + k)))
-              visit(t.cell_vertex[static_cast<std::size_t>(c)][static_cast<std::size_t>((f + 1 + k) % 4)], slot);
+              visit(t.cell_vertex[static_cast<std::size_t>(c)]
+                                 [static_cast<std::size_t>((f + 1 + k) % 4)],
+                    slot);
         ++slot;
       }
     }
   };
   out.umbrella_offsets.assign(static_cast<std::size_t>(ns) + 1, 0);
-  for_each_umbrella_facet([&](int s, int) { ++out.umbrella_offsets[static_cast<std::size_t>(s) + 1]; });
-  std::partial_sum(out.umbrella_offsets.begin(), out.umbrella_offsets.end(), out.umbrella_offsets.begin());
+  for_each_umbrella_facet(
+      [&](int s, int) { ++out.umbrella_offsets[static_cast<std::size_t>(s) + 1]; });
+  std::partial_sum(out.umbrella_offsets.begin(), out.umbrella_offsets.end(),
+                   out.umbrella_offsets.begin());
   out.umbrella_normals.resize(out.umbrella_offsets.back(), 3);
   out.umbrella_radius.assign(static_cast<std::size_t>(ns), 0.0);
   std::vector<int> fill(out.umbrella_offsets.begin(), out.umbrella_offsets.end() - 1);
   for_each_umbrella_facet([&](int s, int slot) {
-    out.umbrella_normals.row(fill[static_cast<std::size_t>(s)]++) = facet_normal[static_cast<std::size_t>(slot)].transpose();
+    out.umbrella_normals.row(fill[static_cast<std::size_t>(s)]++) =
+        facet_normal[static_cast<std::size_t>(slot)].transpose();
     double& radius = out.umbrella_radius[static_cast<std::size_t>(s)];
     radius = std::max(radius, facet_radius[static_cast<std::size_t>(slot)]);
   });

@@ -21,8 +21,12 @@ add_library(rvmedial_lib STATIC
   voronoi/voronoi.cpp
   voronoi/umbrellas.cpp
   medial/complex_edges.cpp
+  medial/collapse.cpp
   medial/medial.cpp
   medial/reconstruction.cpp
+  scaffold/prune.cpp
+  scaffold/curves.cpp
+  scaffold/scaffold.cpp
   phantom/phantom.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

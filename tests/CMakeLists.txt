@@ -21,6 +21,7 @@ rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp)
 add_dependencies(test_cli rvmedial)
 rvmedial_test(test_voronoi voronoi/test_voronoi.cpp)
 rvmedial_test(test_medial medial/test_medial_analytic.cpp medial/test_medial_properties.cpp)
+rvmedial_test(test_scaffold scaffold/test_scaffold_shapes.cpp scaffold/test_scaffold_units.cpp)
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
 add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp)

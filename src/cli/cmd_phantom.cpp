@@ -1,6 +1,8 @@
 // rvmedial phantom: analytic test solids as label volumes.
 #include <iostream>
 
+#include <optional>
+
 #include "cli/common.hpp"
 #include "core/error.hpp"
 #include "io/image_io.hpp"
@@ -22,12 +24,13 @@ void register_phantom(CLI::App& app, int& exit_code) {
   struct Opts {
     std::string shape = "ellipsoid", output;
     std::vector<double> spacing{0.5, 0.5, 0.5}, centre{0, 0, 0}, size;
-    double radius = 5, major = 30, minor = 10;
+    std::optional<double> radius;
+    double major = 30, minor = 10;
   };
   auto opts = std::make_shared<Opts>();
-  cmd->add_option("--shape", opts->shape, "ellipsoid | rounded-box | torus")
+  cmd->add_option("--shape", opts->shape, "ellipsoid | rounded-box | torus | rounded-prism")
       ->capture_default_str()
-      ->check(CLI::IsMember({"ellipsoid", "rounded-box", "torus"}));
+      ->check(CLI::IsMember({"ellipsoid", "rounded-box", "torus", "rounded-prism"}));
   cmd->add_option("--spacing", opts->spacing, "Voxel size X,Y,Z, mm")
       ->delimiter(',')
       ->expected(3)
@@ -42,8 +45,8 @@ void register_phantom(CLI::App& app, int& exit_code) {
          "(default 30,20,12), mm")
       ->delimiter(',')
       ->expected(3);
-  cmd->add_option("--radius", opts->radius, "Rounded box: offset radius r, mm")
-      ->capture_default_str();
+  cmd->add_option("--radius", opts->radius,
+                  "Rounded box and prism: offset radius r, mm (the prism's default is 4)");
   cmd->add_option("--major", opts->major, "Torus: R, centre to tube axis, mm")
       ->capture_default_str();
   cmd->add_option("--minor", opts->minor, "Torus: r, tube radius, mm")->capture_default_str();
@@ -60,7 +63,7 @@ void register_phantom(CLI::App& app, int& exit_code) {
       else
         p.box_half = vec3(opts->size, "--size");
     }
-    p.box_radius = opts->radius;
+    if (opts->radius) p.box_radius = p.prism_radius = *opts->radius;
     p.torus_major = opts->major;
     p.torus_minor = opts->minor;
     const LabelImage img = make_phantom(p);

@@ -13,9 +13,41 @@ PhantomShape parse_phantom_shape(const std::string& name) {
   if (name == "ellipsoid") return PhantomShape::Ellipsoid;
   if (name == "rounded-box") return PhantomShape::RoundedBox;
   if (name == "torus") return PhantomShape::Torus;
+  if (name == "rounded-prism") return PhantomShape::RoundedPrism;
   throw ParameterError("unknown phantom shape '" + name +
-                       "' (expected ellipsoid, rounded-box or torus)");
+                       "' (expected ellipsoid, rounded-box, torus or rounded-prism)");
 }
+
+namespace {
+
+// Distance in the plane from q to the triangle (0 inside).
+double distance_to_triangle(const std::array<Eigen::Vector2d, 3>& t, const Eigen::Vector2d& q) {
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a[0] * b[1] - a[1] * b[0];
+  };
+  const double orientation = cross(t[1] - t[0], t[2] - t[0]) > 0 ? 1.0 : -1.0;
+  bool inside = true;
+  double best = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector2d& a = t[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d& b = t[static_cast<std::size_t>((i + 1) % 3)];
+    if (orientation * cross(b - a, q - a) < 0) inside = false;
+    const double u = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (q - (a + u * (b - a))).norm());
+  }
+  return inside ? 0.0 : best;
+}
+
+double triangle_area(const std::array<Eigen::Vector2d, 3>& t) {
+  const Eigen::Vector2d u = t[1] - t[0], v = t[2] - t[0];
+  return 0.5 * std::abs(u[0] * v[1] - u[1] * v[0]);
+}
+
+double triangle_perimeter(const std::array<Eigen::Vector2d, 3>& t) {
+  return (t[1] - t[0]).norm() + (t[2] - t[1]).norm() + (t[0] - t[2]).norm();
+}
+
+}  // namespace
 
 bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
   const Eigen::Vector3d d = x - p.centre;
@@ -29,6 +61,11 @@ bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
     case PhantomShape::Torus: {
       const double q = std::hypot(d[0], d[1]) - p.torus_major;
       return q * q + d[2] * d[2] <= p.torus_minor * p.torus_minor;
+    }
+    case PhantomShape::RoundedPrism: {
+      const double along = std::max(std::abs(d[0]) - p.prism_half_length, 0.0);
+      const double across = distance_to_triangle(p.prism_triangle, Eigen::Vector2d(d[1], d[2]));
+      return along * along + across * across <= p.prism_radius * p.prism_radius;
     }
   }
   return false;
@@ -46,6 +83,14 @@ double phantom_volume_mm3(const PhantomParams& p) {
     }
     case PhantomShape::Torus:
       return 2 * M_PI * M_PI * p.torus_major * p.torus_minor * p.torus_minor;
+    case PhantomShape::RoundedPrism: {
+      // Steiner: V + S r + M r^2 + 4/3 pi r^3, M = sum over edges of length x exterior
+      // angle / 2: the long edges' exterior angles sum to 2 pi, the cap edges' are pi / 2.
+      const double L = p.prism_half_length, r = p.prism_radius, A = triangle_area(p.prism_triangle),
+                   per = triangle_perimeter(p.prism_triangle);
+      const double S = 2 * A + per * 2 * L, M = 2 * M_PI * L + M_PI * per / 2;
+      return A * 2 * L + S * r + M * r * r + 4.0 / 3.0 * M_PI * r * r * r;
+    }
   }
   return 0;
 }
@@ -60,6 +105,12 @@ Eigen::Vector3d phantom_half_extent(const PhantomParams& p) {
       const double R = p.torus_major + p.torus_minor;
       return Eigen::Vector3d(R, R, p.torus_minor);
     }
+    case PhantomShape::RoundedPrism: {
+      Eigen::Vector3d h(p.prism_half_length, 0, 0);
+      for (const Eigen::Vector2d& v : p.prism_triangle)
+        h.tail<2>() = h.tail<2>().cwiseMax(v.cwiseAbs());
+      return h.array() + p.prism_radius;
+    }
   }
   return Eigen::Vector3d::Zero();
 }
@@ -67,7 +118,8 @@ Eigen::Vector3d phantom_half_extent(const PhantomParams& p) {
 LabelImage make_phantom(const PhantomParams& p) {
   if (!(p.spacing.array() > 0).all()) throw ParameterError("phantom spacing must be > 0 mm");
   if ((p.semi_axes.array() <= 0).any() || (p.box_half.array() <= 0).any() || p.box_radius < 0 ||
-      p.torus_minor <= 0 || p.torus_major <= p.torus_minor)
+      p.torus_minor <= 0 || p.torus_major <= p.torus_minor || p.prism_half_length <= 0 ||
+      p.prism_radius < 0 || triangle_area(p.prism_triangle) <= 0)
     throw ParameterError("phantom dimensions must be positive (and torus R > r)");
   const Eigen::Vector3d half = phantom_half_extent(p).array() + p.margin_mm;
   // Bounding box of the solid's box in grid coordinates (the grid may be oblique).

@@ -1,13 +1,14 @@
 // Analytic test solids voxelised as label volumes. The tests and `rvmedial phantom` use
 // the same generators; the solids are axis-aligned in physical (LPS) space around `centre`.
 #pragma once
+#include <array>
 #include <string>
 
 #include "core/types.hpp"
 
 namespace rvmedial {
 
-enum class PhantomShape { Ellipsoid, RoundedBox, Torus };
+enum class PhantomShape { Ellipsoid, RoundedBox, Torus, RoundedPrism };
 
 struct PhantomParams {
   PhantomShape shape = PhantomShape::Ellipsoid;
@@ -19,11 +20,18 @@ struct PhantomParams {
   double box_radius = 5;                                     // rounded box offset r, mm
   double torus_major = 30;                                   // torus R (centre to tube axis), mm
   double torus_minor = 10;                                   // torus r (tube radius), mm
-  double margin_mm = 4;                                      // background around the solid, mm
-  int label = 1;                                             // label value of the solid
+  // Rounded prism: the r-offset (radius prism_radius) of the triangle prism_triangle (in the
+  // y-z plane, mm) extruded over x in [-prism_half_length, prism_half_length].
+  std::array<Eigen::Vector2d, 3> prism_triangle{Eigen::Vector2d(-20, -10), Eigen::Vector2d(20, -10),
+                                                Eigen::Vector2d(0, 16)};
+  double prism_half_length = 25;  // mm
+  double prism_radius = 4;        // mm
+  double margin_mm = 4;           // background around the solid, mm
+  int label = 1;                  // label value of the solid
 };
 
-// Parses "ellipsoid", "rounded-box" or "torus"; throws ParameterError otherwise.
+// Parses "ellipsoid", "rounded-box", "torus" or "rounded-prism"; throws ParameterError
+// otherwise.
 PhantomShape parse_phantom_shape(const std::string& name);
 
 // True when the physical point lies inside the solid.

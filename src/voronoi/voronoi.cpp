@@ -11,6 +11,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <Eigen/Geometry>
+
 #include "core/error.hpp"
 #include "voronoi/delaunay_detail.hpp"
 
@@ -52,6 +54,88 @@ std::vector<T> gather(tbb::enumerable_thread_specific<std::vector<T>>& parts) {
   std::vector<T> all;
   for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
   return all;
+}
+
+// An inside cell whose four points are numerically coplanar (grid-aligned samples on two
+// faces of a box: a rectangle, which is also concyclic) has an ill-defined circumcentre that
+// rounding throws anywhere, though its neighbours' are sound. Such cells (volume below 1e-12
+// of the cube of their longest edge, a centre that is not finite, or a radius above half the
+// samples' bounding-box diagonal, which no inner ball can have) get the mean of their sound
+// inside neighbours' centres (sorted, so that the rounding is canonical), in rounds so that
+// runs of them are filled from their ends; a cell with no sound inside cell near it keeps
+// its centroid. The topology is unchanged; the radius is the mean distance to the four points.
+int reposition_slivers(Triangulation& t, const std::vector<char>& inside) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const Vec3& p : t.point)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[static_cast<std::size_t>(k)]);
+      hi[k] = std::max(hi[k], p[static_cast<std::size_t>(k)]);
+    }
+  const double limit = 0.5 * (hi - lo).norm();
+  auto vec = [&](int s) {
+    const Vec3& p = t.point[static_cast<std::size_t>(s)];
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  std::vector<char> bad(static_cast<std::size_t>(t.cell_count()), 0);
+  std::vector<int> fix;
+  for (int c = 0; c < t.cell_count(); ++c) {
+    if (!inside[static_cast<std::size_t>(c)]) continue;
+    const auto& v = t.cell_vertex[static_cast<std::size_t>(c)];
+    const Eigen::Vector3d a = vec(v[0]), b = vec(v[1]), d = vec(v[2]), e = vec(v[3]);
+    double longest = 0;
+    for (const Eigen::Vector3d& x : {a, b, d, e})
+      for (const Eigen::Vector3d& y : {a, b, d, e}) longest = std::max(longest, (x - y).norm());
+    const double volume6 = std::abs((b - a).cross(d - a).dot(e - a));
+    const Vec3& x = t.centre[static_cast<std::size_t>(c)];
+    if (volume6 < 1e-12 * longest * longest * longest || !std::isfinite(x[0]) ||
+        !std::isfinite(x[1]) || !std::isfinite(x[2]) ||
+        !(t.radius[static_cast<std::size_t>(c)] <= limit)) {
+      bad[static_cast<std::size_t>(c)] = 1;
+      fix.push_back(c);
+    }
+  }
+  for (std::vector<int> left = fix; !left.empty();) {
+    std::vector<std::pair<int, Vec3>> moved;
+    std::vector<int> still;
+    for (int c : left) {
+      std::vector<Vec3> good;
+      for (int n : t.cell_neighbor[static_cast<std::size_t>(c)])
+        if (n >= 0 && inside[static_cast<std::size_t>(n)] && !bad[static_cast<std::size_t>(n)])
+          good.push_back(t.centre[static_cast<std::size_t>(n)]);
+      if (good.empty()) {
+        still.push_back(c);
+        continue;
+      }
+      std::sort(good.begin(), good.end());
+      Vec3 m{0, 0, 0};
+      for (const Vec3& g : good)
+        for (int k = 0; k < 3; ++k)
+          m[static_cast<std::size_t>(k)] +=
+              g[static_cast<std::size_t>(k)] / static_cast<double>(good.size());
+      moved.emplace_back(c, m);
+    }
+    if (moved.empty()) {  // no sound neighbour anywhere near: the centroid
+      for (int c : still) {
+        Vec3 m{0, 0, 0};
+        for (int s : t.cell_vertex[static_cast<std::size_t>(c)])
+          for (int k = 0; k < 3; ++k)
+            m[static_cast<std::size_t>(k)] +=
+                t.point[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)] / 4;
+        moved.emplace_back(c, m);
+      }
+      still.clear();
+    }
+    for (const auto& [c, m] : moved) {
+      t.centre[static_cast<std::size_t>(c)] = m;
+      double r = 0;
+      for (int s : t.cell_vertex[static_cast<std::size_t>(c)])
+        r += (vec(s) - Eigen::Vector3d(m[0], m[1], m[2])).norm() / 4;
+      t.radius[static_cast<std::size_t>(c)] = r;
+      bad[static_cast<std::size_t>(c)] = 0;
+    }
+    left.swap(still);
+  }
+  return static_cast<int>(fix.size());
 }
 
 // Voronoi vertex id per inside cell (-1 for outside cells): cells that share one
@@ -264,7 +348,7 @@ std::vector<std::array<int, 2>> voronoi_edges(const Triangulation& t,
 InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
   if (params.repair_rings < 1) throw ParameterError("repair rings must be >= 1");
   const auto start = std::chrono::steady_clock::now();
-  const Triangulation t = build_triangulation(surface);
+  Triangulation t = build_triangulation(surface);
   InnerVoronoi out;
   out.stats.delaunay_vertices = t.sample_count();
   out.stats.delaunay_cells = t.cell_count();
@@ -277,6 +361,7 @@ InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
   };
   const std::vector<char> inside = label_cells(t, surface, params, out.stats);
   lap(out.stats.labels_seconds);
+  out.stats.repositioned_cells = reposition_slivers(t, inside);
   std::vector<int> representative;
   const std::vector<int> vertex = merge_cospherical(t, inside, out.stats, representative);
   out.vertices.resize(static_cast<Eigen::Index>(representative.size()), 3);

@@ -24,6 +24,7 @@ struct VoronoiStats {
   int missing_surface_triangles = 0;   // surface triangles that are not Delaunay facets
   int relabelled_cells = 0;            // cells labelled by the exact centroid test instead
   int merged_cells = 0;                // cells merged into a cospherical neighbour's vertex
+  int repositioned_cells = 0;          // inside slivers whose far circumcentre was replaced
   int inner_facets = 0;                // Voronoi facets whose every vertex is inside
   int degenerate_facets = 0;           // facets collapsed to fewer than three vertices
   int solid_euler_characteristic = 0;  // V - E + F - T of the inside tetrahedra

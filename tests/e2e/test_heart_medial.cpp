@@ -1,5 +1,6 @@
 // The medial axis of every phase of the example heart, from labels and from meshes: the RV
-// is a solid ball, so its medial axis must be one component with Euler characteristic 1.
+// is a solid ball, so its medial axis must be one component with Euler characteristic 1,
+// before and after the scaffold stage's pruning.
 // Slow: CTest label "e2e".
 #include <gtest/gtest.h>
 
@@ -7,7 +8,9 @@
 
 #include "io/image_io.hpp"
 #include "io/mesh_io.hpp"
+#include "scaffold/scaffold.hpp"
 #include "support/pipeline.hpp"
+#include "support/scaffold_checks.hpp"
 
 namespace rvmedial {
 namespace {
@@ -26,11 +29,20 @@ void expect_ball_topology(const testing::MedialRun& r, const char* what, int pha
   EXPECT_EQ(t.euler_characteristic, 1);
   const ReconstructionError e = reconstruction_error(r.complex, r.surface, r.voronoi.inner_pole);
   EXPECT_LT(e.relative, 0.01);
+  // The scaffold: pruning keeps the topology; every edge one class, every face one sheet.
+  const Scaffold s = scaffold(r.complex, r.surface);
+  testing::expect_consistent(s);
+  const ComplexTopology tp = topology(s.complex);
+  EXPECT_EQ(tp.components, 1);
+  EXPECT_EQ(tp.euler_characteristic, 1);
+  const ScaffoldCounts n = s.counts();
   std::printf(
       "%s phase %02d: %d faces, %d bare edges, %d kept for topology, Euler %d, %d component(s), "
-      "reconstruction %.2f %%\n",
+      "reconstruction %.2f %%; scaffold: pruned %d faces, %d sheets, %d rims, %d seams, %d A1A3, "
+      "%d A1^4\n",
       what, phase, t.faces, t.bare_edges, r.complex.stats.kept_for_topology, t.euler_characteristic,
-      t.components, 100 * e.relative);
+      t.components, 100 * e.relative, s.stats.pruned_faces, n.sheets, n.rim_curves, n.seam_curves,
+      n.a1a3_points, n.a14_points);
 }
 
 class HeartMedial : public ::testing::TestWithParam<int> {};

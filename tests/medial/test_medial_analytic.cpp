@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "phantom/phantom.hpp"
+#include "scaffold/scaffold.hpp"
 #include "support/analytic_medial.hpp"
 #include "support/pipeline.hpp"
 
@@ -99,11 +100,11 @@ TEST(MedialAnalytic, EllipsoidThickSlices) {
 }
 
 // The core circle is 1D, so the Voronoi axis is a thin band around it. The ratio condition
-// (rho = 8) also keeps short fins in the equatorial plane on the outer side: there the
-// chords pq between samples above and below the equator pass |pq| > rho rho_p from about
-// 14 degrees up, and their bisector facet reaches about 1.4 mm outwards (1.25 % of the
-// diagonal at 1 mm sampling; finer sampling makes the fins longer). The pruning of noise
-// sheets (issue 4) removes them; until then the test holds 99.9 % of the vertices to 1 %.
+// (rho = 8) also keeps short fins in the equatorial plane on the outer side: chords pq
+// between samples above and below the equator pass |pq| > rho rho_p from about 14 degrees
+// up, and their bisector facets reach about 1.4 mm outwards (1.25 % of the diagonal at 1 mm
+// sampling). Their spokes are 24-39 degrees apart, so the scaffold stage's pruning (45
+// degrees) removes them: the pruned axis holds every vertex within 1 % of the diagonal.
 TEST(MedialAnalytic, TorusCoreCircle) {
   PhantomParams p;
   p.shape = PhantomShape::Torus;
@@ -115,17 +116,20 @@ TEST(MedialAnalytic, TorusCoreCircle) {
   const ComplexTopology t = topology(r.complex);
   EXPECT_EQ(t.euler_characteristic, 0);
   EXPECT_EQ(t.components, 1);
-  std::vector<double> d;
-  for (Eigen::Index i = 0; i < r.complex.vertices.rows(); ++i)
-    d.push_back(testing::distance_to_circle(r.complex.vertices.row(i).transpose(), p.centre, 30) /
-                r.diagonal);
-  std::sort(d.begin(), d.end());
-  const double q999 = d[static_cast<std::size_t>(0.999 * static_cast<double>(d.size()))];
-  EXPECT_LT(q999, 0.01);
-  EXPECT_LT(d.back(), 0.015);
-  std::printf(
-      "torus: 99.9 %% of vertices within %.2f %%, worst %.2f %% of the diagonal; %d faces\n",
-      100 * q999, 100 * d.back(), t.faces);
+  auto worst = [&](const MedialComplex& c) {
+    double d = 0;
+    for (Eigen::Index i = 0; i < c.vertices.rows(); ++i)
+      d = std::max(d, testing::distance_to_circle(c.vertices.row(i).transpose(), p.centre, 30));
+    return d / r.diagonal;
+  };
+  const MedialComplex pruned = prune(r.complex, r.surface, ScaffoldParams{});
+  const ComplexTopology tp = topology(pruned);
+  EXPECT_EQ(tp.euler_characteristic, 0);
+  EXPECT_EQ(tp.components, 1);
+  EXPECT_LT(worst(pruned), 0.01);
+  EXPECT_LT(worst(r.complex), 0.015);  // before pruning: the fins
+  std::printf("torus: worst vertex %.2f %% of the diagonal (%.2f %% before pruning); %d faces\n",
+              100 * worst(pruned), 100 * worst(r.complex), tp.faces);
 }
 
 }  // namespace

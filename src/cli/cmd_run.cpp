@@ -34,6 +34,7 @@ struct PhaseOutcome {
 struct RunParams {
   SurfaceParams surface;
   MedialParams medial;
+  ScaffoldParams scaffold;
 };
 
 nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params,
@@ -51,25 +52,40 @@ nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params
     rethrow_with_context(e, phase.source);
   }
   const double t_voronoi_medial = medial_clock.seconds();
+  Scaffold sc;
+  try {
+    sc = scaffold(ma, s.mesh, params.scaffold);
+  } catch (const Error& e) {
+    rethrow_with_context(e, phase.source);
+  }
+  // The report's medial axis is the pruned one, as written to medial.vtp.
   Stopwatch rec_clock;
-  const ReconstructionError rec = reconstruction_error(ma, s.mesh, vor.inner_pole);
+  const ReconstructionError rec = reconstruction_error(sc.complex, s.mesh, vor.inner_pole);
   const double t_reconstruction = rec_clock.seconds();
+  nlohmann::json medial_json = io::medial_report(sc.complex, topology(sc.complex), rec, vor.stats);
+  medial_json["before_pruning"] = {{"vertices", ma.vertex_count()}, {"faces", ma.face_count()}};
   nlohmann::json report{
       {"version", RVMEDIAL_VERSION},
       {"input", {{"source", phase.source}, {"kind", phase.data.index() == 0 ? "labels" : "mesh"}}},
       {"parameters",
-       {{"surface", io::to_json(params.surface)}, {"medial", io::to_json(params.medial)}}},
+       {{"surface", io::to_json(params.surface)},
+        {"medial", io::to_json(params.medial)},
+        {"scaffold", io::to_json(params.scaffold)}}},
       {"surface", io::surface_report(s, measure_mesh(s.mesh))},
-      {"medial", io::medial_report(ma, topology(ma), rec, vor.stats)},
+      {"medial", medial_json},
+      {"scaffold", io::scaffold_report(sc)},
       {"timings_s",
        {{"read", read_seconds},
         {"surface", t_surface},
         {"delaunay", vor.stats.delaunay_seconds},
         {"medial", t_voronoi_medial - vor.stats.delaunay_seconds},
+        {"scaffold", sc.stats.seconds},
         {"reconstruction", t_reconstruction}}},
   };
   write_surface(s, dir / "surface.vtp");
-  write_medial(ma, dir / "medial.vtp");
+  write_medial(sc, dir / "medial.vtp");
+  write_scaffold(sc, dir / "scaffold.vtp");
+  io::write_json(io::scaffold_graph(sc), dir / "scaffold.json");
   io::write_json(report, dir / "report.json");
   return report;
 }
@@ -94,6 +110,7 @@ void register_run(CLI::App& app, int& exit_code) {
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
   add_surface_options(*cmd, opts->params.surface);
   add_medial_options(*cmd, opts->params.medial);
+  add_scaffold_options(*cmd, opts->params.scaffold);
   add_read_options(*cmd, opts->read);
   cmd->callback([opts, &exit_code] {
     Stopwatch total;
@@ -122,12 +139,15 @@ void register_run(CLI::App& app, int& exit_code) {
             const auto& m = o.report["medial"];
             std::fprintf(stderr,
                          "rvmedial: [%s] %s: %d samples, %.2f ml; medial axis %d faces, Euler %d, "
-                         "%d component(s), reconstruction error %.2f %% (%.2f s)\n",
+                         "%d component(s), reconstruction error %.2f %%; %d sheets, %d seams "
+                         "(%.2f s)\n",
                          o.dir.c_str(), phase.source.c_str(),
                          o.report["surface"]["samples"].get<int>(),
                          o.report["surface"]["volume_ml"].get<double>(), m["faces"].get<int>(),
                          m["euler_characteristic"].get<int>(), m["components"].get<int>(),
-                         100 * m["reconstruction_error"].get<double>(), clock.seconds());
+                         100 * m["reconstruction_error"].get<double>(),
+                         o.report["scaffold"]["counts"]["sheets"].get<int>(),
+                         o.report["scaffold"]["counts"]["seam_curves"].get<int>(), clock.seconds());
           }
         } catch (const OutputError&) {
           throw;  // the output folder is unusable: nothing else can succeed either
@@ -152,6 +172,7 @@ void register_run(CLI::App& app, int& exit_code) {
         p["medial_euler_characteristic"] = o.report["medial"]["euler_characteristic"];
         p["medial_components"] = o.report["medial"]["components"];
         p["reconstruction_error"] = o.report["medial"]["reconstruction_error"];
+        p["scaffold"] = o.report["scaffold"]["counts"];
       }
       summary["phases"].push_back(p);
     }

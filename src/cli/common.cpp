@@ -74,15 +74,63 @@ void write_surface(const Surface& s, const std::filesystem::path& path) {
   io::write_vtp(content, path);
 }
 
-void write_medial(const MedialComplex& c, const std::filesystem::path& path) {
+void write_medial(const Scaffold& s, const std::filesystem::path& path) {
+  const MedialComplex& c = s.complex;
   std::vector<int> triangle_face;
   const TriangleMesh mesh = triangulate(c, &triangle_face);
   io::PolyDataContent content;
   content.mesh = &mesh;
+  std::vector<double> kind, sheet, cell_sheet;
+  for (int v = 0; v < c.vertex_count(); ++v) {
+    kind.push_back(static_cast<double>(s.vertex_kind[static_cast<std::size_t>(v)]));
+    sheet.push_back(s.vertex_sheet(v));
+  }
+  for (int f : triangle_face) cell_sheet.push_back(s.face_sheet[static_cast<std::size_t>(f)]);
   content.point_data.push_back({"radius", c.radius, 1, false});
+  content.point_data.push_back({"kind", kind, 1, true});
+  content.point_data.push_back({"sheet", sheet, 1, true});
   content.cell_data.push_back(
       {"face", std::vector<double>(triangle_face.begin(), triangle_face.end()), 1, true});
+  content.cell_data.push_back({"sheet", cell_sheet, 1, true});
   io::write_vtp(content, path);
+}
+
+void write_scaffold(const Scaffold& s, const std::filesystem::path& path) {
+  io::PolyDataContent content;
+  content.points = &s.complex.vertices;
+  std::vector<double> kind, curve, point;
+  for (std::size_t p = 0; p < s.points.size(); ++p) {
+    content.verts.push_back(s.points[p].vertex);
+    kind.push_back(static_cast<double>(s.points[p].kind));
+    curve.push_back(-1);
+    point.push_back(static_cast<double>(p));
+  }
+  for (std::size_t k = 0; k < s.curves.size(); ++k) {
+    std::vector<int> line = s.curves[k].vertices;
+    if (s.curves[k].closed) line.push_back(line.front());
+    content.lines.push_back(std::move(line));
+    kind.push_back(static_cast<double>(s.curves[k].kind));
+    curve.push_back(static_cast<double>(k));
+    point.push_back(-1);
+  }
+  std::vector<double> radius(s.complex.radius.begin(), s.complex.radius.end());
+  content.point_data.push_back({"radius", radius, 1, false});
+  content.cell_data.push_back({"kind", kind, 1, true});
+  content.cell_data.push_back({"curve", curve, 1, true});
+  content.cell_data.push_back({"point", point, 1, true});
+  io::write_vtp(content, path);
+}
+
+void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p) {
+  cmd.add_option("--prune-angle", p.prune_angle_deg,
+                 "Pruning: faces whose spokes are closer than this go, from free rims "
+                 "(degrees; 0 turns it off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 179.9));
+  cmd.add_option("--junction-radius", p.junction_radius,
+                 "Junction points gather what lies within this many sample spacings")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace rvmedial::cli

@@ -179,19 +179,32 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
   vtkNew<vtkPolyData> poly;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkCellArray> cells, verts, lines;
+  const RowMatrix3d* V = content.mesh ? &content.mesh->vertices : content.points;
+  if (V) {
+    points->SetNumberOfPoints(V->rows());
+    for (Eigen::Index i = 0; i < V->rows(); ++i)
+      points->SetPoint(i, (*V)(i, 0), (*V)(i, 1), (*V)(i, 2));
+  }
   if (content.mesh) {
-    const auto& V = content.mesh->vertices;
     const auto& T = content.mesh->triangles;
-    points->SetNumberOfPoints(V.rows());
-    for (Eigen::Index i = 0; i < V.rows(); ++i) points->SetPoint(i, V(i, 0), V(i, 1), V(i, 2));
     for (Eigen::Index t = 0; t < T.rows(); ++t) {
       const vtkIdType ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
       cells->InsertNextCell(3, ids);
     }
   }
+  for (int v : content.verts) {
+    const vtkIdType id = v;
+    verts->InsertNextCell(1, &id);
+  }
+  for (const auto& line : content.lines) {
+    std::vector<vtkIdType> ids(line.begin(), line.end());
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
   poly->SetPoints(points);
   poly->SetPolys(cells);
+  if (!content.verts.empty()) poly->SetVerts(verts);
+  if (!content.lines.empty()) poly->SetLines(lines);
   if (content.normals) {
     vtkNew<vtkDoubleArray> n;
     n->SetName("Normals");
@@ -214,6 +227,59 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
     if (writer->Write() != 1 || trap.failed)
       throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
   });
+}
+
+namespace {
+
+std::vector<VtpArrayInfo> arrays_of(vtkFieldData* data) {
+  std::vector<VtpArrayInfo> out;
+  for (int i = 0; i < data->GetNumberOfArrays(); ++i) {
+    vtkDataArray* a = data->GetArray(i);
+    if (!a) continue;
+    VtpArrayInfo info;
+    info.name = a->GetName() ? a->GetName() : "";
+    info.tuples = a->GetNumberOfTuples();
+    double range[2] = {0, 0};
+    if (info.tuples > 0) a->GetRange(range, 0);
+    info.min = range[0];
+    info.max = range[1];
+    out.push_back(info);
+  }
+  return out;
+}
+
+const VtpArrayInfo* find_array(const std::vector<VtpArrayInfo>& v, const std::string& name) {
+  for (const auto& a : v)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+}  // namespace
+
+const VtpArrayInfo* VtpInfo::point_array(const std::string& name) const {
+  return find_array(point_data, name);
+}
+const VtpArrayInfo* VtpInfo::cell_array(const std::string& name) const {
+  return find_array(cell_data, name);
+}
+
+VtpInfo inspect_vtp(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
+  vtkNew<vtkXMLPolyDataReader> reader;
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.string().c_str());
+  reader->Update();
+  if (trap.failed)
+    throw InputError(path.string() + ": cannot read VTK PolyData (" + trap.message + ")");
+  vtkPolyData* poly = reader->GetOutput();
+  VtpInfo info;
+  info.points = poly->GetNumberOfPoints();
+  info.verts = poly->GetNumberOfVerts();
+  info.lines = poly->GetNumberOfLines();
+  info.polys = poly->GetNumberOfPolys();
+  info.point_data = arrays_of(poly->GetPointData());
+  info.cell_data = arrays_of(poly->GetCellData());
+  return info;
 }
 
 }  // namespace rvmedial::io

@@ -36,8 +36,13 @@ struct NamedArray {
   bool integer = false;  // written as Int32 instead of Float64
 };
 
+// Points with triangles, polylines and vertex cells. Cell data run over the vertex cells
+// first, then the polylines, then the triangles (VTK's order).
 struct PolyDataContent {
-  const TriangleMesh* mesh = nullptr;  // triangles (may be null for pure polylines)
+  const TriangleMesh* mesh = nullptr;   // points and triangles
+  const RowMatrix3d* points = nullptr;  // the points when there is no mesh
+  std::vector<int> verts;               // vertex cells (point ids)
+  std::vector<std::vector<int>> lines;  // polylines (point ids)
   const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>* normals = nullptr;
   std::vector<NamedArray> point_data;
   std::vector<NamedArray> cell_data;
@@ -45,5 +50,19 @@ struct PolyDataContent {
 
 // Writes VTK XML PolyData (binary, zlib-compressed), atomically.
 void write_vtp(const PolyDataContent& content, const std::filesystem::path& path);
+
+// What a VTK XML PolyData file holds, read back with VTK's own reader (for checks).
+struct VtpArrayInfo {
+  std::string name;
+  long long tuples = 0;
+  double min = 0, max = 0;  // over the first component
+};
+struct VtpInfo {
+  long long points = 0, verts = 0, lines = 0, polys = 0;
+  std::vector<VtpArrayInfo> point_data, cell_data;
+  const VtpArrayInfo* point_array(const std::string& name) const;
+  const VtpArrayInfo* cell_array(const std::string& name) const;
+};
+VtpInfo inspect_vtp(const std::filesystem::path& path);
 
 }  // namespace rvmedial::io

@@ -54,8 +54,79 @@ nlohmann::json medial_report(const MedialComplex& c, const ComplexTopology& t,
         {"boundary_manifold", v.boundary_manifold},
         {"surface_triangles_not_delaunay", v.missing_surface_triangles},
         {"cells_labelled_exactly", v.relabelled_cells},
-        {"cospherical_cells_merged", v.merged_cells}}},
+        {"cospherical_cells_merged", v.merged_cells},
+        {"flat_cells_repositioned", v.repositioned_cells}}},
   };
+}
+
+namespace {
+
+nlohmann::json counts_json(const ScaffoldCounts& n) {
+  return {{"sheets", n.sheets},
+          {"rim_curves", n.rim_curves},
+          {"seam_curves", n.seam_curves},
+          {"a1a3_points", n.a1a3_points},
+          {"a14_points", n.a14_points}};
+}
+
+const char* kind_name(EdgeKind k) {
+  return k == EdgeKind::Rim        ? "rim"
+         : k == EdgeKind::Seam     ? "seam"
+         : k == EdgeKind::Interior ? "interior"
+                                   : "bare";
+}
+
+}  // namespace
+
+nlohmann::json scaffold_report(const Scaffold& s) {
+  return {{"counts", counts_json(s.counts())},
+          {"pruned_faces", s.stats.pruned_faces},
+          {"pruned_area_mm2", s.stats.pruned_area_mm2},
+          {"pruned_edges", s.stats.pruned_edges},
+          {"junction_radius_mm", s.stats.junction_radius_mm},
+          {"seam_ends_off_rim", s.stats.seam_ends_off_rim}};
+}
+
+nlohmann::json scaffold_graph(const Scaffold& s) {
+  nlohmann::json points = nlohmann::json::array(), curves = nlohmann::json::array(),
+                 sheets = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const ScaffoldPoint& p = s.points[i];
+    points.push_back({{"id", i},
+                      {"kind", p.kind == PointKind::A14 ? "A1^4" : "A1A3"},
+                      {"position_mm", to_json(p.position)},
+                      {"radius_mm", p.radius},
+                      {"vertex", p.vertex},
+                      {"curves", p.curves}});
+  }
+  for (std::size_t i = 0; i < s.curves.size(); ++i) {
+    const ScaffoldCurve& c = s.curves[i];
+    curves.push_back({{"id", i},
+                      {"kind", kind_name(c.kind)},
+                      {"closed", c.closed},
+                      {"end_points", {c.end_points[0], c.end_points[1]}},
+                      {"length_mm", c.length_mm},
+                      {"sheets", c.sheets},
+                      {"vertices", c.vertices}});
+  }
+  for (std::size_t i = 0; i < s.sheets.size(); ++i) {
+    const ScaffoldSheet& sh = s.sheets[i];
+    sheets.push_back({{"id", i},
+                      {"faces", sh.faces},
+                      {"area_mm2", sh.area_mm2},
+                      {"mean_radius_mm", sh.mean_radius_mm},
+                      {"curves", sh.curves},
+                      {"neighbours", sh.neighbours}});
+  }
+  return {{"version", RVMEDIAL_VERSION},
+          {"counts", counts_json(s.counts())},
+          {"points", points},
+          {"curves", curves},
+          {"sheets", sheets}};
+}
+
+nlohmann::json to_json(const ScaffoldParams& p) {
+  return {{"prune_angle_deg", p.prune_angle_deg}, {"junction_radius", p.junction_radius}};
 }
 
 nlohmann::json to_json(const MedialParams& p) {

@@ -5,6 +5,7 @@
 #include "core/mesh_measures.hpp"
 #include "medial/medial.hpp"
 #include "medial/reconstruction.hpp"
+#include "scaffold/scaffold.hpp"
 #include "surface/surface.hpp"
 
 namespace rvmedial::io {
@@ -19,8 +20,16 @@ nlohmann::json surface_report(const Surface& s, const MeshMeasures& m);
 nlohmann::json medial_report(const MedialComplex& c, const ComplexTopology& t,
                              const ReconstructionError& r, const VoronoiStats& v);
 
+// "scaffold": counts (sheets, rim_curves, seam_curves, a1a3_points, a14_points) and what the
+// pruning removed.
+nlohmann::json scaffold_report(const Scaffold& s);
+
+// scaffold.json: counts, then the graph: points, curves, sheets (ids are array indices).
+nlohmann::json scaffold_graph(const Scaffold& s);
+
 // The parameters, so that a report says how it was made.
 nlohmann::json to_json(const SurfaceParams& p);
 nlohmann::json to_json(const MedialParams& p);
+nlohmann::json to_json(const ScaffoldParams& p);
 
 }  // namespace rvmedial::io

@@ -36,8 +36,7 @@ class FaceQueue {
  private:
   const std::vector<double>* priority_;
   std::deque<int> fifo_;
-  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
-                      std::greater<>>
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>>
       heap_;
 };
 
@@ -170,13 +169,15 @@ MedialComplex extract(const ComplexSource& s, const CollapseResult& kept,
   }
   for (const auto& e : kept.bare_edges) out.bare_edges.push_back({use(e[0]), use(e[1])});
   for (std::size_t i = 0; i < nv; ++i)
-    if (kept.vertex_alive[i] && remap[i] < 0) out.isolated_vertices.push_back(use(static_cast<int>(i)));
+    if (kept.vertex_alive[i] && remap[i] < 0)
+      out.isolated_vertices.push_back(use(static_cast<int>(i)));
   out.vertices.resize(static_cast<Eigen::Index>(kept_vertices.size()), 3);
   out.radius.resize(kept_vertices.size());
   out.vertex_samples.resize(kept_vertices.size());
   for (std::size_t i = 0; i < kept_vertices.size(); ++i) {
     const auto old = static_cast<std::size_t>(kept_vertices[i]);
-    out.vertices.row(static_cast<Eigen::Index>(i)) = s.vertices->row(static_cast<Eigen::Index>(old));
+    out.vertices.row(static_cast<Eigen::Index>(i)) =
+        s.vertices->row(static_cast<Eigen::Index>(old));
     out.radius[i] = (*s.radius)[old];
     out.vertex_samples[i] = (*s.vertex_samples)[old];
   }

@@ -18,9 +18,9 @@ struct CollapseInput {
 };
 
 struct CollapseResult {
-  std::vector<char> face_alive;                  // per face
-  std::vector<std::array<int, 2>> bare_edges;    // surviving edges on no face
-  std::vector<char> vertex_alive;                // per vertex: not removed with a hair
+  std::vector<char> face_alive;                // per face
+  std::vector<std::array<int, 2>> bare_edges;  // surviving edges on no face
+  std::vector<char> vertex_alive;              // per vertex: not removed with a hair
   int removed_faces = 0;
   int removed_edges = 0;  // edges removed with no face left on them (hairs)
 };

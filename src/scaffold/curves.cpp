@@ -30,10 +30,15 @@ void trace_kind(Scaffold& s, EdgeKind kind) {
     std::vector<int> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t i = 0; i < s.edges.size(); ++i)
       if (s.edge_kind[i] == kind && !inside_junction(s, static_cast<int>(i)))
-        for (int v : s.edges[i]) at[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(i);
+        for (int v : s.edges[i])
+          at[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(i);
   }
-  auto degree = [&](int v) { return offsets[static_cast<std::size_t>(v) + 1] - offsets[static_cast<std::size_t>(v)]; };
-  auto cut = [&](int v) { return s.vertex_point[static_cast<std::size_t>(v)] >= 0 || degree(v) != 2; };
+  auto degree = [&](int v) {
+    return offsets[static_cast<std::size_t>(v) + 1] - offsets[static_cast<std::size_t>(v)];
+  };
+  auto cut = [&](int v) {
+    return s.vertex_point[static_cast<std::size_t>(v)] >= 0 || degree(v) != 2;
+  };
   auto other_end = [&](int e, int v) {
     const auto& ends = s.edges[static_cast<std::size_t>(e)];
     return ends[0] == v ? ends[1] : ends[0];
@@ -56,8 +61,10 @@ void trace_kind(Scaffold& s, EdgeKind kind) {
       }
       curve.vertices.push_back(next);
       int step = -1;
-      for (int k = offsets[static_cast<std::size_t>(next)]; k < offsets[static_cast<std::size_t>(next) + 1]; ++k)
-        if (at[static_cast<std::size_t>(k)] != e && s.edge_curve[static_cast<std::size_t>(at[static_cast<std::size_t>(k)])] < 0)
+      for (int k = offsets[static_cast<std::size_t>(next)];
+           k < offsets[static_cast<std::size_t>(next) + 1]; ++k)
+        if (at[static_cast<std::size_t>(k)] != e &&
+            s.edge_curve[static_cast<std::size_t>(at[static_cast<std::size_t>(k)])] < 0)
           step = at[static_cast<std::size_t>(k)];
       if (step < 0) break;  // cannot happen: next has two edges of the kind
       cur = next;
@@ -72,7 +79,8 @@ void trace_kind(Scaffold& s, EdgeKind kind) {
   };
   for (int v = 0; v < static_cast<int>(nv); ++v) {
     if (!cut(v)) continue;
-    for (int k = offsets[static_cast<std::size_t>(v)]; k < offsets[static_cast<std::size_t>(v) + 1]; ++k)
+    for (int k = offsets[static_cast<std::size_t>(v)]; k < offsets[static_cast<std::size_t>(v) + 1];
+         ++k)
       if (s.edge_curve[static_cast<std::size_t>(at[static_cast<std::size_t>(k)])] < 0)
         walk(v, at[static_cast<std::size_t>(k)], false);
   }
@@ -92,7 +100,8 @@ bool inside_junction(const Scaffold& s, int edge) {
 void find_junctions(Scaffold& s, double radius) {
   const MedialComplex& c = s.complex;
   const int nv = c.vertex_count();
-  std::vector<int> offsets(static_cast<std::size_t>(nv) + 1, 0), seam(static_cast<std::size_t>(nv), 0);
+  std::vector<int> offsets(static_cast<std::size_t>(nv) + 1, 0),
+      seam(static_cast<std::size_t>(nv), 0);
   for (std::size_t i = 0; i < s.edges.size(); ++i)
     for (int v : s.edges[i]) {
       ++offsets[static_cast<std::size_t>(v) + 1];
@@ -123,9 +132,11 @@ void find_junctions(Scaffold& s, double radius) {
         o = j;
       else
         parent[static_cast<std::size_t>(find_root(parent, o))] = find_root(parent, j);
-      for (int k = offsets[static_cast<std::size_t>(v)]; k < offsets[static_cast<std::size_t>(v) + 1]; ++k) {
+      for (int k = offsets[static_cast<std::size_t>(v)];
+           k < offsets[static_cast<std::size_t>(v) + 1]; ++k) {
         const int w = at[static_cast<std::size_t>(k)];
-        if (stamp[static_cast<std::size_t>(w)] == j || (c.vertices.row(w) - c.vertices.row(j)).norm() > radius)
+        if (stamp[static_cast<std::size_t>(w)] == j ||
+            (c.vertices.row(w) - c.vertices.row(j)).norm() > radius)
           continue;
         stamp[static_cast<std::size_t>(w)] = j;
         queue.push_back(w);
@@ -151,7 +162,8 @@ void find_junctions(Scaffold& s, double radius) {
   }
   for (int v = 0; v < nv; ++v) {
     if (owner[static_cast<std::size_t>(v)] < 0) continue;
-    const int id = point_of_root[static_cast<std::size_t>(find_root(parent, owner[static_cast<std::size_t>(v)]))];
+    const int id = point_of_root[static_cast<std::size_t>(
+        find_root(parent, owner[static_cast<std::size_t>(v)]))];
     s.vertex_point[static_cast<std::size_t>(v)] = id;
     s.points[static_cast<std::size_t>(id)].members.push_back(v);
   }

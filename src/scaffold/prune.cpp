@@ -23,7 +23,8 @@ std::vector<double> spoke_angles(const MedialComplex& m, const TriangleMesh& sur
     const int b = m.face_offsets[static_cast<std::size_t>(f)],
               e = m.face_offsets[static_cast<std::size_t>(f) + 1];
     for (int k = b; k < e; ++k) {
-      const Eigen::Vector3d c = m.vertices.row(m.face_vertices[static_cast<std::size_t>(k)]).transpose();
+      const Eigen::Vector3d c =
+          m.vertices.row(m.face_vertices[static_cast<std::size_t>(k)]).transpose();
       const Eigen::Vector3d u = P - c, w = Q - c;
       sum += std::atan2(u.cross(w).norm(), u.dot(w));
     }
@@ -37,12 +38,15 @@ std::vector<double> face_areas(const MedialComplex& m) {
   tbb::parallel_for(0, m.face_count(), [&](int f) {
     const int b = m.face_offsets[static_cast<std::size_t>(f)],
               e = m.face_offsets[static_cast<std::size_t>(f) + 1];
-    const Eigen::Vector3d a = m.vertices.row(m.face_vertices[static_cast<std::size_t>(b)]).transpose();
+    const Eigen::Vector3d a =
+        m.vertices.row(m.face_vertices[static_cast<std::size_t>(b)]).transpose();
     for (int k = b + 1; k + 1 < e; ++k)
       area[static_cast<std::size_t>(f)] +=
-          0.5 * (m.vertices.row(m.face_vertices[static_cast<std::size_t>(k)]).transpose() - a)
-                    .cross(m.vertices.row(m.face_vertices[static_cast<std::size_t>(k) + 1]).transpose() - a)
-                    .norm();
+          0.5 *
+          (m.vertices.row(m.face_vertices[static_cast<std::size_t>(k)]).transpose() - a)
+              .cross(m.vertices.row(m.face_vertices[static_cast<std::size_t>(k) + 1]).transpose() -
+                     a)
+              .norm();
   });
   return area;
 }
@@ -55,7 +59,8 @@ double sample_spacing(const TriangleMesh& surface) {
                    surface.vertices.row(surface.triangles(t, 1)))
                       .norm());
   if (len.empty()) return 0;
-  std::nth_element(len.begin(), len.begin() + static_cast<std::ptrdiff_t>(len.size() / 2), len.end());
+  std::nth_element(len.begin(), len.begin() + static_cast<std::ptrdiff_t>(len.size() / 2),
+                   len.end());
   return len[len.size() / 2];
 }
 
@@ -102,15 +107,17 @@ std::vector<double> sheet_areas(const MedialComplex& m) {
     }
   const std::vector<double> area = face_areas(m);
   std::vector<double> total(area.size(), 0.0), out(area.size());
-  for (int f = 0; f < m.face_count(); ++f) total[static_cast<std::size_t>(root(f))] += area[static_cast<std::size_t>(f)];
-  for (int f = 0; f < m.face_count(); ++f) out[static_cast<std::size_t>(f)] = total[static_cast<std::size_t>(root(f))];
+  for (int f = 0; f < m.face_count(); ++f)
+    total[static_cast<std::size_t>(root(f))] += area[static_cast<std::size_t>(f)];
+  for (int f = 0; f < m.face_count(); ++f)
+    out[static_cast<std::size_t>(f)] = total[static_cast<std::size_t>(root(f))];
   return out;
 }
 
 }  // namespace
 
-MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface, const ScaffoldParams& params,
-                    ScaffoldStats* stats) {
+MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface,
+                    const ScaffoldParams& params, ScaffoldStats* stats) {
   if (!(params.prune_angle_deg >= 0 && params.prune_angle_deg < 180))
     throw ParameterError("the pruning angle must be in [0, 180) degrees");
   if (stats) *stats = {};

@@ -43,14 +43,17 @@ void build_sheets(Scaffold& s, const detail::ComplexEdges& e) {
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<char> in_junction(static_cast<std::size_t>(nf), 1);  // every vertex in one
   for (int f = 0; f < nf; ++f)
-    for (int k = c.face_offsets[static_cast<std::size_t>(f)]; k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k)
-      if (s.vertex_point[static_cast<std::size_t>(c.face_vertices[static_cast<std::size_t>(k)])] < 0)
+    for (int k = c.face_offsets[static_cast<std::size_t>(f)];
+         k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k)
+      if (s.vertex_point[static_cast<std::size_t>(c.face_vertices[static_cast<std::size_t>(k)])] <
+          0)
         in_junction[static_cast<std::size_t>(f)] = 0;
   auto join = [&](int a, int b) {
     a = find_root(parent, a);
     b = find_root(parent, b);
     if (a == b) return;
-    const char both = in_junction[static_cast<std::size_t>(a)] && in_junction[static_cast<std::size_t>(b)];
+    const char both =
+        in_junction[static_cast<std::size_t>(a)] && in_junction[static_cast<std::size_t>(b)];
     parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
     in_junction[static_cast<std::size_t>(std::min(a, b))] = both;
   };
@@ -66,10 +69,12 @@ void build_sheets(Scaffold& s, const detail::ComplexEdges& e) {
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i < e.ends.size(); ++i) {
-      if (s.edge_kind[i] != EdgeKind::Interior || !detail::inside_junction(s, static_cast<int>(i))) continue;
+      if (s.edge_kind[i] != EdgeKind::Interior || !detail::inside_junction(s, static_cast<int>(i)))
+        continue;
       const auto [a, b] = faces_of(i);
       const int ra = find_root(parent, a), rb = find_root(parent, b);
-      if (ra != rb && (in_junction[static_cast<std::size_t>(ra)] || in_junction[static_cast<std::size_t>(rb)])) {
+      if (ra != rb && (in_junction[static_cast<std::size_t>(ra)] ||
+                       in_junction[static_cast<std::size_t>(rb)])) {
         join(ra, rb);
         changed = true;
       }
@@ -131,10 +136,13 @@ void sheet_figures(Scaffold& s, const detail::ComplexEdges& e) {
   const std::vector<double> area = face_areas(c);
   std::vector<double> weighted(s.sheets.size(), 0.0);
   for (int f = 0; f < c.face_count(); ++f) {
-    ScaffoldSheet& sheet = s.sheets[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(f)])];
-    const int b = c.face_offsets[static_cast<std::size_t>(f)], en = c.face_offsets[static_cast<std::size_t>(f) + 1];
+    ScaffoldSheet& sheet =
+        s.sheets[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(f)])];
+    const int b = c.face_offsets[static_cast<std::size_t>(f)],
+              en = c.face_offsets[static_cast<std::size_t>(f) + 1];
     double r = 0;
-    for (int k = b; k < en; ++k) r += c.radius[static_cast<std::size_t>(c.face_vertices[static_cast<std::size_t>(k)])];
+    for (int k = b; k < en; ++k)
+      r += c.radius[static_cast<std::size_t>(c.face_vertices[static_cast<std::size_t>(k)])];
     ++sheet.faces;
     sheet.area_mm2 += area[static_cast<std::size_t>(f)];
     weighted[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(f)])] +=
@@ -146,7 +154,8 @@ void sheet_figures(Scaffold& s, const detail::ComplexEdges& e) {
     const int curve = s.edge_curve[i];
     if (curve < 0) continue;
     for (int f : e.faces_of(static_cast<int>(i)))
-      s.curves[static_cast<std::size_t>(curve)].sheets.push_back(s.face_sheet[static_cast<std::size_t>(f)]);
+      s.curves[static_cast<std::size_t>(curve)].sheets.push_back(
+          s.face_sheet[static_cast<std::size_t>(f)]);
   }
   for (std::size_t k = 0; k < s.curves.size(); ++k) {
     std::vector<int>& sh = s.curves[k].sheets;
@@ -177,7 +186,9 @@ ScaffoldCounts Scaffold::counts() const {
 
 int Scaffold::vertex_sheet(int v) const {
   const int b = vertex_sheet_offsets[static_cast<std::size_t>(v)];
-  return b < vertex_sheet_offsets[static_cast<std::size_t>(v) + 1] ? vertex_sheets[static_cast<std::size_t>(b)] : -1;
+  return b < vertex_sheet_offsets[static_cast<std::size_t>(v) + 1]
+             ? vertex_sheets[static_cast<std::size_t>(b)]
+             : -1;
 }
 
 Scaffold scaffold(const MedialComplex& medial_axis, const TriangleMesh& surface,
@@ -186,7 +197,8 @@ Scaffold scaffold(const MedialComplex& medial_axis, const TriangleMesh& surface,
   Scaffold s;
   s.complex = prune(medial_axis, surface, params, &s.stats);
   if (!(params.junction_radius >= 0)) throw ParameterError("the junction radius must be >= 0");
-  const detail::ComplexEdges e = detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices);
+  const detail::ComplexEdges e =
+      detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices);
   classify_edges(s, e);
   vertex_kinds(s);
   s.stats.junction_radius_mm = params.junction_radius * sample_spacing(surface);
@@ -196,7 +208,8 @@ Scaffold scaffold(const MedialComplex& medial_axis, const TriangleMesh& surface,
     for (std::size_t i = 0; i < s.edges.size(); ++i)
       if (s.edge_kind[i] == EdgeKind::Rim)
         for (int v : s.edges[i])
-          if (s.vertex_point[static_cast<std::size_t>(v)] >= 0) on_rim[static_cast<std::size_t>(s.vertex_point[static_cast<std::size_t>(v)])] = 1;
+          if (s.vertex_point[static_cast<std::size_t>(v)] >= 0)
+            on_rim[static_cast<std::size_t>(s.vertex_point[static_cast<std::size_t>(v)])] = 1;
     for (std::size_t p = 0; p < s.points.size(); ++p)
       s.stats.seam_ends_off_rim += s.points[p].kind == PointKind::A1A3 && !on_rim[p];
   }

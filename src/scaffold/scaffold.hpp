@@ -30,9 +30,9 @@ struct ScaffoldParams {
 enum class EdgeKind : int { Bare = 0, Rim = 1, Interior = 2, Seam = 3 };
 enum class PointKind : int { Interior = 0, Rim = 1, Seam = 2, A1A3 = 3, A14 = 4 };
 
-struct ScaffoldPoint {  // a junction point: kind A1A3 or A14
-  int vertex = -1;            // its vertex (the junction vertex with the most seam edges)
-  std::vector<int> members;   // every vertex of the junction (within junction_radius)
+struct ScaffoldPoint {       // a junction point: kind A1A3 or A14
+  int vertex = -1;           // its vertex (the junction vertex with the most seam edges)
+  std::vector<int> members;  // every vertex of the junction (within junction_radius)
   PointKind kind = PointKind::A1A3;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mm
   double radius = 0;                                   // mm
@@ -51,7 +51,7 @@ struct ScaffoldCurve {
 struct ScaffoldSheet {
   int faces = 0;
   double area_mm2 = 0;
-  double mean_radius_mm = 0;  // area-weighted
+  double mean_radius_mm = 0;    // area-weighted
   std::vector<int> curves;      // bounding curves
   std::vector<int> neighbours;  // sheets sharing a curve with this one
 };
@@ -61,12 +61,12 @@ struct ScaffoldCounts {
 };
 
 struct ScaffoldStats {
-  int pruned_faces = 0;         // faces removed by the pruning
-  double pruned_area_mm2 = 0;   // their area
-  int pruned_edges = 0;         // edges on no face removed with them (hairs)
-  int seam_ends_off_rim = 0;    // A1A3 points that are a seam's end away from any rim
+  int pruned_faces = 0;           // faces removed by the pruning
+  double pruned_area_mm2 = 0;     // their area
+  int pruned_edges = 0;           // edges on no face removed with them (hairs)
+  int seam_ends_off_rim = 0;      // A1A3 points that are a seam's end away from any rim
   double junction_radius_mm = 0;  // junction_radius in mm
-  double seconds = 0;           // time of the stage
+  double seconds = 0;             // time of the stage
 };
 
 struct Scaffold {

@@ -94,15 +94,67 @@ TEST(Cli, RunWritesOneFolderPerPhase) {
     EXPECT_LT(report["medial"]["reconstruction_error"].get<double>(), 0.01);
     for (const char* key : {"delaunay", "medial"})
       EXPECT_TRUE(report["timings_s"].contains(key)) << key;
-    // medial.vtp holds the triangulated polygons with their radii.
+    // medial.vtp holds the triangulated polygons with their radii, kinds and sheets.
     const TriangleMesh ma = io::read_mesh(out / phase / "medial.vtp");
     EXPECT_GE(ma.triangles.rows(), report["medial"]["faces"].get<int>());
+    const io::VtpInfo medial = io::inspect_vtp(out / phase / "medial.vtp");
+    ASSERT_TRUE(medial.point_array("radius") && medial.point_array("kind") &&
+                medial.point_array("sheet") && medial.cell_array("sheet"));
+    EXPECT_EQ(medial.point_array("kind")->min, 0);  // interior vertices
+    EXPECT_EQ(medial.point_array("kind")->max, 1);  // rims; an ellipsoid has nothing else
+    EXPECT_EQ(medial.cell_array("sheet")->min, 0);
+    EXPECT_EQ(medial.cell_array("sheet")->max, 0);  // one sheet
+    // The scaffold: an ellipsoid's is one sheet bounded by one rim loop.
+    const auto graph = read_json(out / phase / "scaffold.json");
+    EXPECT_EQ(graph["counts"], report["scaffold"]["counts"]);
+    EXPECT_EQ(graph["counts"]["sheets"], 1);
+    EXPECT_EQ(graph["counts"]["rim_curves"], 1);
+    EXPECT_EQ(graph["counts"]["seam_curves"], 0);
+    EXPECT_EQ(graph["counts"]["a1a3_points"], 0);
+    EXPECT_EQ(graph["counts"]["a14_points"], 0);
+    ASSERT_EQ(graph["curves"].size(), 1u);
+    EXPECT_EQ(graph["curves"][0]["kind"], "rim");
+    EXPECT_TRUE(graph["curves"][0]["closed"].get<bool>());
+    EXPECT_TRUE(report["timings_s"].contains("scaffold"));
+    const io::VtpInfo scaffold = io::inspect_vtp(out / phase / "scaffold.vtp");
+    EXPECT_EQ(scaffold.lines, 1);
+    EXPECT_EQ(scaffold.verts, 0);
+    ASSERT_TRUE(scaffold.cell_array("kind") && scaffold.cell_array("curve"));
+    EXPECT_EQ(scaffold.cell_array("kind")->max, 1);
   }
   const auto r0 = read_json(out / "phase_000" / "report.json");
   const auto r1 = read_json(out / "phase_001" / "report.json");
   EXPECT_NEAR(r0["surface"]["volume_ml"].get<double>(), 4.0 / 3.0 * M_PI * 15 * 10 * 7 / 1000, 0.1);
   EXPECT_GT(r0["surface"]["volume_ml"].get<double>(), r1["surface"]["volume_ml"].get<double>());
   EXPECT_EQ(read_json(out / "summary.json")["failed"], 0);
+}
+
+// A rounded box's scaffold through the CLI: junction points as vertex cells, curves as
+// polylines, the graph in scaffold.json (counts derived in tests/support/analytic_medial.hpp).
+TEST(Cli, RunWritesTheScaffoldOfABox) {
+  TempDir dir;
+  const auto img = (dir / "box.nii.gz").string();
+  ASSERT_EQ(run_cli("phantom --shape rounded-box -o " + quote(img)).exit_code, 0);
+  const auto out = dir / "out";
+  const auto r = run_cli("run " + quote(img) + " -o " + quote(out.string()) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto graph = read_json(out / "phase_000" / "scaffold.json");
+  EXPECT_EQ(graph["counts"]["sheets"], 13);
+  EXPECT_EQ(graph["counts"]["rim_curves"], 12);
+  EXPECT_EQ(graph["counts"]["seam_curves"], 12);
+  EXPECT_EQ(graph["counts"]["a1a3_points"], 8);
+  EXPECT_EQ(graph["counts"]["a14_points"], 4);
+  for (const auto& p : graph["points"]) EXPECT_EQ(p["curves"].size(), 4u) << p;  // 3+1 or 2+2
+  const io::VtpInfo v = io::inspect_vtp(out / "phase_000" / "scaffold.vtp");
+  EXPECT_EQ(v.verts, 12);
+  EXPECT_EQ(v.lines, 24);
+  ASSERT_TRUE(v.cell_array("kind"));
+  EXPECT_EQ(v.cell_array("kind")->min, 1);
+  EXPECT_EQ(v.cell_array("kind")->max, 4);
+  const io::VtpInfo m = io::inspect_vtp(out / "phase_000" / "medial.vtp");
+  ASSERT_TRUE(m.cell_array("sheet"));
+  EXPECT_EQ(m.cell_array("sheet")->max, 12);
+  EXPECT_EQ(m.point_array("kind")->max, 4);
 }
 
 TEST(Cli, RunReportsAFailedPhaseAndFinishesTheOthers) {

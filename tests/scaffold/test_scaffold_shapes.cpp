@@ -50,10 +50,10 @@ void expect_scaffold(const PhantomParams& p, double edge_mm, const Expected& wan
   for (Eigen::Index i = 0; i < s.complex.vertices.rows(); ++i)
     worst = std::max(worst, distance(s.complex.vertices.row(i).transpose()));
   for (const Eigen::Vector3d& x : axis_points)
-    coverage = std::max(coverage, std::sqrt((s.complex.vertices.rowwise() - x.transpose())
-                                                .rowwise()
-                                                .squaredNorm()
-                                                .minCoeff()));
+    coverage = std::max(
+        coverage,
+        std::sqrt(
+            (s.complex.vertices.rowwise() - x.transpose()).rowwise().squaredNorm().minCoeff()));
   EXPECT_LE(worst / r.diagonal, 0.01);
   EXPECT_LE(coverage / r.diagonal, 0.015);
   std::printf(

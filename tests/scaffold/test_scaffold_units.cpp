@@ -35,7 +35,8 @@ TriangleMesh make_samples(const std::vector<Eigen::Vector3d>& points) {
   TriangleMesh m;
   const auto n = static_cast<Eigen::Index>(points.size());
   m.vertices.resize(n + 3, 3);
-  for (Eigen::Index i = 0; i < n; ++i) m.vertices.row(i) = points[static_cast<std::size_t>(i)].transpose();
+  for (Eigen::Index i = 0; i < n; ++i)
+    m.vertices.row(i) = points[static_cast<std::size_t>(i)].transpose();
   m.vertices.row(n) << 1000, 0, 0;
   m.vertices.row(n + 1) << 1000.1, 0, 0;
   m.vertices.row(n + 2) << 1000, 0.1, 0;
@@ -51,9 +52,9 @@ const TriangleMesh kFarSamples = make_samples({{0.5, 0.5, 50}, {0.5, 0.5, -50}, 
 // whose two ends are A1A3 points (a seam ending on rims); each page is a sheet bounded by a
 // rim from one end of the spine to the other.
 TEST(ScaffoldUnits, ThreePagesOnASpine) {
-  const MedialComplex c = make_complex(
-      {{0, 0, 0}, {0, 0, 1}, {1, 0, 0.5}, {-0.5, 0.8, 0.5}, {-0.5, -0.8, 0.5}},
-      {{0, 1, 2}, {0, 1, 3}, {0, 1, 4}});
+  const MedialComplex c =
+      make_complex({{0, 0, 0}, {0, 0, 1}, {1, 0, 0.5}, {-0.5, 0.8, 0.5}, {-0.5, -0.8, 0.5}},
+                   {{0, 1, 2}, {0, 1, 3}, {0, 1, 4}});
   ScaffoldParams p;
   p.junction_radius = 0;
   const Scaffold s = scaffold(c, kFarSamples, p);

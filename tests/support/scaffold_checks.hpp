@@ -19,10 +19,13 @@ inline void expect_consistent(const Scaffold& s) {
   // Faces per edge, recounted: every polygon side, a face counted once per edge.
   std::map<std::pair<int, int>, std::set<int>> faces_of;
   for (int f = 0; f < c.face_count(); ++f)
-    for (int k = c.face_offsets[static_cast<std::size_t>(f)]; k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
+    for (int k = c.face_offsets[static_cast<std::size_t>(f)];
+         k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
       const int a = c.face_vertices[static_cast<std::size_t>(k)];
       const int b = c.face_vertices[static_cast<std::size_t>(
-          k + 1 < c.face_offsets[static_cast<std::size_t>(f) + 1] ? k + 1 : c.face_offsets[static_cast<std::size_t>(f)])];
+          k + 1 < c.face_offsets[static_cast<std::size_t>(f) + 1]
+              ? k + 1
+              : c.face_offsets[static_cast<std::size_t>(f)])];
       faces_of[{std::min(a, b), std::max(a, b)}].insert(f);
     }
   std::set<std::pair<int, int>> seen;
@@ -33,7 +36,10 @@ inline void expect_consistent(const Scaffold& s) {
     const int n = faces_of.count(key) ? static_cast<int>(faces_of[key].size()) : 0;
     EXPECT_EQ(s.edge_faces[i], n);
     // Exactly one class, from the face count.
-    const EdgeKind want = n == 0 ? EdgeKind::Bare : n == 1 ? EdgeKind::Rim : n == 2 ? EdgeKind::Interior : EdgeKind::Seam;
+    const EdgeKind want = n == 0   ? EdgeKind::Bare
+                          : n == 1 ? EdgeKind::Rim
+                          : n == 2 ? EdgeKind::Interior
+                                   : EdgeKind::Seam;
     EXPECT_EQ(s.edge_kind[i], want);
     if (s.edge_curve[i] >= 0)
       EXPECT_EQ(s.curves[static_cast<std::size_t>(s.edge_curve[i])].kind, s.edge_kind[i]);
@@ -72,7 +78,8 @@ inline void expect_consistent(const Scaffold& s) {
     if (!curve.closed)
       for (int e = 0; e < 2; ++e)
         EXPECT_EQ(curve.end_points[static_cast<std::size_t>(e)],
-                  s.vertex_point[static_cast<std::size_t>(e == 0 ? curve.vertices.front() : curve.vertices.back())]);
+                  s.vertex_point[static_cast<std::size_t>(e == 0 ? curve.vertices.front()
+                                                                 : curve.vertices.back())]);
   }
   for (const ScaffoldPoint& p : s.points)
     EXPECT_TRUE(p.kind == PointKind::A1A3 || p.kind == PointKind::A14);

@@ -14,6 +14,7 @@
 #include "core/allocator.hpp"
 #include "medial/medial.hpp"
 #include "phantom/phantom.hpp"
+#include "scaffold/scaffold.hpp"
 #include "surface/surface.hpp"
 #include "voronoi/voronoi.hpp"
 
@@ -63,6 +64,19 @@ void BM_MedialStage(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
 
+// The scaffold stage (pruning, classes, junctions, curves, sheets) on the medial stage's
+// output; its time against BM_MedialStage's, and per medial-axis face.
+void BM_Scaffold(benchmark::State& state) {
+  const TriangleMesh& s = ellipsoid(static_cast<int>(state.range(0)));
+  const InnerVoronoi v = voronoi(s);
+  const MedialComplex m = medial(v, s);
+  for (auto _ : state) benchmark::DoNotOptimize(scaffold(m, s).sheets.size());
+  state.counters["faces"] = m.face_count();
+  state.counters["us_per_face"] = benchmark::Counter(
+      static_cast<double>(m.face_count()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 BENCHMARK(BM_BareDelaunay)
     ->Arg(20000)
     ->Arg(50000)
@@ -70,6 +84,12 @@ BENCHMARK(BM_BareDelaunay)
     ->Arg(200000)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MedialStage)
+    ->Arg(20000)
+    ->Arg(50000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Scaffold)
     ->Arg(20000)
     ->Arg(50000)
     ->Arg(100000)

@@ -129,10 +129,13 @@ MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface,
   // Sheets far below the sampling (area under (20 % of a sample spacing)^2: Voronoi vertices
   // of nearly cospherical samples all but coincident or on one line, e.g. along a
   // cylinder's axis) are noise too, whatever their angle.
-  const double spacing = sample_spacing(surface);
+  const double spacing = sample_spacing(surface), tiny_area = 0.04 * spacing * spacing;
+  const std::vector<double> area = face_areas(pruned);
+  if (std::none_of(area.begin(), area.end(), [&](double a) { return a < tiny_area; }))
+    return pruned;
   const std::vector<double> sheet_area = sheet_areas(pruned);
   std::vector<char> tiny(sheet_area.size());
-  for (std::size_t f = 0; f < tiny.size(); ++f) tiny[f] = sheet_area[f] < 0.04 * spacing * spacing;
+  for (std::size_t f = 0; f < tiny.size(); ++f) tiny[f] = sheet_area[f] < tiny_area;
   if (std::none_of(tiny.begin(), tiny.end(), [](char t) { return t != 0; })) return pruned;
   return collapse_pass(pruned, tiny, spoke_angles(pruned, surface), stats);
 }

@@ -91,21 +91,31 @@ void build_sheets(Scaffold& s, const detail::ComplexEdges& e) {
   }
   s.sheets.assign(static_cast<std::size_t>(sheets), {});
 
-  std::vector<std::pair<int, int>> vs;  // (vertex, sheet)
-  for (int f = 0; f < nf; ++f)
-    for (int k = c.face_offsets[static_cast<std::size_t>(f)];
-         k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k)
-      vs.emplace_back(c.face_vertices[static_cast<std::size_t>(k)],
-                      s.face_sheet[static_cast<std::size_t>(f)]);
-  std::sort(vs.begin(), vs.end());
-  vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
-  s.vertex_sheet_offsets.assign(static_cast<std::size_t>(c.vertex_count()) + 1, 0);
-  for (const auto& [v, sheet] : vs) {
-    ++s.vertex_sheet_offsets[static_cast<std::size_t>(v) + 1];
-    s.vertex_sheets.push_back(sheet);
+  // Sheets per vertex: the sheets of its face corners, bucketed by vertex, then each small
+  // bucket sorted and deduplicated.
+  const auto nv = static_cast<std::size_t>(c.vertex_count());
+  std::vector<int> offsets(nv + 1, 0);
+  for (int v : c.face_vertices) ++offsets[static_cast<std::size_t>(v) + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<int> corner_sheet(c.face_vertices.size());
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = c.face_offsets[static_cast<std::size_t>(f)];
+           k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k)
+        corner_sheet[static_cast<std::size_t>(
+            fill[static_cast<std::size_t>(c.face_vertices[static_cast<std::size_t>(k)])]++)] =
+            s.face_sheet[static_cast<std::size_t>(f)];
   }
-  std::partial_sum(s.vertex_sheet_offsets.begin(), s.vertex_sheet_offsets.end(),
-                   s.vertex_sheet_offsets.begin());
+  s.vertex_sheet_offsets.assign(nv + 1, 0);
+  s.vertex_sheets.clear();
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto b = corner_sheet.begin() + offsets[v], e = corner_sheet.begin() + offsets[v + 1];
+    std::sort(b, e);
+    const auto end = std::unique(b, e);
+    s.vertex_sheets.insert(s.vertex_sheets.end(), b, end);
+    s.vertex_sheet_offsets[v + 1] = static_cast<int>(s.vertex_sheets.size());
+  }
 }
 
 // Vertex kinds from the rim and seam edges at each vertex.

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <tuple>
 #include <unordered_map>
 
 #include <Eigen/Dense>
@@ -250,9 +251,12 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
   const std::vector<Tri> walls = delaunay_walls(t, surface, missing, where);
   stats.missing_surface_triangles = static_cast<int>(missing.size());
 
-  for (std::size_t w = 0; w < walls.size(); ++w) {
+  // Per wall (in parallel): which side is outside, and the other cell's local facet; then
+  // the labels in wall order.
+  std::vector<std::pair<char, int>> side_of(walls.size(), {0, -1});
+  tbb::parallel_for(std::size_t{0}, walls.size(), [&](std::size_t w) {
     const auto [cell, l] = where[w];
-    if (cell < 0) continue;  // still missing after the flips
+    if (cell < 0) return;  // still missing after the flips
     const Tri& tri = walls[w];
     const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
     // The triangle is counter-clockwise seen from outside: a positive orientation of
@@ -262,12 +266,19 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
             pt(t, tri[0]), pt(t, tri[1]), pt(t, tri[2]),
             pt(t, t.cell_vertex[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)])) ==
         CGAL::POSITIVE;
-    const std::array<std::pair<int, char>, 2> sides{
-        {{cell, cell_outside ? kOut : kIn}, {other, cell_outside ? kIn : kOut}}};
-    for (const auto& [side, lab] : sides) {
+    side_of[w] = {cell_outside ? char{1} : char{0}, other < 0 ? -1 : t.mirror(other, cell)};
+  });
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const auto [cell, l] = where[w];
+    if (cell < 0) continue;
+    const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
+    const bool cell_outside = side_of[w].first != 0;
+    const std::array<std::tuple<int, char, int>, 2> sides{
+        {{cell, cell_outside ? kOut : kIn, l},
+         {other, cell_outside ? kIn : kOut, side_of[w].second}}};
+    for (const auto& [side, lab, local] : sides) {
       if (side < 0) continue;
       const auto idx = static_cast<std::size_t>(side);
-      const int local = side == cell ? l : t.mirror(other, cell);
       wall[idx] |= static_cast<unsigned char>(1u << local);
       if (label[idx] != kUnknown && label[idx] != lab) contradictory[idx] = 1;
       label[idx] = lab;

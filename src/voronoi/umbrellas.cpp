@@ -3,6 +3,7 @@
 // perpendicular to the pole vector (the cocone surface at p).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -143,10 +144,18 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
     }
   });
   // Scattered to the samples in cell order (streaming through the cells is faster than
-  // gathering per sample). A flat facet (numerically zero area) has no plane to measure
-  // against and is left out.
+  // gathering per sample), by one task per range of samples, each streaming through every
+  // cell and writing only its own samples. A flat facet (numerically zero area) has no plane
+  // to measure against and is left out.
   const int ns = t.sample_count();
-  auto for_each_umbrella_facet = [&](auto&& visit) {
+  const int chunks = std::max(1, tbb::this_task_arena::max_concurrency());
+  auto in_parallel = [&](auto&& body) {
+    tbb::parallel_for(0, chunks, [&](int k) {
+      body(static_cast<int>(static_cast<long long>(ns) * k / chunks),
+           static_cast<int>(static_cast<long long>(ns) * (k + 1) / chunks));
+    });
+  };
+  auto for_each_umbrella_facet = [&](int lo, int hi, auto&& visit) {
     for (int c = 0; c < nc; ++c) {
       const std::uint16_t bits = in_umbrella[static_cast<std::size_t>(c)];
       if (!bits) continue;
@@ -155,27 +164,32 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
         if (!has_facet(c, f)) continue;
         if (facet_normal[static_cast<std::size_t>(slot)].squaredNorm() > 0)
           for (int k = 0; k < 3; ++k)
-            if (bits & (1u << (3 * f + k)))
-              visit(t.cell_vertex[static_cast<std::size_t>(c)]
-                                 [static_cast<std::size_t>((f + 1 + k) % 4)],
-                    slot);
+            if (bits & (1u << (3 * f + k))) {
+              const int s = t.cell_vertex[static_cast<std::size_t>(c)]
+                                         [static_cast<std::size_t>((f + 1 + k) % 4)];
+              if (s >= lo && s < hi) visit(s, slot);
+            }
         ++slot;
       }
     }
   };
   out.umbrella_offsets.assign(static_cast<std::size_t>(ns) + 1, 0);
-  for_each_umbrella_facet(
-      [&](int s, int) { ++out.umbrella_offsets[static_cast<std::size_t>(s) + 1]; });
+  in_parallel([&](int lo, int hi) {
+    for_each_umbrella_facet(
+        lo, hi, [&](int s, int) { ++out.umbrella_offsets[static_cast<std::size_t>(s) + 1]; });
+  });
   std::partial_sum(out.umbrella_offsets.begin(), out.umbrella_offsets.end(),
                    out.umbrella_offsets.begin());
   out.umbrella_normals.resize(out.umbrella_offsets.back(), 3);
   out.umbrella_radius.assign(static_cast<std::size_t>(ns), 0.0);
   std::vector<int> fill(out.umbrella_offsets.begin(), out.umbrella_offsets.end() - 1);
-  for_each_umbrella_facet([&](int s, int slot) {
-    out.umbrella_normals.row(fill[static_cast<std::size_t>(s)]++) =
-        facet_normal[static_cast<std::size_t>(slot)].transpose();
-    double& radius = out.umbrella_radius[static_cast<std::size_t>(s)];
-    radius = std::max(radius, facet_radius[static_cast<std::size_t>(slot)]);
+  in_parallel([&](int lo, int hi) {
+    for_each_umbrella_facet(lo, hi, [&](int s, int slot) {
+      out.umbrella_normals.row(fill[static_cast<std::size_t>(s)]++) =
+          facet_normal[static_cast<std::size_t>(slot)].transpose();
+      double& radius = out.umbrella_radius[static_cast<std::size_t>(s)];
+      radius = std::max(radius, facet_radius[static_cast<std::size_t>(slot)]);
+    });
   });
 }
 

@@ -185,18 +185,20 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
       best[r] = i;
     if (static_cast<int>(r) != i) ++stats.merged_cells;
   }
-  std::vector<std::pair<u128, int>> order;
+  // Sorted as one 128-bit word: the key (84 bits) above the cell index (44 bits).
+  std::vector<u128> order;
   order.reserve(static_cast<std::size_t>(nc));
   for (int i = 0; i < nc; ++i)
-    if (inside[static_cast<std::size_t>(i)] && parent[static_cast<std::size_t>(i)] == i)
-      order.emplace_back(key[static_cast<std::size_t>(best[static_cast<std::size_t>(i)])],
-                         best[static_cast<std::size_t>(i)]);
+    if (inside[static_cast<std::size_t>(i)] && parent[static_cast<std::size_t>(i)] == i) {
+      const int b = best[static_cast<std::size_t>(i)];
+      order.push_back((key[static_cast<std::size_t>(b)] << 44) | static_cast<u128>(b));
+    }
   tbb::parallel_sort(order.begin(), order.end());
   representative.resize(order.size());
   std::vector<int> class_id(static_cast<std::size_t>(nc), -1);
   for (std::size_t k = 0; k < order.size(); ++k) {
-    representative[k] = order[k].second;
-    class_id[static_cast<std::size_t>(find_root(parent, order[k].second))] = static_cast<int>(k);
+    representative[k] = static_cast<int>(order[k] & ((u128{1} << 44) - 1));
+    class_id[static_cast<std::size_t>(find_root(parent, representative[k]))] = static_cast<int>(k);
   }
   std::vector<int> vertex(static_cast<std::size_t>(nc), -1);
   for (int i = 0; i < nc; ++i)
@@ -251,29 +253,51 @@ bool facet_ring(const Triangulation& t, const std::vector<int>& vertex, int c, i
 void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerVoronoi& out) {
   struct Found {
     std::uint64_t key;  // generator ranks (smaller, larger)
-    int slot;           // 6 * cell + local edge
-    int size;           // ring size, 0 when degenerate
+    std::array<int, 2> generators;
+    int size;            // ring size, 0 when degenerate
+    std::size_t offset;  // ring in its part's buffer
+    const std::vector<int>* rings;
   };
-  tbb::enumerable_thread_specific<std::vector<Found>> parts;
+  struct Part {
+    std::vector<Found> found;
+    std::vector<int> rings;
+  };
+  // One walk per inner edge; the rings go into per-thread buffers.
+  tbb::enumerable_thread_specific<Part> parts;
   tbb::parallel_for(
       tbb::blocked_range<int>(0, t.cell_count()), [&](const tbb::blocked_range<int>& r) {
         std::vector<int> ring;
-        auto& found = parts.local();
+        Part& part = parts.local();
         for (int c = r.begin(); c != r.end(); ++c) {
           if (vertex[static_cast<std::size_t>(c)] < 0) continue;
+          const auto& nb = t.cell_neighbor[static_cast<std::size_t>(c)];
+          const auto& cv = t.cell_vertex[static_cast<std::size_t>(c)];
           for (int e = 0; e < 6; ++e) {
+            // The two cells next to c around the edge are across the facets opposite its
+            // other two vertices: if either is smaller (or outside), c does not own the edge.
+            const int n1 = nb[static_cast<std::size_t>(kEdgeEnds[e][2])],
+                      n2 = nb[static_cast<std::size_t>(kEdgeEnds[e][3])];
+            if (n1 < c || n2 < c) continue;
             if (!facet_ring(t, vertex, c, e, ring)) continue;
-            const auto& cv = t.cell_vertex[static_cast<std::size_t>(c)];
-            const auto ra = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(
-                           cv[static_cast<std::size_t>(kEdgeEnds[e][0])])]),
-                       rb = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(
-                           cv[static_cast<std::size_t>(kEdgeEnds[e][1])])]);
-            found.push_back({(std::min(ra, rb) << 32) | std::max(ra, rb), 6 * c + e,
-                             ring.size() >= 3 ? static_cast<int>(ring.size()) : 0});
+            const int p = cv[static_cast<std::size_t>(kEdgeEnds[e][0])],
+                      q = cv[static_cast<std::size_t>(kEdgeEnds[e][1])];
+            const auto ra = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(p)]),
+                       rb = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(q)]);
+            const int size = ring.size() >= 3 ? static_cast<int>(ring.size()) : 0;
+            part.found.push_back({(std::min(ra, rb) << 32) | std::max(ra, rb),
+                                  {std::min(p, q), std::max(p, q)},
+                                  size,
+                                  part.rings.size(),
+                                  nullptr});
+            if (size > 0) part.rings.insert(part.rings.end(), ring.begin(), ring.end());
           }
         }
       });
-  std::vector<Found> all = gather(parts);
+  std::vector<Found> all;
+  for (Part& part : parts) {
+    for (Found& f : part.found) f.rings = &part.rings;
+    all.insert(all.end(), part.found.begin(), part.found.end());
+  }
   const auto degenerate =
       std::stable_partition(all.begin(), all.end(), [](const Found& f) { return f.size > 0; });
   out.stats.degenerate_facets = static_cast<int>(all.end() - degenerate);
@@ -285,19 +309,12 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
   out.ring_offsets.assign(nf + 1, 0);
   for (std::size_t f = 0; f < nf; ++f) out.ring_offsets[f + 1] = out.ring_offsets[f] + all[f].size;
   out.ring.resize(static_cast<std::size_t>(out.ring_offsets.back()));
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      std::vector<int> ring;
-                      for (std::size_t f = r.begin(); f != r.end(); ++f) {
-                        const int c = all[f].slot / 6, e = all[f].slot % 6;
-                        facet_ring(t, vertex, c, e, ring);
-                        std::copy(ring.begin(), ring.end(), out.ring.begin() + out.ring_offsets[f]);
-                        const auto& cv = t.cell_vertex[static_cast<std::size_t>(c)];
-                        const int p = cv[static_cast<std::size_t>(kEdgeEnds[e][0])],
-                                  q = cv[static_cast<std::size_t>(kEdgeEnds[e][1])];
-                        out.generators[f] = {std::min(p, q), std::max(p, q)};
-                      }
-                    });
+  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
+    const Found& x = all[f];
+    std::copy_n(x.rings->begin() + static_cast<std::ptrdiff_t>(x.offset), x.size,
+                out.ring.begin() + out.ring_offsets[f]);
+    out.generators[f] = x.generators;
+  });
   out.stats.inner_facets = static_cast<int>(nf);
 }
 

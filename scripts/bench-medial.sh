@@ -8,7 +8,7 @@ bench=build/bench/bench_medial
 [[ -x $bench ]] || { echo "build first: make" >&2; exit 1; }
 out=$(mktemp)
 for n in 20000 50000 100000 200000; do
-  "$bench" --benchmark_filter="/$n\$" --benchmark_min_time=1 2>/dev/null | grep -E "^BM_" | tee -a "$out"
+  "$bench" --benchmark_filter="/$n\$" --benchmark_min_time=3 2>/dev/null | grep -E "^BM_" | tee -a "$out"
 done
 awk '/^BM_BareDelaunay/ {split($1, a, "/"); d[a[2]] = $2}
      /^BM_MedialStage/  {split($1, a, "/"); m[a[2]] = $2}

@@ -1,5 +1,7 @@
 #include "medial/collapse.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <deque>
 #include <numeric>
@@ -88,8 +90,15 @@ CollapseResult collapse(const CollapseInput& in, const std::vector<char>& remova
   };
   FaceQueue faces(priority);
   std::deque<int> edge_queue;  // edges that may have lost their last face or gained a free end
-  for (int f = 0; f < nf; ++f)
-    if (removable[static_cast<std::size_t>(f)] && free_edge_of(f) >= 0) faces.push(f);
+  {
+    std::vector<char> start(static_cast<std::size_t>(nf), 0);
+    tbb::parallel_for(0, nf, [&](int f) {
+      start[static_cast<std::size_t>(f)] =
+          removable[static_cast<std::size_t>(f)] && free_edge_of(f) >= 0;
+    });
+    for (int f = 0; f < nf; ++f)
+      if (start[static_cast<std::size_t>(f)]) faces.push(f);
+  }
   for (int e = ne_faces; e < ne; ++e) edge_queue.push_back(e);
   auto remove_edge = [&](int e) {
     edge_alive[static_cast<std::size_t>(e)] = 0;

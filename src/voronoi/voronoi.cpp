@@ -172,39 +172,50 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
         parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
       }
   // One representative per class, the cell with the smallest sorted point tuple, and vertex
-  // ids in that order: canonical, whatever order CGAL stores cells in.
+  // ids in that order: canonical, whatever order CGAL stores cells in. Almost every class is
+  // a single cell, so only the merged cells are visited one by one.
+  std::vector<int> root(static_cast<std::size_t>(nc));
+  tbb::parallel_for(0, nc, [&](int i) {
+    int x = i;
+    while (parent[static_cast<std::size_t>(x)] != x) x = parent[static_cast<std::size_t>(x)];
+    root[static_cast<std::size_t>(i)] = x;
+  });
   std::vector<u128> key(static_cast<std::size_t>(nc), 0);
   tbb::parallel_for(0, nc, [&](int i) {
     if (inside[static_cast<std::size_t>(i)]) key[static_cast<std::size_t>(i)] = cell_key(t, i);
   });
-  std::vector<int> best(static_cast<std::size_t>(nc), -1);
+  std::vector<int> best(static_cast<std::size_t>(nc));
+  std::iota(best.begin(), best.end(), 0);
   for (int i = 0; i < nc; ++i) {
-    if (!inside[static_cast<std::size_t>(i)]) continue;
-    const auto r = static_cast<std::size_t>(find_root(parent, i));
-    if (best[r] < 0 || key[static_cast<std::size_t>(i)] < key[static_cast<std::size_t>(best[r])])
-      best[r] = i;
-    if (static_cast<int>(r) != i) ++stats.merged_cells;
+    const int r = root[static_cast<std::size_t>(i)];
+    if (r == i || !inside[static_cast<std::size_t>(i)]) continue;
+    ++stats.merged_cells;
+    if (key[static_cast<std::size_t>(i)] <
+        key[static_cast<std::size_t>(best[static_cast<std::size_t>(r)])])
+      best[static_cast<std::size_t>(r)] = i;
   }
   // Sorted as one 128-bit word: the key (84 bits) above the cell index (44 bits).
   std::vector<u128> order;
   order.reserve(static_cast<std::size_t>(nc));
   for (int i = 0; i < nc; ++i)
-    if (inside[static_cast<std::size_t>(i)] && parent[static_cast<std::size_t>(i)] == i) {
+    if (inside[static_cast<std::size_t>(i)] && root[static_cast<std::size_t>(i)] == i) {
       const int b = best[static_cast<std::size_t>(i)];
       order.push_back((key[static_cast<std::size_t>(b)] << 44) | static_cast<u128>(b));
     }
   tbb::parallel_sort(order.begin(), order.end());
   representative.resize(order.size());
   std::vector<int> class_id(static_cast<std::size_t>(nc), -1);
-  for (std::size_t k = 0; k < order.size(); ++k) {
+  tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t k) {
     representative[k] = static_cast<int>(order[k] & ((u128{1} << 44) - 1));
-    class_id[static_cast<std::size_t>(find_root(parent, representative[k]))] = static_cast<int>(k);
-  }
+    class_id[static_cast<std::size_t>(root[static_cast<std::size_t>(representative[k])])] =
+        static_cast<int>(k);
+  });
   std::vector<int> vertex(static_cast<std::size_t>(nc), -1);
-  for (int i = 0; i < nc; ++i)
+  tbb::parallel_for(0, nc, [&](int i) {
     if (inside[static_cast<std::size_t>(i)])
       vertex[static_cast<std::size_t>(i)] =
-          class_id[static_cast<std::size_t>(find_root(parent, i))];
+          class_id[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])];
+  });
   return vertex;
 }
 

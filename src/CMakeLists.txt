@@ -27,6 +27,7 @@ add_library(rvmedial_lib STATIC
   scaffold/prune.cpp
   scaffold/curves.cpp
   scaffold/scaffold.cpp
+  curvature/curvature.cpp
   phantom/phantom.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -35,6 +35,7 @@ struct RunParams {
   SurfaceParams surface;
   MedialParams medial;
   ScaffoldParams scaffold;
+  CurvatureParams curvature;
 };
 
 nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params,
@@ -58,6 +59,17 @@ nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params
   } catch (const Error& e) {
     rethrow_with_context(e, phase.source);
   }
+  CurvatureField field;
+  try {
+    field = curvature(sc, params.curvature);
+  } catch (const Error& e) {
+    rethrow_with_context(e, phase.source);
+  }
+  nlohmann::json sheet_curvature = nlohmann::json::array();
+  for (std::size_t k = 0; k < sc.sheets.size(); ++k)
+    sheet_curvature.push_back({{"sheet", k},
+                               {"integrated", field.sheet_total[k]},
+                               {"mean_abs_per_mm2", field.sheet_mean_abs[k]}});
   // The report's medial axis is the pruned one, as written to medial.vtp.
   Stopwatch rec_clock;
   const ReconstructionError rec = reconstruction_error(sc.complex, s.mesh, vor.inner_pole);
@@ -70,20 +82,29 @@ nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params
       {"parameters",
        {{"surface", io::to_json(params.surface)},
         {"medial", io::to_json(params.medial)},
-        {"scaffold", io::to_json(params.scaffold)}}},
+        {"scaffold", io::to_json(params.scaffold)},
+        {"curvature",
+         {{"smooth_iterations", params.curvature.iterations},
+          {"smooth_lambda", params.curvature.lambda}}}}},
       {"surface", io::surface_report(s, measure_mesh(s.mesh))},
       {"medial", medial_json},
       {"scaffold", io::scaffold_report(sc)},
+      {"curvature",
+       {{"smoothing_rounds", field.rounds},
+        {"area_before_mm2", field.area_before_mm2},
+        {"area_after_mm2", field.area_after_mm2},
+        {"sheets", sheet_curvature}}},
       {"timings_s",
        {{"read", read_seconds},
         {"surface", t_surface},
         {"delaunay", vor.stats.delaunay_seconds},
         {"medial", t_voronoi_medial - vor.stats.delaunay_seconds},
         {"scaffold", sc.stats.seconds},
+        {"curvature", field.seconds},
         {"reconstruction", t_reconstruction}}},
   };
   write_surface(s, dir / "surface.vtp");
-  write_medial(sc, dir / "medial.vtp");
+  write_medial(sc, field, dir / "medial.vtp");
   write_scaffold(sc, dir / "scaffold.vtp");
   io::write_json(io::scaffold_graph(sc), dir / "scaffold.json");
   io::write_json(report, dir / "report.json");
@@ -111,6 +132,7 @@ void register_run(CLI::App& app, int& exit_code) {
   add_surface_options(*cmd, opts->params.surface);
   add_medial_options(*cmd, opts->params.medial);
   add_scaffold_options(*cmd, opts->params.scaffold);
+  add_curvature_options(*cmd, opts->params.curvature);
   add_read_options(*cmd, opts->read);
   cmd->callback([opts, &exit_code] {
     Stopwatch total;

@@ -74,12 +74,12 @@ void write_surface(const Surface& s, const std::filesystem::path& path) {
   io::write_vtp(content, path);
 }
 
-void write_medial(const Scaffold& s, const std::filesystem::path& path) {
+void write_medial(const Scaffold& s, const CurvatureField& field,
+                  const std::filesystem::path& path) {
   const MedialComplex& c = s.complex;
-  std::vector<int> triangle_face;
-  const TriangleMesh mesh = triangulate(c, &triangle_face);
+  const std::vector<int>& triangle_face = field.triangle_face;
   io::PolyDataContent content;
-  content.mesh = &mesh;
+  content.mesh = &field.mesh;
   std::vector<double> kind, sheet, cell_sheet;
   for (int v = 0; v < c.vertex_count(); ++v) {
     kind.push_back(static_cast<double>(s.vertex_kind[static_cast<std::size_t>(v)]));
@@ -89,6 +89,7 @@ void write_medial(const Scaffold& s, const std::filesystem::path& path) {
   content.point_data.push_back({"radius", c.radius, 1, false});
   content.point_data.push_back({"kind", kind, 1, true});
   content.point_data.push_back({"sheet", sheet, 1, true});
+  content.point_data.push_back({"gaussian_curvature", field.gaussian, 1, false});
   content.cell_data.push_back(
       {"face", std::vector<double>(triangle_face.begin(), triangle_face.end()), 1, true});
   content.cell_data.push_back({"sheet", cell_sheet, 1, true});
@@ -119,6 +120,17 @@ void write_scaffold(const Scaffold& s, const std::filesystem::path& path) {
   content.cell_data.push_back({"curve", curve, 1, true});
   content.cell_data.push_back({"point", point, 1, true});
   io::write_vtp(content, path);
+}
+
+void add_curvature_options(CLI::App& cmd, CurvatureParams& p) {
+  cmd.add_option("--smooth-iterations", p.iterations,
+                 "Laplacian smoothing rounds of the medial axis before its curvature is measured "
+                 "(rim, seam and junction vertices fixed)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--smooth-lambda", p.lambda, "Smoothing step weight, in (0, 1]")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
 }
 
 void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "curvature/curvature.hpp"
 #include "io/phases.hpp"
 #include "medial/medial.hpp"
 #include "scaffold/scaffold.hpp"
@@ -20,6 +21,7 @@ void add_surface_options(CLI::App& cmd, SurfaceParams& p);
 // --theta, --rho.
 void add_medial_options(CLI::App& cmd, MedialParams& p);
 void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p);
+void add_curvature_options(CLI::App& cmd, CurvatureParams& p);
 
 // --mesh-space LPS|RAS.
 void add_read_options(CLI::App& cmd, io::PhaseReadParams& p);
@@ -30,10 +32,11 @@ Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p);
 // surface.vtp: the mesh with outward point normals.
 void write_surface(const Surface& s, const std::filesystem::path& path);
 
-// medial.vtp: the pruned medial axis's polygons as triangles; point data radius (mm), kind
-// (0 interior, 1 rim, 2 seam, 3 A1A3, 4 A1^4), sheet (one of the vertex's sheets, -1 none);
-// cell data face (polygon) and sheet.
-void write_medial(const Scaffold& s, const std::filesystem::path& path);
+// medial.vtp: the pruned medial axis's polygons as triangles, at the smoothed positions;
+// point data radius (mm), kind (0 interior, 1 rim, 2 seam, 3 A1A3, 4 A1^4), sheet (one of
+// the vertex's sheets, -1 none), gaussian_curvature (1/mm^2); cell data face (polygon) and
+// sheet.
+void write_medial(const Scaffold& s, const CurvatureField& c, const std::filesystem::path& path);
 
 // scaffold.vtp: the junction points as vertex cells (kind 3 or 4, point id), then the rim
 // and seam curves as polylines (kind 1 or 2, curve id), over the medial axis's vertices.

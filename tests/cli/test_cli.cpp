@@ -99,7 +99,11 @@ TEST(Cli, RunWritesOneFolderPerPhase) {
     EXPECT_GE(ma.triangles.rows(), report["medial"]["faces"].get<int>());
     const io::VtpInfo medial = io::inspect_vtp(out / phase / "medial.vtp");
     ASSERT_TRUE(medial.point_array("radius") && medial.point_array("kind") &&
-                medial.point_array("sheet") && medial.cell_array("sheet"));
+                medial.point_array("sheet") && medial.cell_array("sheet") &&
+                medial.point_array("gaussian_curvature"));
+    EXPECT_TRUE(report["timings_s"].contains("curvature"));
+    EXPECT_LE(report["curvature"]["area_after_mm2"].get<double>(),
+              report["curvature"]["area_before_mm2"].get<double>());
     EXPECT_EQ(medial.point_array("kind")->min, 0);  // interior vertices
     EXPECT_EQ(medial.point_array("kind")->max, 1);  // rims; an ellipsoid has nothing else
     EXPECT_EQ(medial.cell_array("sheet")->min, 0);

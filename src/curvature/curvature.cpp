@@ -1,0 +1,194 @@
+#include "curvature/curvature.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include <Eigen/Geometry>
+
+#include "core/error.hpp"
+
+namespace rvmedial {
+
+namespace {
+
+double total_area(const TriangleMesh& m) {
+  double a = 0;
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
+    const Eigen::Vector3d p = m.vertices.row(m.triangles(t, 0)).transpose();
+    a += 0.5 * (m.vertices.row(m.triangles(t, 1)).transpose() - p)
+                   .cross(m.vertices.row(m.triangles(t, 2)).transpose() - p)
+                   .norm();
+  }
+  return a;
+}
+
+// Neighbours of each vertex (CSR): the other vertices of its triangles in its own group (the
+// group of its first triangle), so that a vertex is never pulled across a seam.
+void neighbours(const TriangleMesh& m, const std::vector<int>& group, std::vector<int>& offsets,
+                std::vector<int>& list) {
+  const auto nv = static_cast<std::size_t>(m.vertices.rows());
+  std::vector<int> own(nv, -2);
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      int& g = own[static_cast<std::size_t>(m.triangles(t, c))];
+      if (g == -2) g = group.empty() ? -1 : group[static_cast<std::size_t>(t)];
+    }
+  std::vector<std::vector<int>> adj(nv);
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
+    const int g = group.empty() ? -1 : group[static_cast<std::size_t>(t)];
+    for (int c = 0; c < 3; ++c) {
+      const int v = m.triangles(t, c);
+      if (own[static_cast<std::size_t>(v)] != g) continue;
+      adj[static_cast<std::size_t>(v)].push_back(m.triangles(t, (c + 1) % 3));
+      adj[static_cast<std::size_t>(v)].push_back(m.triangles(t, (c + 2) % 3));
+    }
+  }
+  offsets.assign(nv + 1, 0);
+  list.clear();
+  for (std::size_t v = 0; v < nv; ++v) {
+    std::sort(adj[v].begin(), adj[v].end());
+    adj[v].erase(std::unique(adj[v].begin(), adj[v].end()), adj[v].end());
+    list.insert(list.end(), adj[v].begin(), adj[v].end());
+    offsets[v + 1] = static_cast<int>(list.size());
+  }
+}
+
+}  // namespace
+
+void angle_deficits(const TriangleMesh& m, std::vector<double>& deficit,
+                    std::vector<double>& third_area) {
+  const auto nv = static_cast<std::size_t>(m.vertices.rows());
+  deficit.assign(nv, 2 * M_PI);
+  third_area.assign(nv, 0.0);
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
+    Eigen::Vector3d p[3];
+    for (int c = 0; c < 3; ++c) p[c] = m.vertices.row(m.triangles(t, c)).transpose();
+    const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d u = p[(c + 1) % 3] - p[c], w = p[(c + 2) % 3] - p[c];
+      const auto v = static_cast<std::size_t>(m.triangles(t, c));
+      deficit[v] -= std::atan2(u.cross(w).norm(), u.dot(w));
+      third_area[v] += area / 3;
+    }
+  }
+}
+
+int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
+                const std::vector<int>& triangle_group, const CurvatureParams& p) {
+  if (p.iterations < 0) throw ParameterError("smoothing iterations must be >= 0");
+  if (!(p.lambda > 0 && p.lambda <= 1))
+    throw ParameterError("the smoothing weight lambda must be in (0, 1]");
+  std::vector<int> offsets, list;
+  neighbours(m, triangle_group, offsets, list);
+  const auto nv = static_cast<std::size_t>(m.vertices.rows());
+  // Triangles at each vertex, for the area of its star.
+  std::vector<int> star_offsets(nv + 1, 0), star;
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c) ++star_offsets[static_cast<std::size_t>(m.triangles(t, c)) + 1];
+  std::partial_sum(star_offsets.begin(), star_offsets.end(), star_offsets.begin());
+  star.resize(static_cast<std::size_t>(star_offsets.back()));
+  {
+    std::vector<int> fill(star_offsets.begin(), star_offsets.end() - 1);
+    for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
+      for (int c = 0; c < 3; ++c)
+        star[static_cast<std::size_t>(fill[static_cast<std::size_t>(m.triangles(t, c))]++)] = static_cast<int>(t);
+  }
+  auto star_area = [&](std::size_t v) {
+    double a = 0;
+    for (int k = star_offsets[v]; k < star_offsets[v + 1]; ++k) {
+      const int t = star[static_cast<std::size_t>(k)];
+      const Eigen::Vector3d q = m.vertices.row(m.triangles(t, 0)).transpose();
+      a += (m.vertices.row(m.triangles(t, 1)).transpose() - q)
+               .cross(m.vertices.row(m.triangles(t, 2)).transpose() - q)
+               .norm();
+    }
+    return a;
+  };
+  // Vertex by vertex in index order (Gauss-Seidel, deterministic), each vertex moving only if
+  // the area of its triangles does not grow: so the area never does. (Moving all vertices at
+  // once and undoing rounds that enlarge the total left four times more curvature noise on
+  // the ellipsoid's flat medial sheet.)
+  auto mean_of = [&](const RowMatrix3d& x, std::size_t v) {
+    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+    for (int k = offsets[v]; k < offsets[v + 1]; ++k) mean += x.row(list[static_cast<std::size_t>(k)]);
+    return Eigen::RowVector3d(mean / (offsets[v + 1] - offsets[v]));
+  };
+  auto free_vertex = [&](std::size_t v) { return !fixed[v] && offsets[v + 1] > offsets[v]; };
+  int rounds = 0;
+  for (; rounds < p.iterations; ++rounds) {
+    bool moved = false;
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (!free_vertex(v)) continue;
+      const Eigen::RowVector3d old = m.vertices.row(static_cast<Eigen::Index>(v));
+      const Eigen::RowVector3d target = old + p.lambda * (mean_of(m.vertices, v) - old);
+      const double before = star_area(v);
+      m.vertices.row(static_cast<Eigen::Index>(v)) = target;
+      if (star_area(v) > before)
+        m.vertices.row(static_cast<Eigen::Index>(v)) = old;
+      else
+        moved = moved || target != old;
+    }
+    if (!moved) break;
+  }
+  return rounds;
+}
+
+CurvatureField curvature(const Scaffold& s, const CurvatureParams& params) {
+  const auto start = std::chrono::steady_clock::now();
+  CurvatureField out;
+  out.mesh = triangulate(s.complex, &out.triangle_face);
+  const auto nv = static_cast<std::size_t>(out.mesh.vertices.rows());
+  out.fixed.assign(nv, 1);
+  std::vector<char> on_triangle(nv, 0);
+  for (Eigen::Index t = 0; t < out.mesh.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c) on_triangle[static_cast<std::size_t>(out.mesh.triangles(t, c))] = 1;
+  for (std::size_t v = 0; v < nv; ++v)
+    out.fixed[v] = !(on_triangle[v] && s.vertex_kind[v] == PointKind::Interior &&
+                     s.vertex_point[v] < 0);
+  for (const auto& e : s.complex.bare_edges) out.fixed[static_cast<std::size_t>(e[0])] = out.fixed[static_cast<std::size_t>(e[1])] = 1;
+  std::vector<int> group(out.triangle_face.size());
+  for (std::size_t t = 0; t < group.size(); ++t)
+    group[t] = s.face_sheet[static_cast<std::size_t>(out.triangle_face[t])];
+  out.area_before_mm2 = total_area(out.mesh);
+  out.rounds = smooth_mesh(out.mesh, out.fixed, group, params);
+  out.area_after_mm2 = total_area(out.mesh);
+
+  std::vector<double> deficit;
+  angle_deficits(out.mesh, deficit, out.vertex_area);
+  out.gaussian.assign(nv, 0.0);
+  out.sheet_total.assign(s.sheets.size(), 0.0);
+  std::vector<double> sheet_area(s.sheets.size(), 0.0), sheet_abs(s.sheets.size(), 0.0);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (out.fixed[v] || out.vertex_area[v] <= 0) continue;
+    out.gaussian[v] = deficit[v] / out.vertex_area[v];
+    const int sheet = s.vertex_sheet(static_cast<int>(v));
+    if (sheet < 0) continue;
+    out.sheet_total[static_cast<std::size_t>(sheet)] += deficit[v];
+    sheet_area[static_cast<std::size_t>(sheet)] += out.vertex_area[v];
+    sheet_abs[static_cast<std::size_t>(sheet)] += std::abs(deficit[v]);
+  }
+  out.sheet_mean_abs.assign(s.sheets.size(), 0.0);
+  for (std::size_t k = 0; k < s.sheets.size(); ++k)
+    if (sheet_area[k] > 0) out.sheet_mean_abs[k] = sheet_abs[k] / sheet_area[k];
+  // Boundary vertices: the area-weighted mean of their interior neighbours.
+  std::vector<double> sum(nv, 0.0), weight(nv, 0.0);
+  for (Eigen::Index t = 0; t < out.mesh.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const auto v = static_cast<std::size_t>(out.mesh.triangles(t, c));
+      if (!out.fixed[v]) continue;
+      for (int d = 1; d < 3; ++d) {
+        const auto w = static_cast<std::size_t>(out.mesh.triangles(t, (c + d) % 3));
+        if (out.fixed[w]) continue;
+        sum[v] += out.gaussian[w] * out.vertex_area[w];
+        weight[v] += out.vertex_area[w];
+      }
+    }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (out.fixed[v] && weight[v] > 0) out.gaussian[v] = sum[v] / weight[v];
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace rvmedial

@@ -28,6 +28,7 @@ add_library(rvmedial_lib STATIC
   scaffold/curves.cpp
   scaffold/scaffold.cpp
   curvature/curvature.cpp
+  partition/partition.cpp
   phantom/phantom.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,73 @@
+// The partition stage: cuts each sheet of the medial axis along curvature ridges, from its
+// A1A3 points, into pieces (the paper's section 2.3), automatically. See docs/partition.md.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "curvature/curvature.hpp"
+#include "scaffold/scaffold.hpp"
+
+namespace rvmedial {
+
+struct PartitionParams {
+  // Edge cost of a dividing path: length x 1 / (flat_cost + |K| / K_sheet), with |K| the
+  // mean at the edge's ends and K_sheet the sheet's mean |K| (so the scale is the sheet's
+  // own): along a ridge (|K| several times K_sheet) an edge costs a fraction of its length,
+  // on flat ground 1/flat_cost times it. Dimensionless.
+  double flat_cost = 0.05;
+  // The paper's failure was a path from a source straight to the rim next to it. A target
+  // must be at least this fraction of the sheet's perimeter away from the source (straight
+  // line), ...
+  double min_target_distance = 0.15;
+  // ... the cut must leave both sides at least this fraction of the sheet's area, ...
+  double min_piece_area = 0.10;
+  // ... and follow a ridge: its vertices' mean |K| at least this many times the sheet's.
+  double ridge_ratio = 2.0;
+  // Candidate targets tried per source, cheapest first.
+  int max_candidates = 64;
+  // Sheets smaller than this fraction of the whole medial axis's area are not cut.
+  double min_sheet_area = 0.02;
+};
+
+struct Cut {
+  int sheet = -1;
+  int source_point = -1;       // the A1A3 point it starts from
+  std::vector<int> vertices;   // medial-axis vertices, source first
+  double length_mm = 0;
+  double mean_abs_curvature = 0;  // over its vertices, 1/mm^2
+  bool manual = false;            // from a targets file
+};
+
+struct Piece {
+  int sheet = -1;
+  int faces = 0;
+  double area_mm2 = 0;
+  int euler_characteristic = 0;  // of its polygons: 1 for a disk
+  int boundary_loops = 0;        // closed chains of its boundary edges: 1 for a disk
+  bool disk() const { return euler_characteristic == 1 && boundary_loops == 1; }
+};
+
+struct Partition {
+  std::vector<Cut> cuts;
+  std::vector<int> face_piece;  // per medial-axis polygon
+  std::vector<Piece> pieces;
+  double seconds = 0;
+};
+
+// A manual target: from the A1A3 point nearest `source` (mm), to the rim vertex of the same
+// sheet nearest `target` (mm).
+struct ManualTarget {
+  Eigen::Vector3d source = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+};
+
+// Automatic cuts, or, for the sheets that `manual` names (through their source points), the
+// manual ones instead. Throws ParameterError for parameters out of range.
+Partition partition(const Scaffold& scaffold, const CurvatureField& curvature,
+                    const PartitionParams& params = {},
+                    const std::vector<ManualTarget>& manual = {});
+
+// Pieces: faces joined across interior edges of one sheet that no cut crosses.
+void build_pieces(const Scaffold& scaffold, Partition& p);
+
+}  // namespace rvmedial

@@ -23,6 +23,7 @@ rvmedial_test(test_voronoi voronoi/test_voronoi.cpp)
 rvmedial_test(test_medial medial/test_medial_analytic.cpp medial/test_medial_properties.cpp)
 rvmedial_test(test_scaffold scaffold/test_scaffold_shapes.cpp scaffold/test_scaffold_units.cpp)
 rvmedial_test(test_curvature curvature/test_curvature.cpp)
+rvmedial_test(test_partition partition/test_partition.cpp)
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
 add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp)

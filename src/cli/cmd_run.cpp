@@ -36,9 +36,11 @@ struct RunParams {
   MedialParams medial;
   ScaffoldParams scaffold;
   CurvatureParams curvature;
+  PartitionParams partition;
+  std::vector<std::pair<int, ManualTarget>> targets;  // (phase or -1, target)
 };
 
-nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params,
+nlohmann::json process_phase(const io::PhaseData& phase, int phase_index, const RunParams& params,
                              const fs::path& dir, double read_seconds) {
   Stopwatch clock;
   const Surface s = surface_of(phase, params.surface);
@@ -65,6 +67,17 @@ nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params
   } catch (const Error& e) {
     rethrow_with_context(e, phase.source);
   }
+  std::vector<ManualTarget> manual;
+  for (const auto& [p, t] : params.targets)
+    if (p < 0 || p == phase_index) manual.push_back(t);
+  Partition part;
+  try {
+    part = partition(sc, field, params.partition, manual);
+  } catch (const Error& e) {
+    rethrow_with_context(e, phase.source);
+  }
+  int non_disk = 0;
+  for (const Piece& piece : part.pieces) non_disk += !piece.disk();
   nlohmann::json sheet_curvature = nlohmann::json::array();
   for (std::size_t k = 0; k < sc.sheets.size(); ++k)
     sheet_curvature.push_back({{"sheet", k},
@@ -85,7 +98,9 @@ nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params
         {"scaffold", io::to_json(params.scaffold)},
         {"curvature",
          {{"smooth_iterations", params.curvature.iterations},
-          {"smooth_lambda", params.curvature.lambda}}}}},
+          {"smooth_lambda", params.curvature.lambda}}},
+        {"partition", io::to_json(params.partition)},
+        {"manual_targets", manual.size()}}},
       {"surface", io::surface_report(s, measure_mesh(s.mesh))},
       {"medial", medial_json},
       {"scaffold", io::scaffold_report(sc)},
@@ -94,6 +109,11 @@ nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params
         {"area_before_mm2", field.area_before_mm2},
         {"area_after_mm2", field.area_after_mm2},
         {"sheets", sheet_curvature}}},
+      {"partition",
+       {{"pieces", part.pieces.size()},
+        {"cuts", part.cuts.size()},
+        {"manual_cuts", manual.size()},
+        {"non_disk_pieces", non_disk}}},
       {"timings_s",
        {{"read", read_seconds},
         {"surface", t_surface},
@@ -101,12 +121,14 @@ nlohmann::json process_phase(const io::PhaseData& phase, const RunParams& params
         {"medial", t_voronoi_medial - vor.stats.delaunay_seconds},
         {"scaffold", sc.stats.seconds},
         {"curvature", field.seconds},
+        {"partition", part.seconds},
         {"reconstruction", t_reconstruction}}},
   };
+  report["scaffold"]["counts"]["pieces"] = part.pieces.size();  // as in scaffold.json
   write_surface(s, dir / "surface.vtp");
-  write_medial(sc, field, dir / "medial.vtp");
-  write_scaffold(sc, dir / "scaffold.vtp");
-  io::write_json(io::scaffold_graph(sc), dir / "scaffold.json");
+  write_medial(sc, field, &part, dir / "medial.vtp");
+  write_scaffold(sc, &part, dir / "scaffold.vtp");
+  io::write_json(io::scaffold_graph(sc, &part), dir / "scaffold.json");
   io::write_json(report, dir / "report.json");
   return report;
 }
@@ -121,6 +143,7 @@ void register_run(CLI::App& app, int& exit_code) {
     bool quiet = false;
     RunParams params;
     io::PhaseReadParams read;
+    std::string targets_file;
   };
   auto opts = std::make_shared<Opts>();
   cmd->add_option("INPUT", opts->inputs,
@@ -133,9 +156,15 @@ void register_run(CLI::App& app, int& exit_code) {
   add_medial_options(*cmd, opts->params.medial);
   add_scaffold_options(*cmd, opts->params.scaffold);
   add_curvature_options(*cmd, opts->params.curvature);
+  add_partition_options(*cmd, opts->params.partition);
+  cmd->add_option("--targets", opts->targets_file,
+                  "JSON file of manual cut targets: {\"targets\": [{\"phase\": N (optional), "
+                  "\"source\": [x,y,z], \"target\": [x,y,z]}]} (mm); the sheets they name get "
+                  "these cuts instead of the automatic ones");
   add_read_options(*cmd, opts->read);
   cmd->callback([opts, &exit_code] {
     Stopwatch total;
+    if (!opts->targets_file.empty()) opts->params.targets = read_targets(opts->targets_file);
     const std::vector<fs::path> files = io::expand_inputs(opts->inputs);
     const fs::path outdir(opts->outdir);
     std::vector<PhaseOutcome> outcomes;
@@ -156,20 +185,22 @@ void register_run(CLI::App& app, int& exit_code) {
         PhaseOutcome o{phase.source, phase_dir_name(index++), "", {}};
         Stopwatch clock;
         try {
-          o.report = process_phase(phase, opts->params, outdir / o.dir, read_seconds);
+          o.report = process_phase(phase, static_cast<int>(index - 1), opts->params, outdir / o.dir,
+                                   read_seconds);
           if (!opts->quiet) {
             const auto& m = o.report["medial"];
             std::fprintf(stderr,
                          "rvmedial: [%s] %s: %d samples, %.2f ml; medial axis %d faces, Euler %d, "
-                         "%d component(s), reconstruction error %.2f %%; %d sheets, %d seams "
-                         "(%.2f s)\n",
+                         "%d component(s), reconstruction error %.2f %%; %d sheets, %d seams, "
+                         "%d pieces (%.2f s)\n",
                          o.dir.c_str(), phase.source.c_str(),
                          o.report["surface"]["samples"].get<int>(),
                          o.report["surface"]["volume_ml"].get<double>(), m["faces"].get<int>(),
                          m["euler_characteristic"].get<int>(), m["components"].get<int>(),
                          100 * m["reconstruction_error"].get<double>(),
                          o.report["scaffold"]["counts"]["sheets"].get<int>(),
-                         o.report["scaffold"]["counts"]["seam_curves"].get<int>(), clock.seconds());
+                         o.report["scaffold"]["counts"]["seam_curves"].get<int>(),
+                         o.report["partition"]["pieces"].get<int>(), clock.seconds());
           }
         } catch (const OutputError&) {
           throw;  // the output folder is unusable: nothing else can succeed either
@@ -195,6 +226,8 @@ void register_run(CLI::App& app, int& exit_code) {
         p["medial_components"] = o.report["medial"]["components"];
         p["reconstruction_error"] = o.report["medial"]["reconstruction_error"];
         p["scaffold"] = o.report["scaffold"]["counts"];
+        p["pieces"] = o.report["partition"]["pieces"];
+        p["cuts"] = o.report["partition"]["cuts"];
       }
       summary["phases"].push_back(p);
     }

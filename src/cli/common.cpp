@@ -1,5 +1,7 @@
 #include "cli/common.hpp"
 
+#include "io/json_io.hpp"
+
 #include "core/error.hpp"
 #include "io/mesh_io.hpp"
 
@@ -74,7 +76,7 @@ void write_surface(const Surface& s, const std::filesystem::path& path) {
   io::write_vtp(content, path);
 }
 
-void write_medial(const Scaffold& s, const CurvatureField& field,
+void write_medial(const Scaffold& s, const CurvatureField& field, const Partition* partition,
                   const std::filesystem::path& path) {
   const MedialComplex& c = s.complex;
   const std::vector<int>& triangle_face = field.triangle_face;
@@ -90,21 +92,35 @@ void write_medial(const Scaffold& s, const CurvatureField& field,
   content.point_data.push_back({"kind", kind, 1, true});
   content.point_data.push_back({"sheet", sheet, 1, true});
   content.point_data.push_back({"gaussian_curvature", field.gaussian, 1, false});
+  if (partition) {
+    std::vector<double> vertex_piece(static_cast<std::size_t>(c.vertex_count()), -1), cell_piece;
+    for (int f = c.face_count() - 1; f >= 0; --f)  // the first face's piece wins
+      for (int k = c.face_offsets[static_cast<std::size_t>(f)];
+           k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k)
+        vertex_piece[static_cast<std::size_t>(c.face_vertices[static_cast<std::size_t>(k)])] =
+            partition->face_piece[static_cast<std::size_t>(f)];
+    for (int f : triangle_face)
+      cell_piece.push_back(partition->face_piece[static_cast<std::size_t>(f)]);
+    content.point_data.push_back({"piece", vertex_piece, 1, true});
+    content.cell_data.push_back({"piece", cell_piece, 1, true});
+  }
   content.cell_data.push_back(
       {"face", std::vector<double>(triangle_face.begin(), triangle_face.end()), 1, true});
   content.cell_data.push_back({"sheet", cell_sheet, 1, true});
   io::write_vtp(content, path);
 }
 
-void write_scaffold(const Scaffold& s, const std::filesystem::path& path) {
+void write_scaffold(const Scaffold& s, const Partition* partition,
+                    const std::filesystem::path& path) {
   io::PolyDataContent content;
   content.points = &s.complex.vertices;
-  std::vector<double> kind, curve, point;
+  std::vector<double> kind, curve, point, cut;
   for (std::size_t p = 0; p < s.points.size(); ++p) {
     content.verts.push_back(s.points[p].vertex);
     kind.push_back(static_cast<double>(s.points[p].kind));
     curve.push_back(-1);
     point.push_back(static_cast<double>(p));
+    cut.push_back(-1);
   }
   for (std::size_t k = 0; k < s.curves.size(); ++k) {
     std::vector<int> line = s.curves[k].vertices;
@@ -113,12 +129,22 @@ void write_scaffold(const Scaffold& s, const std::filesystem::path& path) {
     kind.push_back(static_cast<double>(s.curves[k].kind));
     curve.push_back(static_cast<double>(k));
     point.push_back(-1);
+    cut.push_back(-1);
   }
+  if (partition)
+    for (std::size_t k = 0; k < partition->cuts.size(); ++k) {
+      content.lines.push_back(partition->cuts[k].vertices);
+      kind.push_back(5);
+      curve.push_back(-1);
+      point.push_back(-1);
+      cut.push_back(static_cast<double>(k));
+    }
   std::vector<double> radius(s.complex.radius.begin(), s.complex.radius.end());
   content.point_data.push_back({"radius", radius, 1, false});
   content.cell_data.push_back({"kind", kind, 1, true});
   content.cell_data.push_back({"curve", curve, 1, true});
   content.cell_data.push_back({"point", point, 1, true});
+  content.cell_data.push_back({"cut", cut, 1, true});
   io::write_vtp(content, path);
 }
 
@@ -131,6 +157,44 @@ void add_curvature_options(CLI::App& cmd, CurvatureParams& p) {
   cmd.add_option("--smooth-lambda", p.lambda, "Smoothing step weight, in (0, 1]")
       ->capture_default_str()
       ->check(CLI::Range(1e-6, 1.0));
+}
+
+void add_partition_options(CLI::App& cmd, PartitionParams& p) {
+  cmd.add_option("--ridge-ratio", p.ridge_ratio,
+                 "A cut's mean |K| must be at least this many times its sheet's")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--min-piece-area", p.min_piece_area,
+                 "Each side of a cut keeps at least this fraction of the sheet's area")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.49));
+  cmd.add_option("--min-target-distance", p.min_target_distance,
+                 "A cut's target lies at least this fraction of the sheet's extent from its source")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+}
+
+std::vector<std::pair<int, ManualTarget>> read_targets(const std::filesystem::path& path) {
+  nlohmann::json j;
+  j = io::read_json(path);
+  std::vector<std::pair<int, ManualTarget>> out;
+  auto point = [&](const nlohmann::json& v, const char* what) {
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+        !v[2].is_number())
+      throw InputError(path.string() + ": '" + what + "' must be [x, y, z] in mm");
+    return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  };
+  if (!j.is_object() || !j.contains("targets") || !j["targets"].is_array())
+    throw InputError(path.string() +
+                     ": expected {\"targets\": [{\"source\": [x,y,z], \"target\": [x,y,z]}, ...]}");
+  for (const auto& t : j["targets"]) {
+    if (!t.is_object() || !t.contains("source") || !t.contains("target"))
+      throw InputError(path.string() + ": every target needs \"source\" and \"target\"");
+    const int phase = t.contains("phase") ? t["phase"].get<int>() : -1;
+    out.emplace_back(phase,
+                     ManualTarget{point(t["source"], "source"), point(t["target"], "target")});
+  }
+  return out;
 }
 
 void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p) {

@@ -7,6 +7,7 @@
 #include "curvature/curvature.hpp"
 #include "io/phases.hpp"
 #include "medial/medial.hpp"
+#include "partition/partition.hpp"
 #include "scaffold/scaffold.hpp"
 #include "surface/surface.hpp"
 
@@ -22,6 +23,7 @@ void add_surface_options(CLI::App& cmd, SurfaceParams& p);
 void add_medial_options(CLI::App& cmd, MedialParams& p);
 void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p);
 void add_curvature_options(CLI::App& cmd, CurvatureParams& p);
+void add_partition_options(CLI::App& cmd, PartitionParams& p);
 
 // --mesh-space LPS|RAS.
 void add_read_options(CLI::App& cmd, io::PhaseReadParams& p);
@@ -36,11 +38,19 @@ void write_surface(const Surface& s, const std::filesystem::path& path);
 // point data radius (mm), kind (0 interior, 1 rim, 2 seam, 3 A1A3, 4 A1^4), sheet (one of
 // the vertex's sheets, -1 none), gaussian_curvature (1/mm^2); cell data face (polygon) and
 // sheet.
-void write_medial(const Scaffold& s, const CurvatureField& c, const std::filesystem::path& path);
+// With a partition: point data piece (one of the vertex's pieces, -1 none), cell data piece.
+void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* partition,
+                  const std::filesystem::path& path);
 
 // scaffold.vtp: the junction points as vertex cells (kind 3 or 4, point id), then the rim
 // and seam curves as polylines (kind 1 or 2, curve id), over the medial axis's vertices.
-void write_scaffold(const Scaffold& s, const std::filesystem::path& path);
+// With a partition, its cuts follow as polylines of kind 5 (curve -1, cut id in `cut`).
+void write_scaffold(const Scaffold& s, const Partition* partition,
+                    const std::filesystem::path& path);
+
+// Manual targets for the partition, from a JSON file: {"targets": [{"phase": N (optional:
+// every phase), "source": [x, y, z], "target": [x, y, z]}, ...]}, mm (LPS).
+std::vector<std::pair<int, ManualTarget>> read_targets(const std::filesystem::path& path);
 
 class Stopwatch {
  public:

@@ -93,7 +93,8 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
     std::vector<int> fill(star_offsets.begin(), star_offsets.end() - 1);
     for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
       for (int c = 0; c < 3; ++c)
-        star[static_cast<std::size_t>(fill[static_cast<std::size_t>(m.triangles(t, c))]++)] = static_cast<int>(t);
+        star[static_cast<std::size_t>(fill[static_cast<std::size_t>(m.triangles(t, c))]++)] =
+            static_cast<int>(t);
   }
   auto star_area = [&](std::size_t v) {
     double a = 0;
@@ -112,7 +113,8 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
   // the ellipsoid's flat medial sheet.)
   auto mean_of = [&](const RowMatrix3d& x, std::size_t v) {
     Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
-    for (int k = offsets[v]; k < offsets[v + 1]; ++k) mean += x.row(list[static_cast<std::size_t>(k)]);
+    for (int k = offsets[v]; k < offsets[v + 1]; ++k)
+      mean += x.row(list[static_cast<std::size_t>(k)]);
     return Eigen::RowVector3d(mean / (offsets[v + 1] - offsets[v]));
   };
   auto free_vertex = [&](std::size_t v) { return !fixed[v] && offsets[v + 1] > offsets[v]; };
@@ -145,9 +147,10 @@ CurvatureField curvature(const Scaffold& s, const CurvatureParams& params) {
   for (Eigen::Index t = 0; t < out.mesh.triangles.rows(); ++t)
     for (int c = 0; c < 3; ++c) on_triangle[static_cast<std::size_t>(out.mesh.triangles(t, c))] = 1;
   for (std::size_t v = 0; v < nv; ++v)
-    out.fixed[v] = !(on_triangle[v] && s.vertex_kind[v] == PointKind::Interior &&
-                     s.vertex_point[v] < 0);
-  for (const auto& e : s.complex.bare_edges) out.fixed[static_cast<std::size_t>(e[0])] = out.fixed[static_cast<std::size_t>(e[1])] = 1;
+    out.fixed[v] =
+        !(on_triangle[v] && s.vertex_kind[v] == PointKind::Interior && s.vertex_point[v] < 0);
+  for (const auto& e : s.complex.bare_edges)
+    out.fixed[static_cast<std::size_t>(e[0])] = out.fixed[static_cast<std::size_t>(e[1])] = 1;
   std::vector<int> group(out.triangle_face.size());
   for (std::size_t t = 0; t < group.size(); ++t)
     group[t] = s.face_sheet[static_cast<std::size_t>(out.triangle_face[t])];

@@ -27,10 +27,10 @@ struct CurvatureField {
   // on a sheet's boundary (where the deficit measures the boundary's turning, not the
   // surface) the area-weighted mean of the interior vertices next to it, 0 if none.
   std::vector<double> gaussian;
-  std::vector<double> vertex_area;   // a third of the area of its triangles, mm^2
-  std::vector<double> sheet_total;   // per sheet: integrated curvature (sum of deficits), 1
+  std::vector<double> vertex_area;     // a third of the area of its triangles, mm^2
+  std::vector<double> sheet_total;     // per sheet: integrated curvature (sum of deficits), 1
   std::vector<double> sheet_mean_abs;  // per sheet: area-weighted mean |K| of its interior, 1/mm^2
-  int rounds = 0;                    // smoothing rounds done
+  int rounds = 0;                      // smoothing rounds done
   double area_before_mm2 = 0, area_after_mm2 = 0;
   double seconds = 0;
 };

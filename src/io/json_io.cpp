@@ -23,4 +23,14 @@ nlohmann::json to_json(const Vec3& v) {
   return nlohmann::json::array({v[0], v[1], v[2]});
 }
 
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open the file (does it exist?)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
 }  // namespace rvmedial::io

@@ -87,7 +87,7 @@ nlohmann::json scaffold_report(const Scaffold& s) {
           {"seam_ends_off_rim", s.stats.seam_ends_off_rim}};
 }
 
-nlohmann::json scaffold_graph(const Scaffold& s) {
+nlohmann::json scaffold_graph(const Scaffold& s, const Partition* partition) {
   nlohmann::json points = nlohmann::json::array(), curves = nlohmann::json::array(),
                  sheets = nlohmann::json::array();
   for (std::size_t i = 0; i < s.points.size(); ++i) {
@@ -118,11 +118,48 @@ nlohmann::json scaffold_graph(const Scaffold& s) {
                       {"curves", sh.curves},
                       {"neighbours", sh.neighbours}});
   }
-  return {{"version", RVMEDIAL_VERSION},
-          {"counts", counts_json(s.counts())},
-          {"points", points},
-          {"curves", curves},
-          {"sheets", sheets}};
+  nlohmann::json out{{"version", RVMEDIAL_VERSION},
+                     {"counts", counts_json(s.counts())},
+                     {"points", points},
+                     {"curves", curves},
+                     {"sheets", sheets}};
+  if (partition) {
+    nlohmann::json cuts = nlohmann::json::array(), pieces = nlohmann::json::array();
+    for (std::size_t i = 0; i < partition->cuts.size(); ++i) {
+      const Cut& c = partition->cuts[i];
+      cuts.push_back({{"id", i},
+                      {"sheet", c.sheet},
+                      {"source_point", c.source_point},
+                      {"manual", c.manual},
+                      {"length_mm", c.length_mm},
+                      {"mean_abs_curvature_per_mm2", c.mean_abs_curvature},
+                      {"vertices", c.vertices}});
+    }
+    for (std::size_t i = 0; i < partition->pieces.size(); ++i) {
+      const Piece& p = partition->pieces[i];
+      pieces.push_back({{"id", i},
+                        {"sheet", p.sheet},
+                        {"faces", p.faces},
+                        {"area_mm2", p.area_mm2},
+                        {"euler_characteristic", p.euler_characteristic},
+                        {"boundary_loops", p.boundary_loops},
+                        {"disk", p.disk()}});
+    }
+    out["counts"]["pieces"] = partition->pieces.size();
+    out["cuts"] = cuts;
+    out["pieces"] = pieces;
+  }
+  return out;
+}
+
+nlohmann::json to_json(const PartitionParams& p) {
+  return {{"flat_cost", p.flat_cost},
+          {"max_ridge", p.max_ridge},
+          {"min_target_distance", p.min_target_distance},
+          {"min_piece_area", p.min_piece_area},
+          {"ridge_ratio", p.ridge_ratio},
+          {"max_candidates", p.max_candidates},
+          {"min_sheet_area", p.min_sheet_area}};
 }
 
 nlohmann::json to_json(const ScaffoldParams& p) {

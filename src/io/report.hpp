@@ -5,6 +5,7 @@
 #include "core/mesh_measures.hpp"
 #include "medial/medial.hpp"
 #include "medial/reconstruction.hpp"
+#include "partition/partition.hpp"
 #include "scaffold/scaffold.hpp"
 #include "surface/surface.hpp"
 
@@ -24,12 +25,14 @@ nlohmann::json medial_report(const MedialComplex& c, const ComplexTopology& t,
 // pruning removed.
 nlohmann::json scaffold_report(const Scaffold& s);
 
-// scaffold.json: counts, then the graph: points, curves, sheets (ids are array indices).
-nlohmann::json scaffold_graph(const Scaffold& s);
+// scaffold.json: counts, then the graph: points, curves, sheets (ids are array indices);
+// with a partition also its cuts and pieces, and counts.pieces.
+nlohmann::json scaffold_graph(const Scaffold& s, const Partition* partition = nullptr);
 
 // The parameters, so that a report says how it was made.
 nlohmann::json to_json(const SurfaceParams& p);
 nlohmann::json to_json(const MedialParams& p);
 nlohmann::json to_json(const ScaffoldParams& p);
+nlohmann::json to_json(const PartitionParams& p);
 
 }  // namespace rvmedial::io

@@ -36,16 +36,39 @@ struct Context {
   std::vector<char> on_cut;           // per vertex
   std::vector<int> edge_sheet;        // sheet of an interior edge's faces, -1 otherwise
   std::vector<std::vector<int>> rim;  // per sheet: its rim vertices
+  std::vector<std::vector<int>> sheet_faces, sheet_edges;  // per sheet: faces, interior edges
+  std::vector<int> face_local;                             // a face's index in its sheet's list
 };
 
 bool passable(const Context& x, int v) {
   return x.s.vertex_kind[static_cast<std::size_t>(v)] == PointKind::Interior &&
-         x.s.vertex_point[static_cast<std::size_t>(v)] < 0 && !x.on_cut[static_cast<std::size_t>(v)];
+         x.s.vertex_point[static_cast<std::size_t>(v)] < 0 &&
+         !x.on_cut[static_cast<std::size_t>(v)];
 }
 
 Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p) {
-  Context x{s, c, p, detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices), face_areas(s.complex),
-            {}, {}, {}, {}, {}, {}};
+  Context x{s,
+            c,
+            p,
+            detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices),
+            face_areas(s.complex),
+            {},
+            {},
+            {},
+            {},
+            {},
+            {},
+            {},
+            {},
+            {}};
+  x.sheet_faces.assign(s.sheets.size(), {});
+  x.sheet_edges.assign(s.sheets.size(), {});
+  x.face_local.resize(static_cast<std::size_t>(s.complex.face_count()));
+  for (int f = 0; f < s.complex.face_count(); ++f) {
+    auto& list = x.sheet_faces[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(f)])];
+    x.face_local[static_cast<std::size_t>(f)] = static_cast<int>(list.size());
+    list.push_back(f);
+  }
   const auto nv = static_cast<std::size_t>(s.complex.vertex_count());
   x.edge_sheet.assign(x.e.ends.size(), -1);
   x.rim.assign(s.sheets.size(), {});
@@ -57,10 +80,15 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
                 b = s.face_sheet[static_cast<std::size_t>(*(faces.begin() + 1))];
       if (a != b) continue;
       x.edge_sheet[i] = a;
-      adj[static_cast<std::size_t>(x.e.ends[i][0])].emplace_back(x.e.ends[i][1], static_cast<int>(i));
-      adj[static_cast<std::size_t>(x.e.ends[i][1])].emplace_back(x.e.ends[i][0], static_cast<int>(i));
+      x.sheet_edges[static_cast<std::size_t>(a)].push_back(static_cast<int>(i));
+      adj[static_cast<std::size_t>(x.e.ends[i][0])].emplace_back(x.e.ends[i][1],
+                                                                 static_cast<int>(i));
+      adj[static_cast<std::size_t>(x.e.ends[i][1])].emplace_back(x.e.ends[i][0],
+                                                                 static_cast<int>(i));
     } else if (x.e.face_count[i] == 1) {
-      for (int v : x.e.ends[i]) x.rim[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(*faces.begin())])].push_back(v);
+      for (int v : x.e.ends[i])
+        x.rim[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(*faces.begin())])]
+            .push_back(v);
     }
   }
   for (auto& r : x.rim) {
@@ -79,20 +107,27 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
 
 // Areas of the parts of `sheet` with the current cuts plus `extra` edges cut.
 std::vector<double> part_areas(const Context& x, int sheet, const std::vector<int>& extra) {
-  const int nf = x.s.complex.face_count();
-  std::vector<int> parent(static_cast<std::size_t>(nf));
+  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
+  std::vector<int> parent(faces.size());
   std::iota(parent.begin(), parent.end(), 0);
-  std::set<int> cut(extra.begin(), extra.end());
-  for (std::size_t i = 0; i < x.e.ends.size(); ++i) {
-    if (x.edge_sheet[i] != sheet || x.is_cut[i] || cut.count(static_cast<int>(i))) continue;
-    const auto faces = x.e.faces_of(static_cast<int>(i));
-    parent[static_cast<std::size_t>(find_root(parent, *faces.begin()))] = find_root(parent, *(faces.begin() + 1));
+  auto local = [&](int f) { return x.face_local[static_cast<std::size_t>(f)]; };
+  std::vector<int> cut(extra);
+  std::sort(cut.begin(), cut.end());
+  for (int i : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
+    if (x.is_cut[static_cast<std::size_t>(i)] || std::binary_search(cut.begin(), cut.end(), i))
+      continue;
+    const auto fs = x.e.faces_of(i);
+    parent[static_cast<std::size_t>(find_root(parent, local(*fs.begin())))] =
+        find_root(parent, local(*(fs.begin() + 1)));
   }
-  std::map<int, double> area;
-  for (int f = 0; f < nf; ++f)
-    if (x.s.face_sheet[static_cast<std::size_t>(f)] == sheet) area[find_root(parent, f)] += x.face_area[static_cast<std::size_t>(f)];
+  std::vector<double> area(faces.size(), -1);
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    double& a = area[static_cast<std::size_t>(find_root(parent, static_cast<int>(k)))];
+    a = std::max(a, 0.0) + x.face_area[static_cast<std::size_t>(faces[k])];
+  }
   std::vector<double> out;
-  for (const auto& [root, a] : area) out.push_back(a);
+  for (double a : area)
+    if (a >= 0) out.push_back(a);
   return out;
 }
 
@@ -105,7 +140,7 @@ struct Search {
 };
 
 Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
-                const std::vector<char>& is_target) {
+                const std::vector<char>& is_target, const std::vector<int>& also_passable = {}) {
   const auto nv = static_cast<std::size_t>(x.s.complex.vertex_count());
   Search r{std::vector<double>(nv, 1e300), std::vector<int>(nv, -1), std::vector<int>(nv, -1)};
   const double k_sheet = std::max(x.c.sheet_mean_abs[static_cast<std::size_t>(sheet)], 1e-12);
@@ -115,21 +150,28 @@ Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
     r.cost[static_cast<std::size_t>(v)] = 0;
     queue.emplace(0.0, v);
   }
-  std::vector<char> is_source(nv, 0);
+  std::vector<char> is_source(nv, 0), extra(nv, 0);
   for (int v : sources) is_source[static_cast<std::size_t>(v)] = 1;
+  for (int v : also_passable) extra[static_cast<std::size_t>(v)] = 1;
+  auto can_pass = [&](int v) { return passable(x, v) || extra[static_cast<std::size_t>(v)]; };
   while (!queue.empty()) {
     const auto [d, v] = queue.top();
     queue.pop();
     if (d > r.cost[static_cast<std::size_t>(v)]) continue;
-    if (!is_source[static_cast<std::size_t>(v)] && (is_target[static_cast<std::size_t>(v)] || !passable(x, v))) continue;
-    for (int k = x.offsets[static_cast<std::size_t>(v)]; k < x.offsets[static_cast<std::size_t>(v) + 1]; ++k) {
+    if (!is_source[static_cast<std::size_t>(v)] &&
+        (is_target[static_cast<std::size_t>(v)] || !can_pass(v)))
+      continue;
+    for (int k = x.offsets[static_cast<std::size_t>(v)];
+         k < x.offsets[static_cast<std::size_t>(v) + 1]; ++k) {
       const auto [w, edge] = x.adjacent[static_cast<std::size_t>(k)];
-      if (x.edge_sheet[static_cast<std::size_t>(edge)] != sheet || x.is_cut[static_cast<std::size_t>(edge)]) continue;
-      if (!passable(x, w) && !is_target[static_cast<std::size_t>(w)]) continue;
+      if (x.edge_sheet[static_cast<std::size_t>(edge)] != sheet ||
+          x.is_cut[static_cast<std::size_t>(edge)])
+        continue;
+      if (!can_pass(w) && !is_target[static_cast<std::size_t>(w)]) continue;
       const double len = (x.s.complex.vertices.row(v) - x.s.complex.vertices.row(w)).norm();
       const double k_mean = 0.5 * (std::abs(x.c.gaussian[static_cast<std::size_t>(v)]) +
                                    std::abs(x.c.gaussian[static_cast<std::size_t>(w)]));
-      const double nd = d + len / (x.p.flat_cost + k_mean / k_sheet);
+      const double nd = d + len / (x.p.flat_cost + std::min(k_mean / k_sheet, x.p.max_ridge));
       if (nd < r.cost[static_cast<std::size_t>(w)]) {
         r.cost[static_cast<std::size_t>(w)] = nd;
         r.previous[static_cast<std::size_t>(w)] = v;
@@ -141,22 +183,32 @@ Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
   return r;
 }
 
-Cut trace(const Context& x, const Search& r, int target, int sheet, int point, std::vector<int>& edges) {
+Cut trace(const Context& x, const Search& r, int target, int sheet, int point,
+          std::vector<int>& edges) {
   Cut cut;
   cut.sheet = sheet;
   cut.source_point = point;
   edges.clear();
   for (int v = target; v >= 0; v = r.previous[static_cast<std::size_t>(v)]) {
     cut.vertices.push_back(v);
-    if (r.via[static_cast<std::size_t>(v)] >= 0) edges.push_back(r.via[static_cast<std::size_t>(v)]);
+    if (r.via[static_cast<std::size_t>(v)] >= 0)
+      edges.push_back(r.via[static_cast<std::size_t>(v)]);
   }
   std::reverse(cut.vertices.begin(), cut.vertices.end());
+  // Mean |K| over the cut's vertices inside the sheet (not its ends on the boundary, nor
+  // the junction it starts from, whose curvature is borrowed from their neighbours).
   double k = 0;
+  int inner = 0;
   for (std::size_t i = 0; i < cut.vertices.size(); ++i) {
-    k += std::abs(x.c.gaussian[static_cast<std::size_t>(cut.vertices[i])]);
-    if (i > 0) cut.length_mm += (x.s.complex.vertices.row(cut.vertices[i]) - x.s.complex.vertices.row(cut.vertices[i - 1])).norm();
+    const int v = cut.vertices[i];
+    if (i > 0)
+      cut.length_mm +=
+          (x.s.complex.vertices.row(v) - x.s.complex.vertices.row(cut.vertices[i - 1])).norm();
+    if (x.c.fixed[static_cast<std::size_t>(v)]) continue;
+    k += std::abs(x.c.gaussian[static_cast<std::size_t>(v)]);
+    ++inner;
   }
-  cut.mean_abs_curvature = cut.vertices.empty() ? 0 : k / static_cast<double>(cut.vertices.size());
+  cut.mean_abs_curvature = inner ? k / inner : 0;
   return cut;
 }
 
@@ -170,49 +222,98 @@ void accept(Context& x, Partition& out, Cut cut, const std::vector<int>& edges) 
 std::vector<int> members_in(const Scaffold& s, const ScaffoldPoint& p, int sheet) {
   std::vector<int> out;
   for (int v : p.members)
-    for (int k = s.vertex_sheet_offsets[static_cast<std::size_t>(v)]; k < s.vertex_sheet_offsets[static_cast<std::size_t>(v) + 1]; ++k)
+    for (int k = s.vertex_sheet_offsets[static_cast<std::size_t>(v)];
+         k < s.vertex_sheet_offsets[static_cast<std::size_t>(v) + 1]; ++k)
       if (s.vertex_sheets[static_cast<std::size_t>(k)] == sheet) out.push_back(v);
   return out;
+}
+
+// The members of a junction on rims or seams: where a cut from it starts (a cut must start
+// on the sheet's boundary to divide it).
+std::vector<int> boundary_members(const Scaffold& s, const std::vector<int>& members) {
+  std::vector<int> out;
+  for (int v : members)
+    if (s.vertex_kind[static_cast<std::size_t>(v)] != PointKind::Interior) out.push_back(v);
+  return out.empty() ? members : out;
+}
+
+int non_disks(const Partition& p, int sheet) {
+  int n = 0;
+  for (const Piece& piece : p.pieces) n += piece.sheet == sheet && !piece.disk();
+  return n;
 }
 
 void automatic_cuts(Context& x, Partition& out, int sheet) {
   const Scaffold& s = x.s;
   const ScaffoldSheet& sh = s.sheets[static_cast<std::size_t>(sheet)];
-  double perimeter = 0;
-  for (int c : sh.curves) perimeter += s.curves[static_cast<std::size_t>(c)].length_mm;
+  // The sheet's extent: the diagonal of its vertices' bounding box.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (int f = 0; f < s.complex.face_count(); ++f)
+    if (s.face_sheet[static_cast<std::size_t>(f)] == sheet)
+      for (int k = s.complex.face_offsets[static_cast<std::size_t>(f)];
+           k < s.complex.face_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
+        lo =
+            lo.cwiseMin(s.complex.vertices.row(s.complex.face_vertices[static_cast<std::size_t>(k)])
+                            .transpose());
+        hi =
+            hi.cwiseMax(s.complex.vertices.row(s.complex.face_vertices[static_cast<std::size_t>(k)])
+                            .transpose());
+      }
+  const double extent = (hi - lo).norm();
   const double k_sheet = x.c.sheet_mean_abs[static_cast<std::size_t>(sheet)];
-  if (perimeter <= 0 || k_sheet <= 0) return;
+  if (extent <= 0 || k_sheet <= 0) return;
   for (std::size_t pi = 0; pi < s.points.size(); ++pi) {
     const ScaffoldPoint& point = s.points[pi];
     if (point.kind != PointKind::A1A3) continue;
-    const std::vector<int> sources = members_in(s, point, sheet);
-    if (sources.empty()) continue;
+    // From the junction's boundary vertices, through the rest of the junction.
+    const std::vector<int> members = members_in(s, point, sheet);
+    if (members.empty()) continue;
+    const std::vector<int> sources = boundary_members(s, members);
     // Targets: the sheet's rim vertices, other points' members, vertices of earlier cuts.
     std::vector<char> is_target(static_cast<std::size_t>(s.complex.vertex_count()), 0);
     for (int v : x.rim[static_cast<std::size_t>(sheet)]) is_target[static_cast<std::size_t>(v)] = 1;
     for (std::size_t q = 0; q < s.points.size(); ++q)
       if (q != pi)
-        for (int v : members_in(s, s.points[q], sheet)) is_target[static_cast<std::size_t>(v)] = 1;
+        for (int v : boundary_members(s, members_in(s, s.points[q], sheet)))
+          is_target[static_cast<std::size_t>(v)] = 1;
     for (std::size_t v = 0; v < is_target.size(); ++v)
       if (x.on_cut[v]) is_target[v] = 1;
     for (int v : point.members) is_target[static_cast<std::size_t>(v)] = 0;
-    const Search r = dijkstra(x, sheet, sources, is_target);
+    const Search r = dijkstra(x, sheet, sources, is_target, members);
     std::vector<std::pair<double, int>> candidates;
     for (std::size_t v = 0; v < is_target.size(); ++v)
       if (is_target[v] && r.cost[v] < 1e300 &&
-          (s.complex.vertices.row(static_cast<Eigen::Index>(v)).transpose() - point.position).norm() >=
-              x.p.min_target_distance * perimeter)
+          (s.complex.vertices.row(static_cast<Eigen::Index>(v)).transpose() - point.position)
+                  .norm() >= x.p.min_target_distance * extent)
         candidates.emplace_back(r.cost[v], static_cast<int>(v));
     std::sort(candidates.begin(), candidates.end());
-    if (candidates.size() > static_cast<std::size_t>(x.p.max_candidates)) candidates.resize(static_cast<std::size_t>(x.p.max_candidates));
+    if (candidates.size() > static_cast<std::size_t>(x.p.max_candidates))
+      candidates.resize(static_cast<std::size_t>(x.p.max_candidates));
     const std::size_t parts_before = part_areas(x, sheet, {}).size();
+    Partition current;
+    current.cuts = out.cuts;
+    build_pieces(s, x.e, current);
+    const int non_disks_before = non_disks(current, sheet);
+    std::vector<Eigen::Vector3d> rejected;  // targets tried: their neighbours end alike
     for (const auto& [cost, target] : candidates) {
+      const Eigen::Vector3d at = s.complex.vertices.row(target).transpose();
+      if (std::any_of(rejected.begin(), rejected.end(),
+                      [&](const Eigen::Vector3d& r) { return (r - at).norm() < 0.05 * extent; }))
+        continue;
+      rejected.push_back(at);
       std::vector<int> edges;
       Cut cut = trace(x, r, target, sheet, static_cast<int>(pi), edges);
       if (cut.mean_abs_curvature < x.p.ridge_ratio * k_sheet) continue;
       const std::vector<double> parts = part_areas(x, sheet, edges);
       if (parts.size() <= parts_before) continue;  // does not divide the sheet
-      if (*std::min_element(parts.begin(), parts.end()) < x.p.min_piece_area * sh.area_mm2) continue;
+      if (*std::min_element(parts.begin(), parts.end()) < x.p.min_piece_area * sh.area_mm2)
+        continue;
+      // Nor may a cut leave more of the sheet's pieces that are not disks.
+      Partition trial;
+      trial.cuts = out.cuts;
+      trial.cuts.push_back(cut);
+      build_pieces(s, x.e, trial);
+      if (non_disks(trial, sheet) > non_disks_before) continue;
       accept(x, out, std::move(cut), edges);
       break;
     }
@@ -222,21 +323,34 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
 }  // namespace
 
 void build_pieces(const Scaffold& s, Partition& p) {
-  const detail::ComplexEdges e = detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices);
+  build_pieces(s, detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices), p);
+}
+
+void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p) {
+  const int nf = s.complex.face_count();
+  const auto nv = static_cast<std::size_t>(s.complex.vertex_count());
+  std::vector<char> on_cut(nv, 0);
   std::set<std::pair<int, int>> cut_edges;
   for (const Cut& c : p.cuts)
-    for (std::size_t i = 1; i < c.vertices.size(); ++i)
-      cut_edges.insert(std::minmax(c.vertices[i - 1], c.vertices[i]));
-  const int nf = s.complex.face_count();
+    for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+      on_cut[static_cast<std::size_t>(c.vertices[i])] = 1;
+      if (i > 0) cut_edges.insert(std::minmax(c.vertices[i - 1], c.vertices[i]));
+    }
+  std::vector<char> is_cut(e.ends.size(), 0);
+  for (std::size_t i = 0; i < e.ends.size(); ++i)
+    is_cut[i] = on_cut[static_cast<std::size_t>(e.ends[i][0])] &&
+                on_cut[static_cast<std::size_t>(e.ends[i][1])] &&
+                cut_edges.count({e.ends[i][0], e.ends[i][1]}) > 0;
   std::vector<int> parent(static_cast<std::size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t i = 0; i < e.ends.size(); ++i) {
-    if (e.face_count[i] != 2 || cut_edges.count({e.ends[i][0], e.ends[i][1]})) continue;
+    if (e.face_count[i] != 2 || is_cut[i]) continue;
     const auto faces = e.faces_of(static_cast<int>(i));
-    const int a = *faces.begin(), b = *(faces.begin() + 1);
-    if (s.face_sheet[static_cast<std::size_t>(a)] != s.face_sheet[static_cast<std::size_t>(b)]) continue;
-    parent[static_cast<std::size_t>(std::max(find_root(parent, a), find_root(parent, b)))] =
-        std::min(find_root(parent, a), find_root(parent, b));
+    const int a = find_root(parent, *faces.begin()), b = find_root(parent, *(faces.begin() + 1));
+    if (s.face_sheet[static_cast<std::size_t>(*faces.begin())] !=
+        s.face_sheet[static_cast<std::size_t>(*(faces.begin() + 1))])
+      continue;
+    parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
   }
   std::vector<int> id(static_cast<std::size_t>(nf), -1);
   p.face_piece.assign(static_cast<std::size_t>(nf), -1);
@@ -253,35 +367,151 @@ void build_pieces(const Scaffold& s, Partition& p) {
     ++p.pieces[static_cast<std::size_t>(r)].faces;
     p.pieces[static_cast<std::size_t>(r)].area_mm2 += area[static_cast<std::size_t>(f)];
   }
-  // Topology of each piece: V - E + F of its polygons, and its boundary's loops.
-  std::vector<std::set<int>> vertices(p.pieces.size());
+  // Topology of each piece cut open along the cuts: a vertex counts once per piece, and on a
+  // cut once per fan of its faces in the piece that no cut separates (a pinch where a rim
+  // touches itself does not change the homotopy type); a cut edge with the piece on both
+  // sides counts twice. Boundary loops: components of the boundary edges (one face in the
+  // piece, or cut).
+  const std::size_t np = p.pieces.size();
+  auto key = [](int piece, int v) {
+    return (static_cast<std::uint64_t>(piece) << 32) | static_cast<std::uint32_t>(v);
+  };
+  std::vector<std::uint64_t> corners;
+  std::vector<std::pair<std::uint64_t, int>> cut_corners;  // (piece, vertex) on a cut -> face
   for (int f = 0; f < nf; ++f)
-    for (int k = s.complex.face_offsets[static_cast<std::size_t>(f)]; k < s.complex.face_offsets[static_cast<std::size_t>(f) + 1]; ++k)
-      vertices[static_cast<std::size_t>(p.face_piece[static_cast<std::size_t>(f)])].insert(s.complex.face_vertices[static_cast<std::size_t>(k)]);
-  std::vector<int> edges(p.pieces.size(), 0);
-  std::vector<std::vector<std::array<int, 2>>> boundary(p.pieces.size());
+    for (int k = s.complex.face_offsets[static_cast<std::size_t>(f)];
+         k < s.complex.face_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
+      const int v = s.complex.face_vertices[static_cast<std::size_t>(k)];
+      corners.push_back(key(p.face_piece[static_cast<std::size_t>(f)], v));
+      if (on_cut[static_cast<std::size_t>(v)]) cut_corners.emplace_back(corners.back(), f);
+    }
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  std::vector<long long> V(np, 0), E(np, 0);
+  for (std::uint64_t c : corners) ++V[static_cast<std::size_t>(c >> 32)];
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> boundary;    // per piece, as corner keys
+  std::map<std::uint64_t, std::vector<std::pair<int, int>>> joins;  // cut corner -> joined faces
   for (std::size_t i = 0; i < e.ends.size(); ++i) {
-    std::map<int, int> count;
-    for (int f : e.faces_of(static_cast<int>(i))) ++count[p.face_piece[static_cast<std::size_t>(f)]];
-    for (const auto& [piece, n] : count) {
-      ++edges[static_cast<std::size_t>(piece)];
-      if (n == 1) boundary[static_cast<std::size_t>(piece)].push_back(e.ends[i]);
+    const auto faces = e.faces_of(static_cast<int>(i));
+    std::vector<std::pair<int, int>> in_piece;  // (piece, face)
+    for (int f : faces) in_piece.emplace_back(p.face_piece[static_cast<std::size_t>(f)], f);
+    std::sort(in_piece.begin(), in_piece.end());
+    for (std::size_t j = 0; j < in_piece.size();) {
+      std::size_t k = j;
+      while (k < in_piece.size() && in_piece[k].first == in_piece[j].first) ++k;
+      const int piece = in_piece[j].first;
+      const bool two = k - j == 2, joined = two && !is_cut[i];
+      E[static_cast<std::size_t>(piece)] += two && is_cut[i] ? 2 : 1;
+      if (joined) {
+        for (int v : e.ends[i])
+          if (on_cut[static_cast<std::size_t>(v)])
+            joins[key(piece, v)].emplace_back(in_piece[j].second, in_piece[j + 1].second);
+      } else {
+        boundary.emplace_back(key(piece, e.ends[i][0]), key(piece, e.ends[i][1]));
+      }
+      j = k;
     }
   }
-  for (std::size_t k = 0; k < p.pieces.size(); ++k) {
-    p.pieces[k].euler_characteristic =
-        static_cast<int>(vertices[k].size()) - edges[k] + p.pieces[k].faces;
+  // Extra copies at cut vertices: fans of the piece's faces there.
+  std::sort(cut_corners.begin(), cut_corners.end());
+  for (std::size_t j = 0; j < cut_corners.size();) {
+    std::size_t k = j;
+    while (k < cut_corners.size() && cut_corners[k].first == cut_corners[j].first) ++k;
     std::map<int, int> index;
-    for (const auto& b : boundary[k])
-      for (int v : b) index.emplace(v, static_cast<int>(index.size()));
-    std::vector<int> bp(index.size());
-    std::iota(bp.begin(), bp.end(), 0);
-    for (const auto& b : boundary[k]) bp[static_cast<std::size_t>(find_root(bp, index[b[0]]))] = find_root(bp, index[b[1]]);
-    int loops = 0;
-    for (std::size_t i = 0; i < bp.size(); ++i) loops += find_root(bp, static_cast<int>(i)) == static_cast<int>(i);
-    p.pieces[k].boundary_loops = loops;
+    for (std::size_t i = j; i < k; ++i)
+      index.emplace(cut_corners[i].second, static_cast<int>(index.size()));
+    std::vector<int> up(index.size());
+    std::iota(up.begin(), up.end(), 0);
+    const auto it = joins.find(cut_corners[j].first);
+    if (it != joins.end())
+      for (const auto& [a, b] : it->second)
+        up[static_cast<std::size_t>(find_root(up, index[a]))] = find_root(up, index[b]);
+    int fans = 0;
+    for (std::size_t i = 0; i < up.size(); ++i)
+      fans += find_root(up, static_cast<int>(i)) == static_cast<int>(i);
+    V[static_cast<std::size_t>(cut_corners[j].first >> 32)] += fans - 1;
+    j = k;
+  }
+  // Boundary loops per piece.
+  std::vector<std::uint64_t> bv;
+  for (const auto& [a, b] : boundary) {
+    bv.push_back(a);
+    bv.push_back(b);
+  }
+  std::sort(bv.begin(), bv.end());
+  bv.erase(std::unique(bv.begin(), bv.end()), bv.end());
+  std::vector<int> up(bv.size());
+  std::iota(up.begin(), up.end(), 0);
+  auto at = [&](std::uint64_t k) {
+    return static_cast<int>(std::lower_bound(bv.begin(), bv.end(), k) - bv.begin());
+  };
+  for (const auto& [a, b] : boundary)
+    up[static_cast<std::size_t>(find_root(up, at(a)))] = find_root(up, at(b));
+  std::vector<int> loops(np, 0);
+  for (std::size_t i = 0; i < bv.size(); ++i)
+    if (find_root(up, static_cast<int>(i)) == static_cast<int>(i))
+      ++loops[static_cast<std::size_t>(bv[i] >> 32)];
+  for (std::size_t k = 0; k < np; ++k) {
+    p.pieces[k].euler_characteristic = static_cast<int>(V[k] - E[k] + p.pieces[k].faces);
+    p.pieces[k].boundary_loops = loops[k];
   }
 }
+
+namespace {
+
+// A piece that is not a disk (a sheet with holes, or one whose boundary comes in several
+// loops) gets the cheapest ridge path joining two of its boundary loops, until it is one
+// (or no such path exists).
+void disk_cuts(Context& x, Partition& out, int max_cuts) {
+  const Scaffold& s = x.s;
+  for (int round = 0; round < max_cuts; ++round) {
+    build_pieces(s, x.e, out);
+    int piece = -1;
+    for (std::size_t k = 0; k < out.pieces.size() && piece < 0; ++k)
+      if (!out.pieces[k].disk() && out.pieces[k].boundary_loops >= 2) piece = static_cast<int>(k);
+    if (piece < 0) return;
+    const int sheet = out.pieces[static_cast<std::size_t>(piece)].sheet;
+    // The piece's boundary vertices by loop.
+    std::map<int, int> index;
+    std::vector<std::array<int, 2>> bedges;
+    for (std::size_t i = 0; i < x.e.ends.size(); ++i) {
+      int n = 0;
+      for (int f : x.e.faces_of(static_cast<int>(i)))
+        n += out.face_piece[static_cast<std::size_t>(f)] == piece;
+      if (n == 1 || (n == 2 && x.is_cut[i])) {
+        bedges.push_back(x.e.ends[i]);
+        for (int v : x.e.ends[i]) index.emplace(v, static_cast<int>(index.size()));
+      }
+    }
+    std::vector<int> up(index.size());
+    std::iota(up.begin(), up.end(), 0);
+    for (const auto& b : bedges)
+      up[static_cast<std::size_t>(find_root(up, index[b[0]]))] = find_root(up, index[b[1]]);
+    std::vector<int> sources;
+    std::vector<char> is_target(static_cast<std::size_t>(s.complex.vertex_count()), 0);
+    const int first = find_root(up, index.begin()->second);
+    for (const auto& [v, i] : index) {
+      if (find_root(up, i) == first)
+        sources.push_back(v);
+      else
+        is_target[static_cast<std::size_t>(v)] = 1;
+    }
+    const Search r = dijkstra(x, sheet, sources, is_target);
+    int best = -1;
+    for (const auto& [v, i] : index)
+      if (is_target[static_cast<std::size_t>(v)] && r.cost[static_cast<std::size_t>(v)] < 1e300 &&
+          (best < 0 ||
+           r.cost[static_cast<std::size_t>(v)] < r.cost[static_cast<std::size_t>(best)]))
+        best = v;
+    if (best < 0) return;
+    std::vector<int> edges;
+    Cut cut = trace(x, r, best, sheet, -1, edges);
+    if (edges.empty()) return;
+    accept(x, out, std::move(cut), edges);
+  }
+}
+
+}  // namespace
 
 Partition partition(const Scaffold& s, const CurvatureField& c, const PartitionParams& params,
                     const std::vector<ManualTarget>& manual) {
@@ -303,27 +533,38 @@ Partition partition(const Scaffold& s, const CurvatureField& c, const PartitionP
         bd = (s.points[q].position - m.source).norm();
         best = static_cast<int>(q);
       }
-    if (best < 0) throw InputError("targets: the medial axis has no A1A3 point to start a cut from");
+    if (best < 0)
+      throw InputError("targets: the medial axis has no A1A3 point to start a cut from");
     const ScaffoldPoint& point = s.points[static_cast<std::size_t>(best)];
+    // The rim vertex nearest the target among those a path from the point reaches, over the
+    // point's sheets.
     int sheet = -1, target = -1;
+    Search r;
     bd = 1e300;
     for (std::size_t k = 0; k < s.sheets.size(); ++k) {
-      if (members_in(s, point, static_cast<int>(k)).empty()) continue;
+      const std::vector<int> members = members_in(s, point, static_cast<int>(k));
+      if (members.empty()) continue;
+      std::vector<char> is_target(static_cast<std::size_t>(s.complex.vertex_count()), 0);
+      for (int v : x.rim[k]) is_target[static_cast<std::size_t>(v)] = 1;
+      for (int v : point.members) is_target[static_cast<std::size_t>(v)] = 0;
+      Search found =
+          dijkstra(x, static_cast<int>(k), boundary_members(s, members), is_target, members);
       for (int v : x.rim[k]) {
+        if (!is_target[static_cast<std::size_t>(v)] ||
+            found.cost[static_cast<std::size_t>(v)] >= 1e300)
+          continue;
         const double d = (s.complex.vertices.row(v).transpose() - m.target).norm();
-        if (d < bd && std::find(point.members.begin(), point.members.end(), v) == point.members.end()) {
+        if (d < bd) {
           bd = d;
           sheet = static_cast<int>(k);
           target = v;
         }
       }
+      if (sheet == static_cast<int>(k)) r = std::move(found);
     }
-    if (target < 0) throw InputError("targets: no rim vertex on a sheet of the A1A3 point nearest the source");
-    std::vector<char> is_target(static_cast<std::size_t>(s.complex.vertex_count()), 0);
-    is_target[static_cast<std::size_t>(target)] = 1;
-    const Search r = dijkstra(x, sheet, members_in(s, point, sheet), is_target);
-    if (r.cost[static_cast<std::size_t>(target)] >= 1e300)
-      throw InputError("targets: the rim vertex nearest the target cannot be reached within its sheet");
+    if (target < 0)
+      throw InputError(
+          "targets: no rim vertex can be reached from the A1A3 point nearest the source");
     std::vector<int> edges;
     Cut cut = trace(x, r, target, sheet, best, edges);
     cut.manual = true;
@@ -333,6 +574,7 @@ Partition partition(const Scaffold& s, const CurvatureField& c, const PartitionP
   for (std::size_t k = 0; k < s.sheets.size(); ++k)
     if (!manual_sheet[k] && s.sheets[k].area_mm2 >= params.min_sheet_area * total)
       automatic_cuts(x, out, static_cast<int>(k));
+  disk_cuts(x, out, 16);
   build_pieces(s, out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

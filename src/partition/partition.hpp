@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "curvature/curvature.hpp"
+#include "medial/complex_edges.hpp"
 #include "scaffold/scaffold.hpp"
 
 namespace rvmedial {
@@ -15,15 +16,19 @@ struct PartitionParams {
   // own): along a ridge (|K| several times K_sheet) an edge costs a fraction of its length,
   // on flat ground 1/flat_cost times it. Dimensionless.
   double flat_cost = 0.05;
+  // |K| / K_sheet is capped at this in the cost, so that a single spike of curvature (a
+  // vertex with a tiny area) does not pull paths towards it; a ridge must be sustained.
+  double max_ridge = 20;
   // The paper's failure was a path from a source straight to the rim next to it. A target
-  // must be at least this fraction of the sheet's perimeter away from the source (straight
-  // line), ...
+  // must be at least this fraction of the sheet's extent (its bounding-box diagonal) away
+  // from the source (straight line), ...
   double min_target_distance = 0.15;
   // ... the cut must leave both sides at least this fraction of the sheet's area, ...
   double min_piece_area = 0.10;
   // ... and follow a ridge: its vertices' mean |K| at least this many times the sheet's.
   double ridge_ratio = 2.0;
-  // Candidate targets tried per source, cheapest first.
+  // Candidate targets tried per source, cheapest first (one per 5 % of the sheet's extent:
+  // neighbouring targets give nearly the same cut).
   int max_candidates = 64;
   // Sheets smaller than this fraction of the whole medial axis's area are not cut.
   double min_sheet_area = 0.02;
@@ -31,10 +36,10 @@ struct PartitionParams {
 
 struct Cut {
   int sheet = -1;
-  int source_point = -1;       // the A1A3 point it starts from
-  std::vector<int> vertices;   // medial-axis vertices, source first
+  int source_point = -1;      // the A1A3 point it starts from
+  std::vector<int> vertices;  // medial-axis vertices, source first
   double length_mm = 0;
-  double mean_abs_curvature = 0;  // over its vertices, 1/mm^2
+  double mean_abs_curvature = 0;  // over its vertices inside the sheet, 1/mm^2
   bool manual = false;            // from a targets file
 };
 
@@ -67,7 +72,9 @@ Partition partition(const Scaffold& scaffold, const CurvatureField& curvature,
                     const PartitionParams& params = {},
                     const std::vector<ManualTarget>& manual = {});
 
-// Pieces: faces joined across interior edges of one sheet that no cut crosses.
+// Pieces: faces joined across interior edges of one sheet that no cut crosses, with their
+// topology (cut open along the cuts).
 void build_pieces(const Scaffold& scaffold, Partition& p);
+void build_pieces(const Scaffold& scaffold, const detail::ComplexEdges& edges, Partition& p);
 
 }  // namespace rvmedial

@@ -156,9 +156,45 @@ TEST(Cli, RunWritesTheScaffoldOfABox) {
   EXPECT_EQ(v.cell_array("kind")->min, 1);
   EXPECT_EQ(v.cell_array("kind")->max, 4);
   const io::VtpInfo m = io::inspect_vtp(out / "phase_000" / "medial.vtp");
-  ASSERT_TRUE(m.cell_array("sheet"));
+  ASSERT_TRUE(m.cell_array("sheet") && m.cell_array("piece") && m.point_array("piece"));
   EXPECT_EQ(m.cell_array("sheet")->max, 12);
   EXPECT_EQ(m.point_array("kind")->max, 4);
+  // Flat sheets have no ridge: no automatic cut, one piece per sheet.
+  EXPECT_EQ(graph["counts"]["pieces"], 13);
+  EXPECT_EQ(graph["cuts"].size(), 0u);
+  EXPECT_EQ(m.cell_array("piece")->max, 12);
+
+  // A manual target: a cut from the corner (-30,-20,12) to the rim at (-30,5,12) splits the
+  // edge sheet there in two.
+  const auto targets = dir / "targets.json";
+  {
+    std::ofstream f(targets);
+    f << R"({"targets": [{"source": [-30, -20, 12], "target": [-30, 5, 12]}]})";
+  }
+  const auto out2 = dir / "out2";
+  const auto r2 = run_cli("run " + quote(img) + " -o " + quote(out2.string()) +
+                          " --quiet --targets " + quote(targets.string()));
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  const auto graph2 = read_json(out2 / "phase_000" / "scaffold.json");
+  EXPECT_EQ(graph2["counts"]["pieces"], 14);
+  ASSERT_EQ(graph2["cuts"].size(), 1u);
+  EXPECT_TRUE(graph2["cuts"][0]["manual"].get<bool>());
+  const io::VtpInfo v2 = io::inspect_vtp(out2 / "phase_000" / "scaffold.vtp");
+  EXPECT_EQ(v2.lines, 25);  // 24 curves and the cut
+  EXPECT_EQ(v2.cell_array("kind")->max, 5);
+  const auto report2 = read_json(out2 / "phase_000" / "report.json");
+  EXPECT_EQ(report2["partition"]["manual_cuts"], 1);
+  EXPECT_TRUE(report2["timings_s"].contains("partition"));
+
+  // A broken targets file is refused with its name.
+  {
+    std::ofstream f(dir / "bad.json");
+    f << R"({"targets": [{"source": [1, 2]}]})";
+  }
+  const auto r3 = run_cli("run " + quote(img) + " -o " + quote((dir / "out3").string()) +
+                          " --targets " + quote((dir / "bad.json").string()));
+  EXPECT_EQ(r3.exit_code, 1);
+  EXPECT_NE(r3.output.find("bad.json"), std::string::npos) << r3.output;
 }
 
 TEST(Cli, RunReportsAFailedPhaseAndFinishesTheOthers) {

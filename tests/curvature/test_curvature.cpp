@@ -45,9 +45,11 @@ TriangleMesh icosphere(double r, int levels) {
   }
   TriangleMesh m;
   m.vertices.resize(static_cast<Eigen::Index>(v.size()), 3);
-  for (std::size_t i = 0; i < v.size(); ++i) m.vertices.row(static_cast<Eigen::Index>(i)) = r * v[i].normalized().transpose();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    m.vertices.row(static_cast<Eigen::Index>(i)) = r * v[i].normalized().transpose();
   m.triangles.resize(static_cast<Eigen::Index>(f.size()), 3);
-  for (std::size_t i = 0; i < f.size(); ++i) m.triangles.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
+  for (std::size_t i = 0; i < f.size(); ++i)
+    m.triangles.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
   return m;
 }
 
@@ -125,7 +127,8 @@ TEST(Curvature, Sphere) {
   // Smoothing with the band |z| < 1 fixed never raises the area, keeps the band, and keeps
   // the deficits' total (Gauss-Bonnet: 4 pi on the closed mesh, whatever the smoothing).
   std::vector<char> fixed(static_cast<std::size_t>(m.vertices.rows()), 0);
-  for (Eigen::Index v = 0; v < m.vertices.rows(); ++v) fixed[static_cast<std::size_t>(v)] = std::abs(m.vertices(v, 2)) < 1;
+  for (Eigen::Index v = 0; v < m.vertices.rows(); ++v)
+    fixed[static_cast<std::size_t>(v)] = std::abs(m.vertices(v, 2)) < 1;
   const TriangleMesh before = m;
   smooth_mesh(m, fixed, {}, {});
   std::vector<double> d2, a2;
@@ -157,7 +160,9 @@ TEST(Curvature, SmoothedNoisySaddle) {
   smooth_mesh(m, fixed, {}, {});
   double worst_fixed_move = 0;
   for (Eigen::Index v = 0; v < m.vertices.rows(); ++v)
-    if (fixed[static_cast<std::size_t>(v)]) worst_fixed_move = std::max(worst_fixed_move, (m.vertices.row(v) - noisy.vertices.row(v)).norm());
+    if (fixed[static_cast<std::size_t>(v)])
+      worst_fixed_move =
+          std::max(worst_fixed_move, (m.vertices.row(v) - noisy.vertices.row(v)).norm());
   EXPECT_EQ(worst_fixed_move, 0);
   std::vector<double> d, area;
   angle_deficits(m, d, area);
@@ -167,14 +172,16 @@ TEST(Curvature, SmoothedNoisySaddle) {
     const double x = m.vertices(v, 0), y = m.vertices(v, 1);
     if (std::hypot(x, y) > 6) continue;
     const double exact = -1 / (a * a) / std::pow(1 + (x * x + y * y) / (a * a), 2);
-    const double e = std::abs(d[static_cast<std::size_t>(v)] / area[static_cast<std::size_t>(v)] / exact - 1);
+    const double e =
+        std::abs(d[static_cast<std::size_t>(v)] / area[static_cast<std::size_t>(v)] / exact - 1);
     worst = std::max(worst, e);
     sum += e;
     ++count;
   }
   EXPECT_LT(sum / count, 0.03);
   EXPECT_LT(worst, 0.15);
-  std::printf("saddle: K error mean %.2f %%, worst %.2f %% within r < 6\n", 100 * sum / count, 100 * worst);
+  std::printf("saddle: K error mean %.2f %%, worst %.2f %% within r < 6\n", 100 * sum / count,
+              100 * worst);
 }
 
 TEST(Curvature, RejectsBadParameters) {

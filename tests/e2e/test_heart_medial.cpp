@@ -8,6 +8,7 @@
 
 #include "io/image_io.hpp"
 #include "io/mesh_io.hpp"
+#include "partition/partition.hpp"
 #include "scaffold/scaffold.hpp"
 #include "support/pipeline.hpp"
 #include "support/scaffold_checks.hpp"
@@ -36,6 +37,29 @@ void expect_ball_topology(const testing::MedialRun& r, const char* what, int pha
   EXPECT_EQ(tp.components, 1);
   EXPECT_EQ(tp.euler_characteristic, 1);
   const ScaffoldCounts n = s.counts();
+  // Curvature and partition, with no manual input: every face in one piece of its sheet,
+  // every piece a disk, cuts along ridges (mean |K| on their inner vertices at least twice
+  // their sheet's) and none shorter than 3 % of its sheet's perimeter.
+  const CurvatureField c = curvature(s);
+  EXPECT_LE(c.area_after_mm2, c.area_before_mm2);
+  const Partition part = partition(s, c);
+  ASSERT_EQ(part.face_piece.size(), static_cast<std::size_t>(s.complex.face_count()));
+  for (std::size_t f = 0; f < part.face_piece.size(); ++f) {
+    ASSERT_GE(part.face_piece[f], 0);
+    EXPECT_EQ(part.pieces[static_cast<std::size_t>(part.face_piece[f])].sheet, s.face_sheet[f]);
+  }
+  int disks = 0;
+  for (const Piece& piece : part.pieces) disks += piece.disk();
+  EXPECT_EQ(disks, static_cast<int>(part.pieces.size()));
+  for (const Cut& cut : part.cuts) {
+    EXPECT_GE(cut.mean_abs_curvature, 2 * c.sheet_mean_abs[static_cast<std::size_t>(cut.sheet)]);
+    double perimeter = 0;
+    for (int k : s.sheets[static_cast<std::size_t>(cut.sheet)].curves)
+      perimeter += s.curves[static_cast<std::size_t>(k)].length_mm;
+    EXPECT_GE(cut.length_mm, 0.03 * perimeter);
+  }
+  std::printf("%s phase %02d: %zu pieces, %zu cuts, curvature %.3f s, partition %.3f s\n", what,
+              phase, part.pieces.size(), part.cuts.size(), c.seconds, part.seconds);
   std::printf(
       "%s phase %02d: %d faces, %d bare edges, %d kept for topology, Euler %d, %d component(s), "
       "reconstruction %.2f %%; scaffold: pruned %d faces, %d sheets, %d rims, %d seams, %d A1A3, "

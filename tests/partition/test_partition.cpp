@@ -1,0 +1,130 @@
+// The partition stage: pieces cover every face once and are disks; a cut follows a ridge
+// of curvature laid on a known sheet; manual targets replace the automatic choice.
+#include <gtest/gtest.h>
+
+#include "partition/partition.hpp"
+#include "phantom/phantom.hpp"
+#include "support/pipeline.hpp"
+
+namespace rvmedial {
+namespace {
+
+struct StageRun {
+  testing::MedialRun medial;
+  Scaffold scaffold;
+  CurvatureField curvature;
+};
+
+StageRun run(const PhantomParams& p) {
+  StageRun r{testing::run_medial(make_phantom(p)), {}, {}};
+  r.scaffold = scaffold(r.medial.complex, r.medial.surface);
+  r.curvature = curvature(r.scaffold);
+  return r;
+}
+
+void expect_pieces_cover(const Scaffold& s, const Partition& p) {
+  ASSERT_EQ(p.face_piece.size(), static_cast<std::size_t>(s.complex.face_count()));
+  std::vector<int> faces(p.pieces.size(), 0);
+  for (std::size_t f = 0; f < p.face_piece.size(); ++f) {
+    const int piece = p.face_piece[f];
+    ASSERT_GE(piece, 0);
+    ASSERT_LT(piece, static_cast<int>(p.pieces.size()));
+    EXPECT_EQ(p.pieces[static_cast<std::size_t>(piece)].sheet, s.face_sheet[f]);  // inside its sheet
+    ++faces[static_cast<std::size_t>(piece)];
+  }
+  for (std::size_t k = 0; k < p.pieces.size(); ++k) {
+    EXPECT_EQ(faces[k], p.pieces[k].faces);
+    EXPECT_TRUE(p.pieces[k].disk()) << "piece " << k << ": Euler " << p.pieces[k].euler_characteristic
+                                    << ", " << p.pieces[k].boundary_loops << " boundary loops";
+  }
+}
+
+// An ellipsoid's sheet has no A1A3 point to cut from: one piece, a disk.
+TEST(Partition, EllipsoidIsOnePiece) {
+  PhantomParams p;
+  p.semi_axes = {40, 25, 15};
+  const StageRun r = run(p);
+  const Partition part = partition(r.scaffold, r.curvature);
+  EXPECT_TRUE(part.cuts.empty());
+  ASSERT_EQ(part.pieces.size(), 1u);
+  expect_pieces_cover(r.scaffold, part);
+}
+
+double distance_to_segment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double t = std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (x - (a + t * (b - a))).norm();
+}
+
+// The box's edge sheet at the vertical edge x = -30, y = -20 is the triangle (-30,-20,-12),
+// (-30,-20,12), (-18,-8,0), with A1A3 points at its rim's ends. Lay a ridge of curvature
+// (|K| = 0.5 /mm^2 within 0.8 mm, 0.001 elsewhere) along the polyline from the top corner to
+// (-22,-12,0), inside the triangle, and on to the bottom corner: the cut must run along it
+// (every vertex inside the sheet within 1.5 mm), leaving pieces of about 2/3 and 1/3.
+TEST(Partition, CutFollowsARidge) {
+  PhantomParams p;
+  p.shape = PhantomShape::RoundedBox;
+  StageRun r = run(p);
+  const Eigen::Vector3d top(-30, -20, 12), mid(-22, -12, 0), bottom(-30, -20, -12);
+  // The sheet: that of the interior vertex nearest (-25, -15, 0).
+  int sheet = -1;
+  double best = 1e300;
+  for (int v = 0; v < r.scaffold.complex.vertex_count(); ++v) {
+    const double d = (r.scaffold.complex.vertices.row(v).transpose() - Eigen::Vector3d(-25, -15, 0)).norm();
+    if (r.scaffold.vertex_kind[static_cast<std::size_t>(v)] == PointKind::Interior && d < best) {
+      best = d;
+      sheet = r.scaffold.vertex_sheet(v);
+    }
+  }
+  ASSERT_GE(sheet, 0);
+  auto ridge = [&](const Eigen::Vector3d& x) {
+    return std::min(distance_to_segment(x, top, mid), distance_to_segment(x, mid, bottom));
+  };
+  for (int v = 0; v < r.scaffold.complex.vertex_count(); ++v)
+    r.curvature.gaussian[static_cast<std::size_t>(v)] =
+        ridge(r.scaffold.complex.vertices.row(v).transpose()) < 0.8 ? 0.5 : 0.001;
+  r.curvature.sheet_mean_abs[static_cast<std::size_t>(sheet)] = 0.01;
+  const Partition part = partition(r.scaffold, r.curvature);
+  int on_sheet = 0;
+  for (const Cut& c : part.cuts) {
+    if (c.sheet != sheet) continue;
+    ++on_sheet;
+    double worst = 0;
+    for (int v : c.vertices)
+      if (r.curvature.fixed[static_cast<std::size_t>(v)] == 0)
+        worst = std::max(worst, ridge(r.scaffold.complex.vertices.row(v).transpose()));
+    EXPECT_LT(worst, 1.5);
+    std::printf("ridge cut: %zu vertices, %.1f mm, farthest inner vertex %.2f mm from the ridge\n",
+                c.vertices.size(), c.length_mm, worst);
+  }
+  EXPECT_EQ(on_sheet, 1);
+  std::vector<double> areas;
+  for (const Piece& piece : part.pieces)
+    if (piece.sheet == sheet) areas.push_back(piece.area_mm2);
+  ASSERT_EQ(areas.size(), 2u);
+  const double small = std::min(areas[0], areas[1]) / (areas[0] + areas[1]);
+  EXPECT_NEAR(small, 1.0 / 3.0, 0.08);
+  expect_pieces_cover(r.scaffold, part);
+}
+
+// A manual target: the cut goes from the A1A3 point nearest the source to the rim vertex
+// nearest the target, and splits that sheet in two.
+TEST(Partition, ManualTargetReplacesTheChoice) {
+  PhantomParams p;
+  p.shape = PhantomShape::RoundedBox;
+  const StageRun r = run(p);
+  const Partition automatic = partition(r.scaffold, r.curvature);
+  ManualTarget m;
+  m.source = {-30, -20, 12};
+  m.target = {-30, 5, 12};  // on the box edge x = -30, z = 12: a rim
+  const Partition manual = partition(r.scaffold, r.curvature, {}, {m});
+  ASSERT_EQ(manual.cuts.size(), 1u);
+  const Cut& c = manual.cuts[0];
+  EXPECT_TRUE(c.manual);
+  EXPECT_LT((r.scaffold.complex.vertices.row(c.vertices.back()).transpose() - m.target).norm(), 1.5);
+  EXPECT_LT((r.scaffold.complex.vertices.row(c.vertices.front()).transpose() - m.source).norm(), 2.0);
+  EXPECT_EQ(manual.pieces.size(), automatic.pieces.size() + 1);
+  expect_pieces_cover(r.scaffold, manual);
+}
+
+}  // namespace
+}  // namespace rvmedial

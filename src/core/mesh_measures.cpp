@@ -1,5 +1,7 @@
 #include "core/mesh_measures.hpp"
 
+#include "core/union_find.hpp"
+
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/parallel_sort.h>
@@ -21,11 +23,6 @@ struct HalfEdge {
   }
 };
 
-int find(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 // Counts vertices whose incident triangles split into more than one edge-connected fan.
 int count_nonmanifold_vertices(const TriangleMesh& mesh, const std::vector<HalfEdge>& edges) {
   const int nv = static_cast<int>(mesh.vertices.rows());
@@ -44,7 +41,7 @@ int count_nonmanifold_vertices(const TriangleMesh& mesh, const std::vector<HalfE
     if (j - i == 2) {
       for (int v : {edges[i].a, edges[i].b}) {
         const int c0 = corner(edges[i].tri, v), c1 = corner(edges[i + 1].tri, v);
-        parent[find(parent, c0)] = find(parent, c1);
+        parent[find_root(parent, c0)] = find_root(parent, c1);
       }
     }
     i = j;
@@ -54,7 +51,7 @@ int count_nonmanifold_vertices(const TriangleMesh& mesh, const std::vector<HalfE
   for (int t = 0; t < nt; ++t)
     for (int c = 0; c < 3; ++c) {
       const int v = mesh.triangles(t, c);
-      const int r = find(parent, 3 * t + c);
+      const int r = find_root(parent, 3 * t + c);
       if (fan_root[v] < 0)
         fan_root[v] = r;
       else if (fan_root[v] != r)
@@ -114,7 +111,7 @@ MeshMeasures measure_mesh(const TriangleMesh& mesh) {
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
     while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) {
-      parent[find(parent, edges[j].tri)] = find(parent, edges[i].tri);
+      parent[find_root(parent, edges[j].tri)] = find_root(parent, edges[i].tri);
       ++j;
     }
     const std::size_t n = j - i;
@@ -127,7 +124,7 @@ MeshMeasures measure_mesh(const TriangleMesh& mesh) {
     i = j;
   }
   for (int t = 0; t < T.rows(); ++t)
-    if (find(parent, t) == t) ++m.components;
+    if (find_root(parent, t) == t) ++m.components;
   m.euler_characteristic = m.vertices - m.edges + m.triangles;
   if (m.edges > 0) {
     m.edge_length_mean_mm = len_sum / m.edges;

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/union_find.hpp"
 #include "medial/collapse.hpp"
 #include "medial/complex_edges.hpp"
 
@@ -106,12 +106,7 @@ ComplexTopology topology(const MedialComplex& c) {
   for (int n : edges.face_count) ++t.edges_by_face_count[std::min(n, 4) - 1];
   std::vector<int> parent(static_cast<std::size_t>(c.vertex_count()));
   std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[static_cast<std::size_t>(x)] != x)
-      x = parent[static_cast<std::size_t>(x)] =
-          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-    return x;
-  };
+  auto find = [&](int x) { return find_root(parent, x); };
   std::vector<char> used(static_cast<std::size_t>(c.vertex_count()), 0);
   for (int f = 0; f < c.face_count(); ++f) {
     const int b = c.face_offsets[static_cast<std::size_t>(f)],

@@ -1,4 +1,5 @@
 #include "partition/partition.hpp"
+#include "core/union_find.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,13 +15,6 @@
 namespace rvmedial {
 
 namespace {
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[static_cast<std::size_t>(x)] != x)
-    x = parent[static_cast<std::size_t>(x)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-  return x;
-}
 
 // What the search needs, built once.
 struct Context {
@@ -575,7 +569,7 @@ Partition partition(const Scaffold& s, const CurvatureField& c, const PartitionP
     if (!manual_sheet[k] && s.sheets[k].area_mm2 >= params.min_sheet_area * total)
       automatic_cuts(x, out, static_cast<int>(k));
   disk_cuts(x, out, 16);
-  build_pieces(s, out);
+  build_pieces(s, x.e, out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

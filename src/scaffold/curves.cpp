@@ -1,4 +1,5 @@
 #include "scaffold/curves.hpp"
+#include "core/union_find.hpp"
 
 #include <numeric>
 
@@ -8,13 +9,6 @@ namespace {
 
 bool is_junction(PointKind k) {
   return k == PointKind::A1A3 || k == PointKind::A14;
-}
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[static_cast<std::size_t>(x)] != x)
-    x = parent[static_cast<std::size_t>(x)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-  return x;
 }
 
 void trace_kind(Scaffold& s, EdgeKind kind) {

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.hpp"
+#include "core/union_find.hpp"
 #include "medial/collapse.hpp"
 #include "medial/complex_edges.hpp"
 #include "scaffold/scaffold.hpp"
@@ -89,23 +90,18 @@ MedialComplex collapse_pass(const MedialComplex& m, const std::vector<char>& rem
   return out;
 }
 
-// Per face, the area of its sheet (faces joined across edges with exactly two faces).
-std::vector<double> sheet_areas(const MedialComplex& m) {
+// Per face, the area of its sheet (faces joined across edges with exactly two faces), from
+// the faces' own areas.
+std::vector<double> sheet_areas(const MedialComplex& m, const std::vector<double>& area) {
   const detail::ComplexEdges e = detail::complex_edges(m.face_offsets, m.face_vertices);
   std::vector<int> parent(static_cast<std::size_t>(m.face_count()));
   std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int x) {
-    while (parent[static_cast<std::size_t>(x)] != x)
-      x = parent[static_cast<std::size_t>(x)] =
-          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-    return x;
-  };
+  auto root = [&](int x) { return find_root(parent, x); };
   for (std::size_t i = 0; i < e.ends.size(); ++i)
     if (e.face_count[i] == 2) {
       const auto faces = e.faces_of(static_cast<int>(i));
       parent[static_cast<std::size_t>(root(*faces.begin()))] = root(*(faces.begin() + 1));
     }
-  const std::vector<double> area = face_areas(m);
   std::vector<double> total(area.size(), 0.0), out(area.size());
   for (int f = 0; f < m.face_count(); ++f)
     total[static_cast<std::size_t>(root(f))] += area[static_cast<std::size_t>(f)];
@@ -133,7 +129,7 @@ MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface,
   const std::vector<double> area = face_areas(pruned);
   if (std::none_of(area.begin(), area.end(), [&](double a) { return a < tiny_area; }))
     return pruned;
-  const std::vector<double> sheet_area = sheet_areas(pruned);
+  const std::vector<double> sheet_area = sheet_areas(pruned, area);
   std::vector<char> tiny(sheet_area.size());
   for (std::size_t f = 0; f < tiny.size(); ++f) tiny[f] = sheet_area[f] < tiny_area;
   if (std::none_of(tiny.begin(), tiny.end(), [](char t) { return t != 0; })) return pruned;

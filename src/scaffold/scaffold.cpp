@@ -1,4 +1,5 @@
 #include "scaffold/scaffold.hpp"
+#include "core/union_find.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,13 +12,6 @@
 namespace rvmedial {
 
 namespace {
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[static_cast<std::size_t>(x)] != x)
-    x = parent[static_cast<std::size_t>(x)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-  return x;
-}
 
 // Edges with their kinds, by the number of faces on them.
 void classify_edges(Scaffold& s, const detail::ComplexEdges& e) {

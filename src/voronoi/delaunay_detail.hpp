@@ -32,13 +32,6 @@ struct Triangulation {
 
   int cell_count() const { return static_cast<int>(cell_vertex.size()); }
   int sample_count() const { return static_cast<int>(point.size()); }
-  // Local index (0..3) of sample s in cell c, or -1.
-  int local(int c, int s) const {
-    const auto& v = cell_vertex[static_cast<std::size_t>(c)];
-    for (int i = 0; i < 4; ++i)
-      if (v[static_cast<std::size_t>(i)] == s) return i;
-    return -1;
-  }
   // Local index in cell n of its neighbour c (n and c adjacent finite cells).
   int mirror(int n, int c) const {
     const auto& nb = cell_neighbor[static_cast<std::size_t>(n)];

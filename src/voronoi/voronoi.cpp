@@ -1,4 +1,5 @@
 #include "voronoi/voronoi.hpp"
+#include "core/union_find.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <tbb/blocked_range.h>
@@ -29,13 +30,6 @@ K::Point_3 pt(const Triangulation& t, int s) {
   return {p[0], p[1], p[2]};
 }
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[static_cast<std::size_t>(x)] != x)
-    x = parent[static_cast<std::size_t>(x)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-  return x;
-}
-
 // The cell's four point ranks, sorted, packed: orders cells by their sorted points.
 u128 cell_key(const Triangulation& t, int c) {
   std::array<int, 4> r{};
@@ -46,14 +40,6 @@ u128 cell_key(const Triangulation& t, int c) {
   u128 key = 0;
   for (int v : r) key = (key << 21) | static_cast<u128>(v);
   return key;
-}
-
-// Concatenation of per-thread vectors (their order does not matter: callers sort).
-template <typename T>
-std::vector<T> gather(tbb::enumerable_thread_specific<std::vector<T>>& parts) {
-  std::vector<T> all;
-  for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
-  return all;
 }
 
 // An inside cell whose four points are numerically coplanar (grid-aligned samples on two

@@ -29,13 +29,15 @@ void expect_pieces_cover(const Scaffold& s, const Partition& p) {
     const int piece = p.face_piece[f];
     ASSERT_GE(piece, 0);
     ASSERT_LT(piece, static_cast<int>(p.pieces.size()));
-    EXPECT_EQ(p.pieces[static_cast<std::size_t>(piece)].sheet, s.face_sheet[f]);  // inside its sheet
+    EXPECT_EQ(p.pieces[static_cast<std::size_t>(piece)].sheet,
+              s.face_sheet[f]);  // inside its sheet
     ++faces[static_cast<std::size_t>(piece)];
   }
   for (std::size_t k = 0; k < p.pieces.size(); ++k) {
     EXPECT_EQ(faces[k], p.pieces[k].faces);
-    EXPECT_TRUE(p.pieces[k].disk()) << "piece " << k << ": Euler " << p.pieces[k].euler_characteristic
-                                    << ", " << p.pieces[k].boundary_loops << " boundary loops";
+    EXPECT_TRUE(p.pieces[k].disk())
+        << "piece " << k << ": Euler " << p.pieces[k].euler_characteristic << ", "
+        << p.pieces[k].boundary_loops << " boundary loops";
   }
 }
 
@@ -50,7 +52,8 @@ TEST(Partition, EllipsoidIsOnePiece) {
   expect_pieces_cover(r.scaffold, part);
 }
 
-double distance_to_segment(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double distance_to_segment(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b) {
   const double t = std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
   return (x - (a + t * (b - a))).norm();
 }
@@ -69,7 +72,8 @@ TEST(Partition, CutFollowsARidge) {
   int sheet = -1;
   double best = 1e300;
   for (int v = 0; v < r.scaffold.complex.vertex_count(); ++v) {
-    const double d = (r.scaffold.complex.vertices.row(v).transpose() - Eigen::Vector3d(-25, -15, 0)).norm();
+    const double d =
+        (r.scaffold.complex.vertices.row(v).transpose() - Eigen::Vector3d(-25, -15, 0)).norm();
     if (r.scaffold.vertex_kind[static_cast<std::size_t>(v)] == PointKind::Interior && d < best) {
       best = d;
       sheet = r.scaffold.vertex_sheet(v);
@@ -120,8 +124,10 @@ TEST(Partition, ManualTargetReplacesTheChoice) {
   ASSERT_EQ(manual.cuts.size(), 1u);
   const Cut& c = manual.cuts[0];
   EXPECT_TRUE(c.manual);
-  EXPECT_LT((r.scaffold.complex.vertices.row(c.vertices.back()).transpose() - m.target).norm(), 1.5);
-  EXPECT_LT((r.scaffold.complex.vertices.row(c.vertices.front()).transpose() - m.source).norm(), 2.0);
+  EXPECT_LT((r.scaffold.complex.vertices.row(c.vertices.back()).transpose() - m.target).norm(),
+            1.5);
+  EXPECT_LT((r.scaffold.complex.vertices.row(c.vertices.front()).transpose() - m.source).norm(),
+            2.0);
   EXPECT_EQ(manual.pieces.size(), automatic.pieces.size() + 1);
   expect_pieces_cover(r.scaffold, manual);
 }

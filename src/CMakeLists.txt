@@ -8,6 +8,8 @@ add_library(rvmedial_lib STATIC
   io/json_io.cpp
   io/phases.cpp
   io/report.cpp
+  io/series.cpp
+  io/vtp_edit.cpp
   surface/labels.cpp
   surface/distance.cpp
   surface/contour.cpp
@@ -29,6 +31,8 @@ add_library(rvmedial_lib STATIC
   scaffold/scaffold.cpp
   curvature/curvature.cpp
   partition/partition.cpp
+  surfacemap/surfacemap.cpp
+  sequence/sequence.cpp
   phantom/phantom.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -45,6 +49,9 @@ add_executable(rvmedial
   cli/cmd_surface.cpp
   cli/cmd_phantom.cpp
   cli/cmd_run.cpp
+  cli/run_phase.cpp
+  cli/run_series.cpp
+  cli/progress.cpp
   cli/common.cpp
 )
 target_link_libraries(rvmedial PRIVATE rvmedial_lib CLI11::CLI11)

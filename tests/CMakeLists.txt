@@ -17,16 +17,19 @@ rvmedial_test(test_surface surface/test_surface_phantoms.cpp surface/test_mesh_i
               surface/test_inside.cpp)
 rvmedial_test(test_core core/test_mesh_measures.cpp)
 rvmedial_test(test_phantom phantom/test_phantom.cpp)
-rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp)
+rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp cli/test_run_series.cpp)
 add_dependencies(test_cli rvmedial)
 rvmedial_test(test_voronoi voronoi/test_voronoi.cpp)
 rvmedial_test(test_medial medial/test_medial_analytic.cpp medial/test_medial_properties.cpp)
 rvmedial_test(test_scaffold scaffold/test_scaffold_shapes.cpp scaffold/test_scaffold_units.cpp)
 rvmedial_test(test_curvature curvature/test_curvature.cpp)
 rvmedial_test(test_partition partition/test_partition.cpp)
+rvmedial_test(test_surfacemap surfacemap/test_surfacemap.cpp)
+rvmedial_test(test_sequence sequence/test_track.cpp)
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
-add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp)
+add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp
+  sequence/test_cycles.cpp)
 target_link_libraries(test_e2e_heart PRIVATE rvmedial_lib GTest::gtest GTest::gtest_main)
 target_include_directories(test_e2e_heart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_e2e_heart PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}")

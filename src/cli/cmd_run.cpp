@@ -1,14 +1,15 @@
-// rvmedial run INPUT... -o OUTDIR: the whole pipeline, phase by phase.
-#include <iostream>
+// rvmedial run INPUT... -o OUTDIR: every phase through every stage in parallel, then the
+// tracking over the cycle and the series outputs.
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
 
 #include "cli/common.hpp"
+#include "cli/progress.hpp"
+#include "cli/run_phase.hpp"
+#include "cli/run_series.hpp"
 #include "core/error.hpp"
-#include "core/mesh_measures.hpp"
 #include "io/inputs.hpp"
-#include "io/json_io.hpp"
-#include "io/report.hpp"
-#include "medial/reconstruction.hpp"
-#include "voronoi/voronoi.hpp"
 
 namespace rvmedial::cli {
 
@@ -22,130 +23,153 @@ std::string phase_dir_name(std::size_t index) {
   return buf;
 }
 
-struct PhaseOutcome {
-  std::string source;
-  std::string dir;
-  std::string error;  // empty on success
-  nlohmann::json report;
+std::string done_line(const PhaseResult& r, double seconds) {
+  if (!r.error.empty()) return "rvmedial: [" + r.dir + "] failed: " + r.error;
+  const nlohmann::json& rep = r.report;
+  const auto& m = rep["medial"];
+  char buf[512];
+  std::snprintf(
+      buf, sizeof buf,
+      "rvmedial: [%s] %s: %d samples, %.2f ml; medial axis %d faces, Euler %d, "
+      "%d component(s), reconstruction error %.2f %%; %d sheets, %d seams, %d pieces "
+      "(%s)",
+      r.dir.c_str(), r.source.c_str(), rep["surface"]["samples"].get<int>(),
+      rep["surface"]["volume_ml"].get<double>(), m["faces"].get<int>(),
+      m["euler_characteristic"].get<int>(), m["components"].get<int>(),
+      100 * m["reconstruction_error"].get<double>(), rep["scaffold"]["counts"]["sheets"].get<int>(),
+      rep["scaffold"]["counts"]["seam_curves"].get<int>(), rep["partition"]["pieces"].get<int>(),
+      r.resumed ? "resumed" : (std::to_string(seconds).substr(0, 4) + " s").c_str());
+  return buf;
+}
+
+struct RunOptions {
+  std::vector<std::string> inputs;
+  std::string outdir;
+  bool quiet = false;
+  bool resume = false;
+  int threads = 0;
+  RunParams params;
+  io::PhaseReadParams read;
+  std::string targets_file;
 };
 
-// Runs every stage on one phase and writes its folder. Throws on failure; the folder then
-// holds nothing of this phase (each file is written atomically, the report last).
-struct RunParams {
-  SurfaceParams surface;
-  MedialParams medial;
-  ScaffoldParams scaffold;
-  CurvatureParams curvature;
-  PartitionParams partition;
-  std::vector<std::pair<int, ManualTarget>> targets;  // (phase or -1, target)
-};
-
-nlohmann::json process_phase(const io::PhaseData& phase, int phase_index, const RunParams& params,
-                             const fs::path& dir, double read_seconds) {
-  Stopwatch clock;
-  const Surface s = surface_of(phase, params.surface);
-  const double t_surface = clock.seconds();
-  Stopwatch medial_clock;
-  InnerVoronoi vor;
-  MedialComplex ma;
-  try {
-    vor = voronoi(s.mesh);
-    ma = medial(vor, s.mesh, params.medial);
-  } catch (const Error& e) {
-    rethrow_with_context(e, phase.source);
-  }
-  const double t_voronoi_medial = medial_clock.seconds();
-  Scaffold sc;
-  try {
-    sc = scaffold(ma, s.mesh, params.scaffold);
-  } catch (const Error& e) {
-    rethrow_with_context(e, phase.source);
-  }
-  CurvatureField field;
-  try {
-    field = curvature(sc, params.curvature);
-  } catch (const Error& e) {
-    rethrow_with_context(e, phase.source);
-  }
-  std::vector<ManualTarget> manual;
-  for (const auto& [p, t] : params.targets)
-    if (p < 0 || p == phase_index) manual.push_back(t);
-  Partition part;
-  try {
-    part = partition(sc, field, params.partition, manual);
-  } catch (const Error& e) {
-    rethrow_with_context(e, phase.source);
-  }
-  int non_disk = 0;
-  for (const Piece& piece : part.pieces) non_disk += !piece.disk();
-  nlohmann::json sheet_curvature = nlohmann::json::array();
-  for (std::size_t k = 0; k < sc.sheets.size(); ++k)
-    sheet_curvature.push_back({{"sheet", k},
-                               {"integrated", field.sheet_total[k]},
-                               {"mean_abs_per_mm2", field.sheet_mean_abs[k]}});
-  // The report's medial axis is the pruned one, as written to medial.vtp.
-  Stopwatch rec_clock;
-  const ReconstructionError rec = reconstruction_error(sc.complex, s.mesh, vor.inner_pole);
-  const double t_reconstruction = rec_clock.seconds();
-  nlohmann::json medial_json = io::medial_report(sc.complex, topology(sc.complex), rec, vor.stats);
-  medial_json["before_pruning"] = {{"vertices", ma.vertex_count()}, {"faces", ma.face_count()}};
-  nlohmann::json report{
-      {"version", RVMEDIAL_VERSION},
-      {"input", {{"source", phase.source}, {"kind", phase.data.index() == 0 ? "labels" : "mesh"}}},
-      {"parameters",
-       {{"surface", io::to_json(params.surface)},
-        {"medial", io::to_json(params.medial)},
-        {"scaffold", io::to_json(params.scaffold)},
-        {"curvature",
-         {{"smooth_iterations", params.curvature.iterations},
-          {"smooth_lambda", params.curvature.lambda}}},
-        {"partition", io::to_json(params.partition)},
-        {"manual_targets", manual.size()}}},
-      {"surface", io::surface_report(s, measure_mesh(s.mesh))},
-      {"medial", medial_json},
-      {"scaffold", io::scaffold_report(sc)},
-      {"curvature",
-       {{"smoothing_rounds", field.rounds},
-        {"area_before_mm2", field.area_before_mm2},
-        {"area_after_mm2", field.area_after_mm2},
-        {"sheets", sheet_curvature}}},
-      {"partition",
-       {{"pieces", part.pieces.size()},
-        {"cuts", part.cuts.size()},
-        {"manual_cuts", manual.size()},
-        {"non_disk_pieces", non_disk}}},
-      {"timings_s",
-       {{"read", read_seconds},
-        {"surface", t_surface},
-        {"delaunay", vor.stats.delaunay_seconds},
-        {"medial", t_voronoi_medial - vor.stats.delaunay_seconds},
-        {"scaffold", sc.stats.seconds},
-        {"curvature", field.seconds},
-        {"partition", part.seconds},
-        {"reconstruction", t_reconstruction}}},
+// Reads every input (in parallel): a file may hold several phases (a 4D image). Phases keep
+// the order of the inputs; a file that cannot be read is one failed phase.
+std::vector<PhaseResult> read_inputs(const RunOptions& o, std::vector<io::PhaseData>& data,
+                                     std::vector<double>& read_seconds) {
+  const std::vector<fs::path> files = io::expand_inputs(o.inputs);
+  struct Read {
+    std::vector<io::PhaseData> phases;
+    std::string error;
+    double seconds = 0;
   };
-  report["scaffold"]["counts"]["pieces"] = part.pieces.size();  // as in scaffold.json
-  write_surface(s, dir / "surface.vtp");
-  write_medial(sc, field, &part, dir / "medial.vtp");
-  write_scaffold(sc, &part, dir / "scaffold.vtp");
-  io::write_json(io::scaffold_graph(sc, &part), dir / "scaffold.json");
-  io::write_json(report, dir / "report.json");
-  return report;
+  std::vector<Read> reads(files.size());
+  tbb::parallel_for(std::size_t{0}, files.size(), [&](std::size_t i) {
+    Stopwatch clock;
+    try {
+      reads[i].phases = io::read_phases(files[i], o.read);
+    } catch (const InputError& e) {
+      reads[i].error = e.what();
+    }
+    reads[i].seconds =
+        clock.seconds() / static_cast<double>(std::max<std::size_t>(1, reads[i].phases.size()));
+  });
+  std::vector<PhaseResult> results;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    auto add = [&](const std::string& source) -> PhaseResult& {
+      PhaseResult& r = results.emplace_back();
+      r.index = static_cast<int>(results.size() - 1);
+      r.dir = phase_dir_name(results.size() - 1);
+      r.source = source;
+      data.emplace_back();
+      read_seconds.push_back(reads[i].seconds);
+      return r;
+    };
+    if (!reads[i].error.empty()) add(files[i].string()).error = reads[i].error;
+    for (io::PhaseData& p : reads[i].phases) {
+      add(p.source).time = p.time;
+      data.back() = std::move(p);
+    }
+  }
+  return results;
+}
+
+void run(const RunOptions& o, int& exit_code) {
+  Stopwatch total;
+  const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism,
+                              static_cast<std::size_t>(threads));
+  RunParams params = o.params;
+  if (!o.targets_file.empty()) params.targets = read_targets(o.targets_file);
+  const fs::path outdir(o.outdir);
+  std::vector<io::PhaseData> data;
+  std::vector<double> read_seconds;
+  std::vector<PhaseResult> results = read_inputs(o, data, read_seconds);
+  Progress progress(static_cast<int>(results.size()), o.quiet);
+  // Every phase through every stage, in parallel (each stage is parallel inside as well).
+  tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t i) {
+    PhaseResult& r = results[i];
+    Stopwatch clock;
+    if (r.error.empty()) {
+      if (!(o.resume && load_phase(outdir / r.dir, parameters_json(params, r.index), r))) {
+        try {
+          process_phase(
+              std::move(data[i]), params, read_seconds[i], outdir / r.dir,
+              [&](const char* stage) { progress.stage(r.index, stage); }, r);
+        } catch (const OutputError&) {
+          throw;  // the output folder is unusable: nothing else can succeed either
+        } catch (const Error& e) {
+          r.error = e.what();
+        }
+      }
+    }
+    progress.done(r.index, done_line(r, clock.seconds()));
+  });
+  // Tracking over the phases that succeeded, then the files that carry tracked ids.
+  SeriesTracking tracking;
+  std::vector<PhaseLabels> pieces, sheets;
+  for (PhaseResult& r : results)
+    if (r.error.empty()) {
+      tracking.phase_of.push_back(r.index);
+      pieces.push_back(std::move(r.piece_labels));
+      sheets.push_back(std::move(r.sheet_labels));
+    }
+  progress.message("rvmedial: tracking pieces and sheets over " + std::to_string(pieces.size()) +
+                   " phases");
+  Stopwatch track_clock;
+  tracking.pieces = track(pieces, params.tracking);
+  tracking.sheets = track(sheets, params.tracking);
+  const double t_track = track_clock.seconds();
+  pieces.clear();
+  sheets.clear();
+  tbb::parallel_for(std::size_t{0}, tracking.phase_of.size(), std::size_t{1}, [&](std::size_t t) {
+    PhaseResult& r = results[static_cast<std::size_t>(tracking.phase_of[t])];
+    finish_phase(r, tracking.pieces.id[t], tracking.sheets.id[t], outdir / r.dir);
+  });
+  int failed = 0;
+  for (const PhaseResult& r : results) failed += !r.error.empty();
+  write_series(results, tracking, params.tracking,
+               {{"version", RVMEDIAL_VERSION},
+                {"threads", threads},
+                {"tracking_seconds", t_track},
+                {"seconds", total.seconds()}},
+               outdir);
+  progress.finish();
+  if (!o.quiet)
+    std::fprintf(stderr,
+                 "rvmedial: %zu of %zu phases done in %.1f s (%d threads); %d tracked pieces, "
+                 "%zu events; outputs in %s\n",
+                 results.size() - static_cast<std::size_t>(failed), results.size(), total.seconds(),
+                 threads, tracking.pieces.ids, tracking.pieces.events.size(),
+                 outdir.string().c_str());
+  exit_code = failed ? kInputError : kOk;
 }
 
 }  // namespace
 
 void register_run(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "Run the pipeline on every phase of a heart");
-  struct Opts {
-    std::vector<std::string> inputs;
-    std::string outdir;
-    bool quiet = false;
-    RunParams params;
-    io::PhaseReadParams read;
-    std::string targets_file;
-  };
-  auto opts = std::make_shared<Opts>();
+  auto opts = std::make_shared<RunOptions>();
   cmd->add_option("INPUT", opts->inputs,
                   "Label images or meshes: files, folders or glob patterns, one phase each "
                   "(a 4D image: one phase per time point)")
@@ -162,84 +186,25 @@ void register_run(CLI::App& app, int& exit_code) {
                   "\"source\": [x,y,z], \"target\": [x,y,z]}]} (mm); the sheets they name get "
                   "these cuts instead of the automatic ones");
   add_read_options(*cmd, opts->read);
-  cmd->callback([opts, &exit_code] {
-    Stopwatch total;
-    if (!opts->targets_file.empty()) opts->params.targets = read_targets(opts->targets_file);
-    const std::vector<fs::path> files = io::expand_inputs(opts->inputs);
-    const fs::path outdir(opts->outdir);
-    std::vector<PhaseOutcome> outcomes;
-    std::size_t index = 0;
-    for (const fs::path& file : files) {
-      Stopwatch read_clock;
-      std::vector<io::PhaseData> phases;
-      try {
-        phases = io::read_phases(file, opts->read);
-      } catch (const InputError& e) {
-        outcomes.push_back({file.string(), phase_dir_name(index++), e.what(), {}});
-        if (!opts->quiet)
-          std::cerr << "rvmedial: [" << outcomes.back().dir << "] failed: " << e.what() << '\n';
-        continue;
-      }
-      const double read_seconds = read_clock.seconds() / static_cast<double>(phases.size());
-      for (const auto& phase : phases) {
-        PhaseOutcome o{phase.source, phase_dir_name(index++), "", {}};
-        Stopwatch clock;
-        try {
-          o.report = process_phase(phase, static_cast<int>(index - 1), opts->params, outdir / o.dir,
-                                   read_seconds);
-          if (!opts->quiet) {
-            const auto& m = o.report["medial"];
-            std::fprintf(stderr,
-                         "rvmedial: [%s] %s: %d samples, %.2f ml; medial axis %d faces, Euler %d, "
-                         "%d component(s), reconstruction error %.2f %%; %d sheets, %d seams, "
-                         "%d pieces (%.2f s)\n",
-                         o.dir.c_str(), phase.source.c_str(),
-                         o.report["surface"]["samples"].get<int>(),
-                         o.report["surface"]["volume_ml"].get<double>(), m["faces"].get<int>(),
-                         m["euler_characteristic"].get<int>(), m["components"].get<int>(),
-                         100 * m["reconstruction_error"].get<double>(),
-                         o.report["scaffold"]["counts"]["sheets"].get<int>(),
-                         o.report["scaffold"]["counts"]["seam_curves"].get<int>(),
-                         o.report["partition"]["pieces"].get<int>(), clock.seconds());
-          }
-        } catch (const OutputError&) {
-          throw;  // the output folder is unusable: nothing else can succeed either
-        } catch (const Error& e) {
-          o.error = e.what();
-          if (!opts->quiet) std::cerr << "rvmedial: [" << o.dir << "] failed: " << e.what() << '\n';
-        }
-        outcomes.push_back(std::move(o));
-      }
-    }
-    nlohmann::json summary{{"version", RVMEDIAL_VERSION}, {"phases", nlohmann::json::array()}};
-    std::size_t failed = 0;
-    for (const auto& o : outcomes) {
-      nlohmann::json p{{"dir", o.dir}, {"source", o.source}, {"ok", o.error.empty()}};
-      if (!o.error.empty()) {
-        p["error"] = o.error;
-        ++failed;
-      } else {
-        p["volume_ml"] = o.report["surface"]["volume_ml"];
-        p["area_mm2"] = o.report["surface"]["area_mm2"];
-        p["samples"] = o.report["surface"]["samples"];
-        p["medial_euler_characteristic"] = o.report["medial"]["euler_characteristic"];
-        p["medial_components"] = o.report["medial"]["components"];
-        p["reconstruction_error"] = o.report["medial"]["reconstruction_error"];
-        p["scaffold"] = o.report["scaffold"]["counts"];
-        p["pieces"] = o.report["partition"]["pieces"];
-        p["cuts"] = o.report["partition"]["cuts"];
-      }
-      summary["phases"].push_back(p);
-    }
-    summary["failed"] = failed;
-    summary["seconds"] = total.seconds();
-    io::write_json(summary, outdir / "summary.json");
-    if (!opts->quiet)
-      std::cerr << "rvmedial: " << outcomes.size() - failed << " of " << outcomes.size()
-                << " phases done in " << total.seconds() << " s; outputs in " << outdir.string()
-                << '\n';
-    exit_code = failed ? kInputError : kOk;
-  });
+  cmd->add_flag("--resume", opts->resume,
+                "Skip phases whose outputs in OUTDIR are complete and were made from the same "
+                "input with the same parameters (tracking and series files are redone)");
+  cmd->add_option("-j,--threads", opts->threads, "Threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--track-distance", opts->params.tracking.max_distance_mm,
+                  "Tracking: a surface sample corresponds to the nearest sample of the next phase "
+                  "within this distance, mm")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--track-share", opts->params.tracking.min_share,
+                  "Tracking: pieces of consecutive phases are linked when this fraction of either "
+                  "one's region maps onto the other")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1.0));
+  cmd->add_flag("!--open-cycle", opts->params.tracking.closed_cycle,
+                "The phases are not one periodic cycle: do not match the last phase to the first");
+  cmd->callback([opts, &exit_code] { run(*opts, exit_code); });
 }
 
 }  // namespace rvmedial::cli

@@ -69,15 +69,17 @@ Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p) {
   }
 }
 
-void write_surface(const Surface& s, const std::filesystem::path& path) {
+void write_surface(const Surface& s, const std::filesystem::path& path,
+                   std::vector<io::NamedArray> point_data) {
   io::PolyDataContent content;
   content.mesh = &s.mesh;
   content.normals = &s.normals;
+  content.point_data = std::move(point_data);
   io::write_vtp(content, path);
 }
 
 void write_medial(const Scaffold& s, const CurvatureField& field, const Partition* partition,
-                  const std::filesystem::path& path) {
+                  const std::filesystem::path& path, const std::vector<int>* tracked) {
   const MedialComplex& c = s.complex;
   const std::vector<int>& triangle_face = field.triangle_face;
   io::PolyDataContent content;
@@ -103,6 +105,17 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
       cell_piece.push_back(partition->face_piece[static_cast<std::size_t>(f)]);
     content.point_data.push_back({"piece", vertex_piece, 1, true});
     content.cell_data.push_back({"piece", cell_piece, 1, true});
+    if (tracked) {
+      auto map = [&](std::vector<double> v) {
+        for (double& x : v)
+          x = x >= 0 && x < static_cast<double>(tracked->size())
+                  ? (*tracked)[static_cast<std::size_t>(x)]
+                  : -1;
+        return v;
+      };
+      content.point_data.push_back({"tracked_piece", map(vertex_piece), 1, true});
+      content.cell_data.push_back({"tracked_piece", map(cell_piece), 1, true});
+    }
   }
   content.cell_data.push_back(
       {"face", std::vector<double>(triangle_face.begin(), triangle_face.end()), 1, true});

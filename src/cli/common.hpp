@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "curvature/curvature.hpp"
+#include "io/mesh_io.hpp"
 #include "io/phases.hpp"
 #include "medial/medial.hpp"
 #include "partition/partition.hpp"
@@ -31,16 +32,18 @@ void add_read_options(CLI::App& cmd, io::PhaseReadParams& p);
 // The surface stage on one phase; errors name the phase's source file.
 Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p);
 
-// surface.vtp: the mesh with outward point normals.
-void write_surface(const Surface& s, const std::filesystem::path& path);
+// surface.vtp: the mesh with outward point normals, and `point_data` (run: region, piece...).
+void write_surface(const Surface& s, const std::filesystem::path& path,
+                   std::vector<io::NamedArray> point_data = {});
 
 // medial.vtp: the pruned medial axis's polygons as triangles, at the smoothed positions;
 // point data radius (mm), kind (0 interior, 1 rim, 2 seam, 3 A1A3, 4 A1^4), sheet (one of
 // the vertex's sheets, -1 none), gaussian_curvature (1/mm^2); cell data face (polygon) and
 // sheet.
-// With a partition: point data piece (one of the vertex's pieces, -1 none), cell data piece.
+// With a partition: point data piece (one of the vertex's pieces, -1 none), cell data piece;
+// with `tracked` (tracked id per piece) also tracked_piece, point and cell data.
 void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* partition,
-                  const std::filesystem::path& path);
+                  const std::filesystem::path& path, const std::vector<int>* tracked = nullptr);
 
 // scaffold.vtp: the junction points as vertex cells (kind 3 or 4, point id), then the rim
 // and seam curves as polylines (kind 1 or 2, curve id), over the medial axis's vertices.

@@ -25,10 +25,12 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/vtk_detail.hpp"
 
 namespace rvmedial::io {
 
 namespace fs = std::filesystem;
+using detail::VtkErrorTrap;
 
 namespace {
 
@@ -41,26 +43,6 @@ std::string lower_name(const fs::path& p) {
 bool has_ext(const std::string& name, const std::string& ext) {
   return name.size() >= ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0;
 }
-
-// Collects VTK error events of one algorithm, so that failures become exceptions instead of
-// messages on stderr followed by an empty output.
-class VtkErrorTrap {
- public:
-  explicit VtkErrorTrap(vtkObject* obj) {
-    cb_->SetClientData(this);
-    cb_->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      auto* trap = static_cast<VtkErrorTrap*>(self);
-      if (trap->message.empty() && data) trap->message = static_cast<const char*>(data);
-      trap->failed = true;
-    });
-    obj->AddObserver(vtkCommand::ErrorEvent, cb_);
-  }
-  bool failed = false;
-  std::string message;
-
- private:
-  vtkNew<vtkCallbackCommand> cb_;
-};
 
 template <typename Reader>
 vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
@@ -217,16 +199,7 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
   for (const auto& a : content.point_data) poly->GetPointData()->AddArray(to_vtk_array(a));
   for (const auto& a : content.cell_data) poly->GetCellData()->AddArray(to_vtk_array(a));
 
-  write_atomically(path, [&](const fs::path& tmp) {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    VtkErrorTrap trap(writer);
-    writer->SetFileName(tmp.string().c_str());
-    writer->SetInputData(poly);
-    writer->SetDataModeToAppended();
-    writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1 || trap.failed)
-      throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
-  });
+  detail::write_polydata(poly, path);
 }
 
 namespace {

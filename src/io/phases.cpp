@@ -12,11 +12,16 @@ std::vector<PhaseData> read_phases(const std::filesystem::path& path,
     return out;
   }
   // Anything else goes to ITK's factories, which recognise images by content as well.
+  const ImageInfo info = read_image_info(path, params.image);
   std::vector<LabelImage> images = read_label_phases(path, params.image);
   for (std::size_t t = 0; t < images.size(); ++t) {
     std::string source = path.string();
-    if (images.size() > 1) source += "[t=" + std::to_string(t) + "]";
-    out.push_back({source, std::move(images[t])});
+    PhaseData phase{source, std::move(images[t])};
+    if (info.dimension == 4) {
+      phase.source += "[t=" + std::to_string(t) + "]";
+      phase.time = info.time_origin + static_cast<double>(t) * info.time_spacing;
+    }
+    out.push_back(std::move(phase));
   }
   return out;
 }

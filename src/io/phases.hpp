@@ -2,6 +2,7 @@
 // volume) or mesh file is one phase.
 #pragma once
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -15,6 +16,9 @@ namespace rvmedial::io {
 struct PhaseData {
   std::string source;                           // file, plus "[t=N]" for a 4D time point
   std::variant<LabelImage, TriangleMesh> data;  // label volume or surface mesh
+  // The time point's time as the file states it (a 4D image's 4th axis: origin + t x
+  // spacing, in the file's unit); NaN when the file states none.
+  double time = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PhaseReadParams {

@@ -49,7 +49,26 @@ double triangle_perimeter(const std::array<Eigen::Vector2d, 3>& t) {
 
 }  // namespace
 
+namespace {
+
+bool has_lobe(const PhantomParams& p) {
+  return (p.lobe_semi_axes.array() > 0).all();
+}
+
+bool shape_contains(const PhantomParams& p, const Eigen::Vector3d& x);
+
+}  // namespace
+
 bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
+  if (has_lobe(p) &&
+      (x - p.centre - p.lobe_centre).cwiseQuotient(p.lobe_semi_axes).squaredNorm() <= 1.0)
+    return true;
+  return shape_contains(p, x);
+}
+
+namespace {
+
+bool shape_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
   const Eigen::Vector3d d = x - p.centre;
   switch (p.shape) {
     case PhantomShape::Ellipsoid:
@@ -71,7 +90,12 @@ bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
   return false;
 }
 
+Eigen::Vector3d shape_half_extent(const PhantomParams& p);
+
+}  // namespace
+
 double phantom_volume_mm3(const PhantomParams& p) {
+  if (has_lobe(p)) throw ParameterError("a phantom with a lobe has no closed-form volume");
   switch (p.shape) {
     case PhantomShape::Ellipsoid:
       return 4.0 / 3.0 * M_PI * p.semi_axes.prod();
@@ -96,6 +120,14 @@ double phantom_volume_mm3(const PhantomParams& p) {
 }
 
 Eigen::Vector3d phantom_half_extent(const PhantomParams& p) {
+  const Eigen::Vector3d h = shape_half_extent(p);
+  if (!has_lobe(p)) return h;
+  return h.cwiseMax(p.lobe_centre.cwiseAbs() + p.lobe_semi_axes);
+}
+
+namespace {
+
+Eigen::Vector3d shape_half_extent(const PhantomParams& p) {
   switch (p.shape) {
     case PhantomShape::Ellipsoid:
       return p.semi_axes;
@@ -114,6 +146,8 @@ Eigen::Vector3d phantom_half_extent(const PhantomParams& p) {
   }
   return Eigen::Vector3d::Zero();
 }
+
+}  // namespace
 
 LabelImage make_phantom(const PhantomParams& p) {
   if (!(p.spacing.array() > 0).all()) throw ParameterError("phantom spacing must be > 0 mm");

@@ -26,8 +26,12 @@ struct PhantomParams {
                                                 Eigen::Vector2d(0, 16)};
   double prism_half_length = 25;  // mm
   double prism_radius = 4;        // mm
-  double margin_mm = 4;           // background around the solid, mm
-  int label = 1;                  // label value of the solid
+  // A lobe: an axis-aligned ellipsoid with these semi-axes (mm) at lobe_centre (relative to
+  // centre, mm), united with the shape. Zero semi-axes: no lobe.
+  Eigen::Vector3d lobe_semi_axes = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lobe_centre = Eigen::Vector3d::Zero();
+  double margin_mm = 4;  // background around the solid, mm
+  int label = 1;         // label value of the solid
 };
 
 // Parses "ellipsoid", "rounded-box", "torus" or "rounded-prism"; throws ParameterError
@@ -37,7 +41,8 @@ PhantomShape parse_phantom_shape(const std::string& name);
 // True when the physical point lies inside the solid.
 bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x);
 
-// Exact volume of the solid, mm^3 (the rounded box by Steiner's formula).
+// Exact volume of the solid, mm^3 (the rounded box by Steiner's formula). A solid with a
+// lobe has no closed form: ParameterError.
 double phantom_volume_mm3(const PhantomParams& p);
 
 // Half-extent of the solid's axis-aligned bounding box, mm.

@@ -9,17 +9,10 @@
 namespace rvmedial {
 namespace {
 
-struct StageRun {
-  testing::MedialRun medial;
-  Scaffold scaffold;
-  CurvatureField curvature;
-};
+using testing::StageRun;
 
 StageRun run(const PhantomParams& p) {
-  StageRun r{testing::run_medial(make_phantom(p)), {}, {}};
-  r.scaffold = scaffold(r.medial.complex, r.medial.surface);
-  r.curvature = curvature(r.scaffold);
-  return r;
+  return testing::run_stages(make_phantom(p));
 }
 
 void expect_pieces_cover(const Scaffold& s, const Partition& p) {

@@ -1,8 +1,10 @@
-// Runs surface -> voronoi -> medial on a test input.
+// Runs surface -> voronoi -> medial (-> scaffold -> curvature) on a test input.
 #pragma once
 #include "core/mesh_measures.hpp"
+#include "curvature/curvature.hpp"
 #include "medial/medial.hpp"
 #include "medial/reconstruction.hpp"
+#include "scaffold/scaffold.hpp"
 #include "surface/surface.hpp"
 #include "voronoi/voronoi.hpp"
 
@@ -32,6 +34,21 @@ template <typename Input>
 MedialRun run_medial(const Input& input, const SurfaceParams& sp = {},
                      const MedialParams& mp = {}) {
   return run_medial_on_surface(surface(input, sp).mesh, mp);
+}
+
+// On to the scaffold and the curvature field (the partition's input).
+struct StageRun {
+  MedialRun medial;
+  Scaffold scaffold;
+  CurvatureField curvature;
+};
+
+template <typename Input>
+StageRun run_stages(const Input& input) {
+  StageRun r{run_medial(input), {}, {}};
+  r.scaffold = scaffold(r.medial.complex, r.medial.surface);
+  r.curvature = curvature(r.scaffold);
+  return r;
 }
 
 }  // namespace rvmedial::testing

@@ -1,0 +1,263 @@
+#include "cli/run_phase.hpp"
+
+#include "cli/common.hpp"
+#include "core/error.hpp"
+#include "core/mesh_measures.hpp"
+#include "io/json_io.hpp"
+#include "io/report.hpp"
+#include "io/vtp_edit.hpp"
+#include "medial/reconstruction.hpp"
+#include "voronoi/voronoi.hpp"
+
+namespace rvmedial::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<ManualTarget> targets_of(const RunParams& p, int phase_index) {
+  std::vector<ManualTarget> out;
+  for (const auto& [phase, t] : p.targets)
+    if (phase < 0 || phase == phase_index) out.push_back(t);
+  return out;
+}
+
+std::vector<PieceFigures> piece_figures(const Scaffold& sc, const Partition& part,
+                                        const SurfaceRegions& regions) {
+  std::vector<PieceFigures> out(part.pieces.size());
+  const std::vector<double> area = face_areas(sc.complex);
+  std::vector<double> weighted(part.pieces.size(), 0.0), weight(part.pieces.size(), 0.0);
+  for (int f = 0; f < sc.complex.face_count(); ++f) {
+    const int begin = sc.complex.face_offsets[static_cast<std::size_t>(f)],
+              end = sc.complex.face_offsets[static_cast<std::size_t>(f) + 1];
+    double r = 0;
+    for (int k = begin; k < end; ++k)
+      r += sc.complex.radius[static_cast<std::size_t>(sc.complex.face_vertices[static_cast<std::size_t>(k)])];
+    const auto piece = static_cast<std::size_t>(part.face_piece[static_cast<std::size_t>(f)]);
+    weighted[piece] += area[static_cast<std::size_t>(f)] * r / (end - begin);
+    weight[piece] += area[static_cast<std::size_t>(f)];
+  }
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k].sheet = part.pieces[k].sheet;
+    out[k].area_mm2 = part.pieces[k].area_mm2;
+    out[k].mean_radius_mm = weight[k] > 0 ? weighted[k] / weight[k] : 0;
+    out[k].surface_area_mm2 = regions.piece_area[k];
+  }
+  return out;
+}
+
+nlohmann::json pieces_json(const std::vector<PieceFigures>& pieces) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    out.push_back({{"piece", k},
+                   {"sheet", pieces[k].sheet},
+                   {"area_mm2", pieces[k].area_mm2},
+                   {"mean_radius_mm", pieces[k].mean_radius_mm},
+                   {"surface_area_mm2", pieces[k].surface_area_mm2}});
+  return out;
+}
+
+// The tracker's view of a phase: its surface samples labelled by piece, and by sheet.
+void set_labels(PhaseResult& r, const TriangleMesh& mesh, const std::vector<int>& sample_piece,
+                int sheets) {
+  const std::vector<double> area = vertex_areas(mesh);
+  for (PhaseLabels* l : {&r.piece_labels, &r.sheet_labels}) {
+    l->phase = r.index;
+    l->positions = mesh.vertices;
+    l->area = area;
+  }
+  r.piece_labels.label = sample_piece;
+  r.piece_labels.labels = static_cast<int>(r.pieces.size());
+  r.sheet_labels.labels = sheets;
+  r.sheet_labels.label.resize(sample_piece.size());
+  for (std::size_t i = 0; i < sample_piece.size(); ++i)
+    r.sheet_labels.label[i] =
+        sample_piece[i] >= 0 ? r.pieces[static_cast<std::size_t>(sample_piece[i])].sheet : -1;
+}
+
+template <typename F>
+auto with_context(const std::string& source, F&& stage) {
+  try {
+    return stage();
+  } catch (const Error& e) {
+    rethrow_with_context(e, source);
+  }
+}
+
+}  // namespace
+
+nlohmann::json parameters_json(const RunParams& p, int phase_index) {
+  nlohmann::json targets = nlohmann::json::array();
+  for (const ManualTarget& t : targets_of(p, phase_index))
+    targets.push_back({{"source", {t.source.x(), t.source.y(), t.source.z()}},
+                       {"target", {t.target.x(), t.target.y(), t.target.z()}}});
+  return {{"surface", io::to_json(p.surface)},
+          {"medial", io::to_json(p.medial)},
+          {"scaffold", io::to_json(p.scaffold)},
+          {"curvature",
+           {{"smooth_iterations", p.curvature.iterations}, {"smooth_lambda", p.curvature.lambda}}},
+          {"partition", io::to_json(p.partition)},
+          {"surfacemap", {{"max_fill_rings", p.surfacemap.max_fill_rings}}},
+          {"manual_targets", targets}};
+}
+
+void process_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
+                   const fs::path& dir, const StageCallback& on_stage, PhaseResult& out) {
+  const std::string& source = phase.source;
+  const char* kind = phase.data.index() == 0 ? "labels" : "mesh";
+  on_stage("surface");
+  Stopwatch clock;
+  out.surface = surface_of(phase, params.surface);
+  phase.data = TriangleMesh{};  // the input is no longer needed; free it early
+  const double t_surface = clock.seconds();
+  const TriangleMesh& mesh = out.surface.mesh;
+  on_stage("medial");
+  Stopwatch medial_clock;
+  const InnerVoronoi vor = with_context(source, [&] { return voronoi(mesh); });
+  const MedialComplex ma = with_context(source, [&] { return medial(vor, mesh, params.medial); });
+  const double t_voronoi_medial = medial_clock.seconds();
+  on_stage("scaffold");
+  out.scaffold = with_context(source, [&] { return scaffold(ma, mesh, params.scaffold); });
+  on_stage("curvature");
+  out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
+  on_stage("partition");
+  const std::vector<ManualTarget> manual = targets_of(params, out.index);
+  out.partition = with_context(
+      source, [&] { return partition(out.scaffold, out.field, params.partition, manual); });
+  on_stage("surface map");
+  Stopwatch map_clock;
+  out.regions = with_context(source, [&] {
+    return surface_regions(out.scaffold, out.partition, mesh, params.surfacemap);
+  });
+  const double t_map = map_clock.seconds();
+  out.pieces = piece_figures(out.scaffold, out.partition, out.regions);
+  set_labels(out, mesh, out.regions.sample_piece, static_cast<int>(out.scaffold.sheets.size()));
+  on_stage("reconstruction");
+  Stopwatch rec_clock;
+  // The report's medial axis is the pruned one, as written to medial.vtp.
+  const ReconstructionError rec = reconstruction_error(out.scaffold.complex, mesh, vor.inner_pole);
+  const double t_reconstruction = rec_clock.seconds();
+
+  int non_disk = 0;
+  for (const Piece& piece : out.partition.pieces) non_disk += !piece.disk();
+  nlohmann::json sheet_curvature = nlohmann::json::array();
+  for (std::size_t k = 0; k < out.scaffold.sheets.size(); ++k)
+    sheet_curvature.push_back({{"sheet", k},
+                               {"integrated", out.field.sheet_total[k]},
+                               {"mean_abs_per_mm2", out.field.sheet_mean_abs[k]}});
+  nlohmann::json medial_json =
+      io::medial_report(out.scaffold.complex, topology(out.scaffold.complex), rec, vor.stats);
+  medial_json["before_pruning"] = {{"vertices", ma.vertex_count()}, {"faces", ma.face_count()}};
+  out.report = {
+      {"version", RVMEDIAL_VERSION},
+      {"input", {{"source", source}, {"kind", kind}}},
+      {"phase", out.index},
+      {"parameters", parameters_json(params, out.index)},
+      {"surface", io::surface_report(out.surface, measure_mesh(mesh))},
+      {"medial", medial_json},
+      {"scaffold", io::scaffold_report(out.scaffold)},
+      {"curvature",
+       {{"smoothing_rounds", out.field.rounds},
+        {"area_before_mm2", out.field.area_before_mm2},
+        {"area_after_mm2", out.field.area_after_mm2},
+        {"sheets", sheet_curvature}}},
+      {"partition",
+       {{"pieces", out.partition.pieces.size()},
+        {"cuts", out.partition.cuts.size()},
+        {"manual_cuts", manual.size()},
+        {"non_disk_pieces", non_disk},
+        {"piece_details", pieces_json(out.pieces)}}},
+      {"regions",
+       {{"generated_samples", out.regions.generated},
+        {"filled_samples", out.regions.filled},
+        {"unlabelled_samples",
+         static_cast<int>(mesh.vertices.rows()) - out.regions.generated - out.regions.filled}}},
+      {"timings_s",
+       {{"read", read_seconds},
+        {"surface", t_surface},
+        {"delaunay", vor.stats.delaunay_seconds},
+        {"medial", t_voronoi_medial - vor.stats.delaunay_seconds},
+        {"scaffold", out.scaffold.stats.seconds},
+        {"curvature", out.field.seconds},
+        {"partition", out.partition.seconds},
+        {"surface_map", t_map},
+        {"reconstruction", t_reconstruction}}},
+  };
+  if (!std::isnan(out.time)) out.report["time"] = out.time;
+  out.report["scaffold"]["counts"]["pieces"] = out.partition.pieces.size();  // as scaffold.json
+  on_stage("writing");
+  write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp");
+  io::write_json(io::scaffold_graph(out.scaffold, &out.partition), dir / "scaffold.json");
+}
+
+bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResult& out) {
+  for (const char* name : {"report.json", "surface.vtp", "medial.vtp", "scaffold.vtp", "scaffold.json"})
+    if (!fs::exists(dir / name)) return false;
+  nlohmann::json report;
+  try {
+    report = io::read_json(dir / "report.json");
+  } catch (const Error&) {
+    return false;
+  }
+  if (report.value("version", "") != RVMEDIAL_VERSION ||
+      report["input"].value("source", "") != out.source || report["parameters"] != parameters ||
+      !report.contains("partition") || !report["partition"].contains("piece_details"))
+    return false;
+  io::VtpMesh surface = io::read_vtp_mesh(dir / "surface.vtp", "piece");
+  out.pieces.clear();
+  for (const auto& p : report["partition"]["piece_details"])
+    out.pieces.push_back({p["sheet"].get<int>(), p["area_mm2"].get<double>(),
+                          p["mean_radius_mm"].get<double>(), p["surface_area_mm2"].get<double>()});
+  std::vector<int> sample_piece(surface.values.size());
+  for (std::size_t i = 0; i < sample_piece.size(); ++i) {
+    sample_piece[i] = static_cast<int>(surface.values[i]);
+    if (sample_piece[i] >= static_cast<int>(out.pieces.size())) return false;
+  }
+  set_labels(out, surface.mesh, sample_piece, report["scaffold"]["counts"]["sheets"].get<int>());
+  out.report = std::move(report);
+  out.resumed = true;
+  return true;
+}
+
+void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
+                  const std::vector<int>& sheet_ids, const fs::path& dir) {
+  auto map = [](const std::vector<int>& labels, const std::vector<int>& ids) {
+    std::vector<double> out;
+    out.reserve(labels.size());
+    for (int l : labels) out.push_back(l >= 0 ? ids[static_cast<std::size_t>(l)] : -1);
+    return out;
+  };
+  const bool same_ids = r.resumed && r.report.contains("tracking") &&
+                        r.report["tracking"]["piece_ids"] == piece_ids &&
+                        r.report["tracking"]["sheet_ids"] == sheet_ids;
+  if (!r.resumed) {
+    const std::vector<int>& piece = r.regions.sample_piece;
+    write_surface(r.surface, dir / "surface.vtp",
+                  {{"region", map(piece, piece_ids), 1, true},
+                   {"piece", std::vector<double>(piece.begin(), piece.end()), 1, true},
+                   {"sheet",
+                    std::vector<double>(r.regions.sample_sheet.begin(), r.regions.sample_sheet.end()),
+                    1, true},
+                   {"tracked_sheet", map(r.regions.sample_sheet, sheet_ids), 1, true}});
+    write_medial(r.scaffold, r.field, &r.partition, dir / "medial.vtp", &piece_ids);
+  } else if (!same_ids) {
+    io::map_vtp_array(dir / "surface.vtp", "piece", "region", piece_ids);
+    io::map_vtp_array(dir / "surface.vtp", "sheet", "tracked_sheet", sheet_ids);
+    io::map_vtp_array(dir / "medial.vtp", "piece", "tracked_piece", piece_ids);
+  }
+  r.report["tracking"] = {{"piece_ids", piece_ids}, {"sheet_ids", sheet_ids}};
+  auto& details = r.report["partition"]["piece_details"];
+  for (std::size_t k = 0; k < details.size(); ++k) {
+    details[k]["tracked_id"] = piece_ids[k];
+    const int sheet = details[k]["sheet"].get<int>();
+    details[k]["tracked_sheet"] = sheet >= 0 ? sheet_ids[static_cast<std::size_t>(sheet)] : -1;
+  }
+  io::write_json(r.report, dir / "report.json");
+  r.surface = {};
+  r.scaffold = {};
+  r.field = {};
+  r.partition = {};
+  r.regions = {};
+}
+
+}  // namespace rvmedial::cli

@@ -1,0 +1,118 @@
+#include "io/series.hpp"
+
+#include <vtkPolyData.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cstdio>
+#include <fstream>
+#include <set>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/vtk_detail.hpp"
+
+namespace rvmedial::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  write_atomically(path, [&](const fs::path& tmp) {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw OutputError(path.string() + ": cannot write (disk full or no permission?)");
+  });
+}
+
+}  // namespace
+
+void write_pvd(const std::vector<PvdEntry>& entries, const fs::path& path) {
+  std::string text =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n";
+  for (const PvdEntry& e : entries) {
+    char time[64];
+    std::snprintf(time, sizeof time, "%.17g", e.time);
+    text += "    <DataSet timestep=\"" + std::string(time) + "\" group=\"\" part=\"" +
+            std::to_string(e.part) + "\" name=\"" + xml_escape(e.name) + "\" file=\"" +
+            xml_escape(e.file) + "\"/>\n";
+  }
+  text += "  </Collection>\n</VTKFile>\n";
+  write_text(path, text);
+}
+
+PvdInfo inspect_pvd(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
+  vtkNew<vtkXMLDataParser> parser;
+  detail::VtkErrorTrap trap(parser);
+  parser->SetFileName(path.string().c_str());
+  if (!parser->Parse() || trap.failed)
+    throw InputError(path.string() + ": not a VTK XML file (" + trap.message + ")");
+  vtkXMLDataElement* root = parser->GetRootElement();
+  vtkXMLDataElement* collection = root ? root->FindNestedElementWithName("Collection") : nullptr;
+  if (!root || std::string(root->GetAttribute("type") ? root->GetAttribute("type") : "") != "Collection" ||
+      !collection)
+    throw InputError(path.string() + ": not a VTK collection (.pvd) file");
+  PvdInfo info;
+  std::set<double> times;
+  for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = collection->GetNestedElement(i);
+    double t = 0;
+    if (std::string(e->GetName()) != "DataSet" || !e->GetScalarAttribute("timestep", t) ||
+        !e->GetAttribute("file"))
+      throw InputError(path.string() + ": a DataSet entry without timestep or file");
+    const bool first = times.empty() || t == *times.begin();
+    times.insert(t);
+    if (!first) continue;
+    // Each block of the first time step, through VTK's own PolyData reader.
+    vtkNew<vtkXMLPolyDataReader> reader;
+    detail::VtkErrorTrap read_trap(reader);
+    reader->SetFileName((path.parent_path() / e->GetAttribute("file")).string().c_str());
+    reader->Update();
+    if (read_trap.failed)
+      throw InputError(path.string() + ": cannot read " + e->GetAttribute("file"));
+    info.first_step_block_points.push_back(reader->GetOutput()->GetNumberOfPoints());
+  }
+  info.times.assign(times.begin(), times.end());
+  return info;
+}
+
+void write_csv(const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows, const fs::path& path) {
+  std::string text;
+  auto line = [&](const std::vector<std::string>& fields) {
+    for (std::size_t i = 0; i < fields.size(); ++i) text += (i ? "," : "") + csv_field(fields[i]);
+    text += "\n";
+  };
+  line(header);
+  for (const auto& r : rows) line(r);
+  write_text(path, text);
+}
+
+}  // namespace rvmedial::io

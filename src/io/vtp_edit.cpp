@@ -1,0 +1,107 @@
+#include "io/vtp_edit.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/vtk_detail.hpp"
+
+namespace rvmedial::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+vtkSmartPointer<vtkPolyData> read_polydata(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
+  vtkNew<vtkXMLPolyDataReader> reader;
+  detail::VtkErrorTrap trap(reader);
+  reader->SetFileName(path.string().c_str());
+  reader->Update();
+  if (trap.failed)
+    throw InputError(path.string() + ": cannot read VTK PolyData (" + trap.message +
+                     "); delete the phase folder to compute it again");
+  vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
+  return poly;
+}
+
+void map_array(vtkDataSetAttributes* data, const std::string& from, const std::string& to,
+               const std::vector<int>& lookup) {
+  vtkDataArray* source = data->GetArray(from.c_str());
+  if (!source) return;
+  vtkNew<vtkIntArray> out;
+  out->SetName(to.c_str());
+  out->SetNumberOfTuples(source->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < source->GetNumberOfTuples(); ++i) {
+    const auto k = static_cast<long long>(source->GetComponent(i, 0));
+    out->SetValue(i, k >= 0 && k < static_cast<long long>(lookup.size())
+                         ? lookup[static_cast<std::size_t>(k)]
+                         : -1);
+  }
+  data->RemoveArray(to.c_str());
+  data->AddArray(out);
+}
+
+}  // namespace
+
+VtpMesh read_vtp_mesh(const fs::path& path, const std::string& point_array) {
+  vtkSmartPointer<vtkPolyData> poly = read_polydata(path);
+  vtkDataArray* array = poly->GetPointData()->GetArray(point_array.c_str());
+  if (!array)
+    throw InputError(path.string() + ": has no point array '" + point_array +
+                     "'; delete the phase folder to compute it again");
+  VtpMesh out;
+  const vtkIdType n = poly->GetNumberOfPoints();
+  out.mesh.vertices.resize(n, 3);
+  out.values.resize(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3];
+    poly->GetPoint(i, p);
+    out.mesh.vertices.row(i) << p[0], p[1], p[2];
+    out.values[static_cast<std::size_t>(i)] = array->GetComponent(i, 0);
+  }
+  vtkCellArray* polys = poly->GetPolys();
+  out.mesh.triangles.resize(polys->GetNumberOfCells(), 3);
+  vtkNew<vtkIdList> ids;
+  polys->InitTraversal();
+  for (Eigen::Index t = 0; polys->GetNextCell(ids); ++t) {
+    if (ids->GetNumberOfIds() != 3)
+      throw InputError(path.string() + ": a polygon that is not a triangle");
+    for (int k = 0; k < 3; ++k) out.mesh.triangles(t, k) = static_cast<int>(ids->GetId(k));
+  }
+  return out;
+}
+
+void map_vtp_array(const fs::path& path, const std::string& from, const std::string& to,
+                   const std::vector<int>& lookup) {
+  vtkSmartPointer<vtkPolyData> poly = read_polydata(path);
+  map_array(poly->GetPointData(), from, to, lookup);
+  map_array(poly->GetCellData(), from, to, lookup);
+  detail::write_polydata(poly, path);
+}
+
+namespace detail {
+
+void write_polydata(vtkPolyData* poly, const fs::path& path) {
+  write_atomically(path, [&](const fs::path& tmp) {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    VtkErrorTrap trap(writer);
+    writer->SetFileName(tmp.string().c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    if (writer->Write() != 1 || trap.failed)
+      throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
+  });
+}
+
+}  // namespace detail
+
+}  // namespace rvmedial::io

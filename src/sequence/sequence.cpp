@@ -1,0 +1,225 @@
+#include "sequence/sequence.hpp"
+
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/property_map.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <boost/iterator/counting_iterator.hpp>
+
+#include "core/cgal_bridge.hpp"
+#include "core/error.hpp"
+
+namespace rvmedial {
+
+const char* to_string(TrackEventKind kind) {
+  switch (kind) {
+    case TrackEventKind::Split: return "split";
+    case TrackEventKind::Merge: return "merge";
+    case TrackEventKind::Appear: return "appear";
+    case TrackEventKind::Vanish: return "vanish";
+  }
+  return "?";
+}
+
+namespace {
+
+using detail::Kernel;
+using detail::Point3;
+using KdTraits = CGAL::Search_traits_adapter<std::size_t, CGAL::Pointer_property_map<Point3>::type,
+                                             CGAL::Search_traits_3<Kernel>>;
+using KnnSearch = CGAL::Orthogonal_k_neighbor_search<KdTraits>;
+
+// Per sample of `from`: the nearest sample of `to` within max_distance, else -1.
+std::vector<int> nearest(const PhaseLabels& from, const PhaseLabels& to, double max_distance) {
+  std::vector<int> out(from.label.size(), -1);
+  if (to.label.empty()) return out;
+  std::vector<Point3> points;
+  points.reserve(to.label.size());
+  for (Eigen::Index i = 0; i < to.positions.rows(); ++i)
+    points.emplace_back(to.positions(i, 0), to.positions(i, 1), to.positions(i, 2));
+  const auto pmap = CGAL::make_property_map(points);
+  KnnSearch::Tree tree(boost::counting_iterator<std::size_t>(0),
+                       boost::counting_iterator<std::size_t>(points.size()),
+                       KnnSearch::Tree::Splitter(), KdTraits(pmap));
+  tree.build();  // lazily built otherwise, which is not thread-safe
+  const KnnSearch::Distance distance(pmap);
+  const double limit = max_distance * max_distance;
+  tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
+    const Point3 q(from.positions(static_cast<Eigen::Index>(i), 0),
+                   from.positions(static_cast<Eigen::Index>(i), 1),
+                   from.positions(static_cast<Eigen::Index>(i), 2));
+    const KnnSearch search(tree, q, 1, 0, true, distance);
+    const auto it = search.begin();
+    if (it != search.end() && it->second <= limit) out[i] = static_cast<int>(it->first);
+  });
+  return out;
+}
+
+// Links between the labels of two phases: weight = area of a mapped onto b plus area of b
+// mapped onto a; 0 = not linked.
+struct Links {
+  int na = 0, nb = 0;
+  std::vector<double> weight;  // na x nb
+  double& at(int a, int b) { return weight[static_cast<std::size_t>(a * nb + b)]; }
+  double at(int a, int b) const { return weight[static_cast<std::size_t>(a * nb + b)]; }
+};
+
+std::vector<double> label_areas(const PhaseLabels& p) {
+  std::vector<double> area(static_cast<std::size_t>(p.labels), 0.0);
+  for (std::size_t i = 0; i < p.label.size(); ++i)
+    if (p.label[i] >= 0) area[static_cast<std::size_t>(p.label[i])] += p.area[i];
+  return area;
+}
+
+Links link(const PhaseLabels& a, const PhaseLabels& b, const TrackParams& params) {
+  Links flow{a.labels, b.labels, std::vector<double>(static_cast<std::size_t>(a.labels * b.labels), 0.0)};
+  Links ab = flow, ba = flow;  // ab: a's area mapped onto b; ba: b's onto a
+  const std::vector<int> to_b = nearest(a, b, params.max_distance_mm);
+  const std::vector<int> to_a = nearest(b, a, params.max_distance_mm);
+  for (std::size_t i = 0; i < to_b.size(); ++i)
+    if (a.label[i] >= 0 && to_b[i] >= 0 && b.label[static_cast<std::size_t>(to_b[i])] >= 0)
+      ab.at(a.label[i], b.label[static_cast<std::size_t>(to_b[i])]) += a.area[i];
+  for (std::size_t j = 0; j < to_a.size(); ++j)
+    if (b.label[j] >= 0 && to_a[j] >= 0 && a.label[static_cast<std::size_t>(to_a[j])] >= 0)
+      ba.at(a.label[static_cast<std::size_t>(to_a[j])], b.label[j]) += b.area[j];
+  const std::vector<double> area_a = label_areas(a), area_b = label_areas(b);
+  auto share = [&](int i, int j) {
+    const double sa = area_a[static_cast<std::size_t>(i)] > 0 ? ab.at(i, j) / area_a[static_cast<std::size_t>(i)] : 0;
+    const double sb = area_b[static_cast<std::size_t>(j)] > 0 ? ba.at(i, j) / area_b[static_cast<std::size_t>(j)] : 0;
+    return std::max(sa, sb);
+  };
+  Links out = flow;
+  for (int i = 0; i < a.labels; ++i)
+    for (int j = 0; j < b.labels; ++j)
+      if (share(i, j) >= params.min_share) out.at(i, j) = ab.at(i, j) + ba.at(i, j);
+  // Labels left alone: their best partner, if they map onto the other phase's labels by
+  // min_share in total.
+  for (int i = 0; i < a.labels; ++i) {
+    int best = -1;
+    double total = 0;
+    bool linked = false;
+    for (int j = 0; j < b.labels; ++j) {
+      linked = linked || out.at(i, j) > 0;
+      total += area_a[static_cast<std::size_t>(i)] > 0 ? ab.at(i, j) / area_a[static_cast<std::size_t>(i)] : 0;
+      if (ab.at(i, j) > 0 && (best < 0 || ab.at(i, j) > ab.at(i, best))) best = j;
+    }
+    if (!linked && best >= 0 && total >= params.min_share) out.at(i, best) = ab.at(i, best) + ba.at(i, best);
+  }
+  for (int j = 0; j < b.labels; ++j) {
+    int best = -1;
+    double total = 0;
+    bool linked = false;
+    for (int i = 0; i < a.labels; ++i) {
+      linked = linked || out.at(i, j) > 0;
+      total += area_b[static_cast<std::size_t>(j)] > 0 ? ba.at(i, j) / area_b[static_cast<std::size_t>(j)] : 0;
+      if (ba.at(i, j) > 0 && (best < 0 || ba.at(i, j) > ba.at(best, j))) best = i;
+    }
+    if (!linked && best >= 0 && total >= params.min_share) out.at(best, j) = ab.at(best, j) + ba.at(best, j);
+  }
+  return out;
+}
+
+int best_child(const Links& l, int a) {
+  int best = -1;
+  for (int b = 0; b < l.nb; ++b)
+    if (l.at(a, b) > 0 && (best < 0 || l.at(a, b) > l.at(a, best))) best = b;
+  return best;
+}
+
+int best_parent(const Links& l, int b) {
+  int best = -1;
+  for (int a = 0; a < l.na; ++a)
+    if (l.at(a, b) > 0 && (best < 0 || l.at(a, b) > l.at(best, b))) best = a;
+  return best;
+}
+
+// Events of one transition, given both sides' ids.
+// `major`: whether a label's area is enough to be named in events.
+std::vector<char> major(const std::vector<double>& area, double min_fraction) {
+  double total = 0;
+  for (double a : area) total += a;
+  std::vector<char> out;
+  for (double a : area) out.push_back(a > 0 && a >= min_fraction * total);
+  return out;
+}
+
+void add_events(const Links& l, const std::vector<int>& id_a, const std::vector<int>& id_b,
+                const std::vector<char>& major_a, const std::vector<char>& major_b, int phase,
+                bool closing, std::vector<TrackEvent>& events) {
+  for (int b = 0; b < l.nb; ++b) {
+    if (!major_b[static_cast<std::size_t>(b)]) continue;
+    std::vector<int> parents;
+    for (int a = 0; a < l.na; ++a)
+      if (l.at(a, b) > 0 && major_a[static_cast<std::size_t>(a)])
+        parents.push_back(id_a[static_cast<std::size_t>(a)]);
+    if (parents.empty())
+      events.push_back({phase, TrackEventKind::Appear, {}, {id_b[static_cast<std::size_t>(b)]}, closing});
+    else if (parents.size() > 1)
+      events.push_back({phase, TrackEventKind::Merge, parents, {id_b[static_cast<std::size_t>(b)]}, closing});
+  }
+  for (int a = 0; a < l.na; ++a) {
+    if (!major_a[static_cast<std::size_t>(a)]) continue;
+    std::vector<int> children;
+    for (int b = 0; b < l.nb; ++b)
+      if (l.at(a, b) > 0 && major_b[static_cast<std::size_t>(b)])
+        children.push_back(id_b[static_cast<std::size_t>(b)]);
+    if (children.empty())
+      events.push_back({phase, TrackEventKind::Vanish, {id_a[static_cast<std::size_t>(a)]}, {}, closing});
+    else if (children.size() > 1)
+      events.push_back({phase, TrackEventKind::Split, {id_a[static_cast<std::size_t>(a)]}, children, closing});
+  }
+}
+
+}  // namespace
+
+Tracking track(const std::vector<PhaseLabels>& phases, const TrackParams& params) {
+  if (!(params.max_distance_mm > 0) || !(params.min_share > 0 && params.min_share <= 1) ||
+      !(params.min_event_area >= 0 && params.min_event_area < 1))
+    throw ParameterError("tracking parameters out of range");
+  for (const PhaseLabels& p : phases)
+    if (p.positions.rows() != static_cast<Eigen::Index>(p.label.size()) || p.area.size() != p.label.size() ||
+        std::any_of(p.label.begin(), p.label.end(), [&](int l) { return l < -1 || l >= p.labels; }))
+      throw ParameterError("tracking: phase " + std::to_string(p.phase) + " has inconsistent arrays");
+  Tracking out;
+  out.id.resize(phases.size());
+  std::vector<std::vector<double>> area(phases.size());
+  std::vector<std::vector<char>> named(phases.size());
+  for (std::size_t t = 0; t < phases.size(); ++t) {
+    area[t] = label_areas(phases[t]);
+    named[t] = major(area[t], params.min_event_area);
+  }
+  auto fresh = [&](std::size_t t, int label) {
+    return area[t][static_cast<std::size_t>(label)] > 0 ? out.ids++ : -1;
+  };
+  if (phases.empty()) return out;
+  for (int l = 0; l < phases[0].labels; ++l) out.id[0].push_back(fresh(0, l));
+  for (std::size_t t = 1; t < phases.size(); ++t) {
+    const Links l = link(phases[t - 1], phases[t], params);
+    out.id[t].assign(static_cast<std::size_t>(phases[t].labels), -1);
+    for (int b = 0; b < l.nb; ++b) {
+      const int a = best_parent(l, b);
+      if (a >= 0 && best_child(l, a) == b && out.id[t - 1][static_cast<std::size_t>(a)] >= 0)
+        out.id[t][static_cast<std::size_t>(b)] = out.id[t - 1][static_cast<std::size_t>(a)];
+      else
+        out.id[t][static_cast<std::size_t>(b)] = fresh(t, b);
+    }
+    add_events(l, out.id[t - 1], out.id[t], named[t - 1], named[t], phases[t].phase, false, out.events);
+  }
+  if (params.closed_cycle && phases.size() >= 3) {
+    const std::size_t last = phases.size() - 1;
+    const Links l = link(phases[last], phases[0], params);
+    add_events(l, out.id[last], out.id[0], named[last], named[0], phases[0].phase, true, out.events);
+    for (int a = 0; a < l.na; ++a) {
+      const int b = best_child(l, a);
+      if (b >= 0 && best_parent(l, b) == a && out.id[last][static_cast<std::size_t>(a)] >= 0 &&
+          out.id[0][static_cast<std::size_t>(b)] >= 0)
+        out.cycle.emplace_back(out.id[last][static_cast<std::size_t>(a)], out.id[0][static_cast<std::size_t>(b)]);
+    }
+  }
+  return out;
+}
+
+}  // namespace rvmedial

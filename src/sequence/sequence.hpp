@@ -1,0 +1,68 @@
+// The sequence stage: follows the pieces (or sheets) of a cardiac cycle's phases over time by
+// the overlap of the surface regions they generate, gives each one id across the cycle and
+// names the events (DESIGN.md, "sequence + surface map"). See docs/sequence.md.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace rvmedial {
+
+struct TrackParams {
+  // Correspondence between two phases: each surface sample maps to the nearest sample of the
+  // other phase, if that one is within this distance (farther: the sample maps nowhere, so a
+  // lobe that bulges out has no predecessor). mm.
+  double max_distance_mm = 5.0;
+  // Two labels of consecutive phases are linked when at least this fraction of either one's
+  // region area maps onto the other (area-weighted, in both directions). Fraction.
+  double min_share = 0.5;
+  // A label left without links whose area still maps, in total, by min_share onto labels of
+  // the other phase (a piece spread over several smaller ones) is linked to the one it maps
+  // onto most. One that mostly maps nowhere (a new lobe) stays unlinked: it appears.
+  // Labels whose region is below this fraction of their phase's surface area (sheets of a
+  // few faces, slivers between cuts) are followed like the others but named in no event:
+  // their coming and going is noise, not anatomy. Fraction.
+  double min_event_area = 0.005;
+  // The last phase is matched to the first (a cardiac cycle is periodic); its events are
+  // reported with `closing` set and do not renumber anything.
+  bool closed_cycle = true;
+};
+
+// One phase as the tracker sees it: its surface samples, each with a label (piece or sheet).
+struct PhaseLabels {
+  int phase = 0;              // the phase's index in the sequence (for naming events)
+  RowMatrix3d positions;      // surface samples, mm
+  std::vector<double> area;   // per sample, mm^2
+  std::vector<int> label;     // per sample, -1 for none
+  int labels = 0;             // labels are 0 .. labels-1
+};
+
+enum class TrackEventKind { Split, Merge, Appear, Vanish };
+const char* to_string(TrackEventKind kind);
+
+struct TrackEvent {
+  int phase = 0;  // the phase in which the new state is seen (the later of the two)
+  TrackEventKind kind = TrackEventKind::Appear;
+  std::vector<int> from, to;  // tracked ids before (earlier phase) and after
+  bool closing = false;       // between the last phase and the first
+};
+
+struct Tracking {
+  std::vector<std::vector<int>> id;  // per phase (as given), per label: tracked id, -1 for a
+                                     // label with no surface area (nothing to follow)
+  int ids = 0;                       // ids are 0 .. ids-1
+  std::vector<TrackEvent> events;    // in phase order
+  // Closing the cycle: pairs (id in the last phase, id in the first) that are each other's
+  // best match, so a reader can join the ends of the same piece.
+  std::vector<std::pair<int, int>> cycle;
+};
+
+// Persistence is the default and not an event: a label linked to one label of the next phase,
+// which is linked to it alone, keeps its id. A label's id passes to its best-linked successor
+// (largest mapped area) if it is that successor's best-linked predecessor too; every other
+// label gets a new id. Throws ParameterError for parameters out of range or inconsistent
+// arrays.
+Tracking track(const std::vector<PhaseLabels>& phases, const TrackParams& params = {});
+
+}  // namespace rvmedial

@@ -1,0 +1,159 @@
+// `rvmedial run` over a cycle: the series files, the same outputs whatever the thread count,
+// and --resume.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "io/json_io.hpp"
+#include "io/mesh_io.hpp"
+#include "io/series.hpp"
+#include "support/run_cli.hpp"
+#include "support/temp_dir.hpp"
+
+namespace rvmedial {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::quote;
+using testing::run_cli;
+using testing::TempDir;
+
+// Four phases of a small ellipsoid that shrinks and grows back.
+void write_cycle(const fs::path& dir) {
+  const char* sizes[4] = {"15,10,7", "14,9.5,6.5", "13,9,6", "14,9.5,6.5"};
+  for (int i = 0; i < 4; ++i)
+    ASSERT_EQ(run_cli(std::string("phantom --size ") + sizes[i] + " --spacing 0.6,0.6,1.2 -o " +
+                      quote((dir / ("p_" + std::to_string(i) + ".nii.gz")).string()))
+                  .exit_code,
+              0);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// A JSON file without what depends on the clock or the thread count.
+nlohmann::json timeless(nlohmann::json j) {
+  if (j.is_object()) {
+    for (const char* key : {"timings_s", "seconds", "tracking_seconds", "threads", "resumed"})
+      j.erase(key);
+    for (auto& [k, v] : j.items()) v = timeless(v);
+  } else if (j.is_array()) {
+    for (auto& v : j) v = timeless(v);
+  }
+  return j;
+}
+
+// phases.csv without its timing columns (t_*).
+std::vector<std::string> timeless_csv(const fs::path& p) {
+  std::istringstream in(slurp(p));
+  std::vector<std::string> rows;
+  std::vector<bool> keep;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::stringstream ls(line);
+    for (std::string f; std::getline(ls, f, ',');) fields.push_back(f);
+    if (keep.empty())
+      for (const auto& f : fields) keep.push_back(f.rfind("t_", 0) != 0);
+    std::string row;
+    for (std::size_t i = 0; i < fields.size(); ++i)
+      if (i < keep.size() && keep[i]) row += fields[i] + ",";
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void expect_same_outputs(const fs::path& a, const fs::path& b) {
+  for (const auto& e : fs::recursive_directory_iterator(a)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), a);
+    ASSERT_TRUE(fs::exists(b / rel)) << rel;
+    const std::string ext = rel.extension().string();
+    if (ext == ".json")
+      EXPECT_EQ(timeless(io::read_json(a / rel)), timeless(io::read_json(b / rel))) << rel;
+    else if (rel == "phases.csv")
+      EXPECT_EQ(timeless_csv(a / rel), timeless_csv(b / rel));
+    else
+      EXPECT_TRUE(slurp(a / rel) == slurp(b / rel)) << rel << " differs";
+  }
+}
+
+TEST(CliSeries, OutputsOfACycleAndTheSameWithOneOrTwoThreads) {
+  TempDir dir;
+  write_cycle(dir / "in");
+  const fs::path one = dir / "one", two = dir / "two";
+  auto r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(one.string()) + " -j 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("4 of 4 phases done"), std::string::npos) << r.output;
+  r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(two.string()) + " --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_outputs(one, two);
+
+  // series.pvd, through VTK's own parser and PolyData reader.
+  const io::PvdInfo pvd = io::inspect_pvd(one / "series.pvd");
+  EXPECT_EQ(pvd.times, (std::vector<double>{0, 1, 2, 3}));
+  ASSERT_EQ(pvd.first_step_block_points.size(), 3u);  // surface, medial, scaffold
+  for (long long n : pvd.first_step_block_points) EXPECT_GT(n, 0);
+  // One ellipsoid, one piece, tracked through every phase with no event.
+  const auto tracking = io::read_json(one / "tracking.json");
+  ASSERT_EQ(tracking["pieces"].size(), 1u);
+  EXPECT_EQ(tracking["pieces"][0]["phases"], (nlohmann::json{0, 1, 2, 3}));
+  EXPECT_EQ(tracking["pieces"][0]["area_mm2"].size(), 4u);
+  EXPECT_TRUE(tracking["events"].empty());
+  EXPECT_EQ(tracking["cycle"].size(), 1u);
+  // Regions cover the surface and carry the tracked id; the medial axis carries it too.
+  for (int phase = 0; phase < 4; ++phase) {
+    char name[16];
+    std::snprintf(name, sizeof name, "phase_%03d", phase);
+    const io::VtpInfo s = io::inspect_vtp(one / name / "surface.vtp");
+    const io::VtpArrayInfo* region = s.point_array("region");
+    ASSERT_TRUE(region);
+    EXPECT_EQ(region->tuples, s.points);
+    EXPECT_EQ(region->min, 0);
+    EXPECT_EQ(region->max, 0);
+    const io::VtpInfo m = io::inspect_vtp(one / name / "medial.vtp");
+    ASSERT_TRUE(m.cell_array("tracked_piece"));
+    EXPECT_EQ(m.cell_array("tracked_piece")->min, 0);
+    const auto report = io::read_json(one / name / "report.json");
+    EXPECT_EQ(report["tracking"]["piece_ids"], nlohmann::json{0});
+    EXPECT_EQ(report["partition"]["piece_details"][0]["tracked_id"], 0);
+  }
+  // The tables: a header and one row per phase, one per tracked piece and phase.
+  EXPECT_EQ(timeless_csv(one / "phases.csv").size(), 5u);
+  EXPECT_EQ(timeless_csv(one / "pieces.csv").size(), 5u);
+  const auto summary = io::read_json(one / "summary.json");
+  EXPECT_EQ(summary["phases"].size(), 4u);
+  EXPECT_EQ(summary["phases"][0]["counts"]["pieces"], 1);
+  EXPECT_GT(summary["phases"][0]["volume_ml"].get<double>(),
+            summary["phases"][2]["volume_ml"].get<double>());
+}
+
+TEST(CliSeries, ResumeSkipsCompletePhasesOnly) {
+  TempDir dir;
+  write_cycle(dir / "in");
+  const fs::path out = dir / "out", fresh = dir / "fresh";
+  const std::string run = "run " + quote((dir / "in").string()) + " -o ";
+  ASSERT_EQ(run_cli(run + quote(out.string())).exit_code, 0);
+  ASSERT_EQ(run_cli(run + quote(fresh.string())).exit_code, 0);
+  // A phase whose report is gone is incomplete; the others are reused as they are.
+  fs::remove(out / "phase_002" / "report.json");
+  auto r = run_cli(run + quote(out.string()) + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::size_t resumed = 0;
+  for (auto at = r.output.find("(resumed)"); at != std::string::npos;
+       at = r.output.find("(resumed)", at + 1))
+    ++resumed;
+  EXPECT_EQ(resumed, 3u) << r.output;
+  expect_same_outputs(fresh, out);
+  // Other parameters: nothing can be reused.
+  r = run_cli(run + quote(out.string()) + " --resume --rho 7");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("(resumed)"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace rvmedial

@@ -1,0 +1,132 @@
+// The tracker on labelled point sets whose story is known: persistence, a split, a merge, a
+// lobe that appears far from the rest and vanishes, a closed cycle, and noise-sized labels.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "core/error.hpp"
+#include "sequence/sequence.hpp"
+
+namespace rvmedial {
+namespace {
+
+// n samples evenly over a sphere (Fibonacci lattice), each with its share of the area.
+void add_sphere(PhaseLabels& p, const Eigen::Vector3d& centre, double radius, int n,
+                const std::function<int(const Eigen::Vector3d&)>& label) {
+  const Eigen::Index old = p.positions.rows();
+  p.positions.conservativeResize(old + n, 3);
+  const double golden = M_PI * (3 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - 2 * (i + 0.5) / n, r = std::sqrt(1 - z * z);
+    const Eigen::Vector3d u(r * std::cos(golden * i), r * std::sin(golden * i), z);
+    p.positions.row(old + i) = (centre + radius * u).transpose();
+    p.area.push_back(4 * M_PI * radius * radius / n);
+    p.label.push_back(label(u));
+    p.labels = std::max(p.labels, p.label.back() + 1);
+  }
+}
+
+PhaseLabels halves(int phase, double radius) {
+  PhaseLabels p;
+  p.phase = phase;
+  add_sphere(p, Eigen::Vector3d::Zero(), radius, 3000,
+             [](const Eigen::Vector3d& u) { return u.x() < 0 ? 0 : 1; });
+  return p;
+}
+
+std::vector<TrackEvent> events_at(const Tracking& t, int phase, bool closing = false) {
+  std::vector<TrackEvent> out;
+  for (const TrackEvent& e : t.events)
+    if (e.phase == phase && e.closing == closing) out.push_back(e);
+  return out;
+}
+
+TEST(Track, SplitMergeAppearVanishOverACycle) {
+  std::vector<PhaseLabels> phases;
+  phases.push_back(halves(0, 20));
+  phases.push_back(halves(1, 20.5));  // moved a little: both persist
+  PhaseLabels split;                  // the x >= 0 half in two quarters
+  split.phase = 2;
+  add_sphere(split, Eigen::Vector3d::Zero(), 20.5, 3000,
+             [](const Eigen::Vector3d& u) { return u.x() < 0 ? 0 : (u.y() < 0 ? 1 : 2); });
+  phases.push_back(split);
+  phases.push_back(halves(3, 20));  // merged again
+  PhaseLabels lobe = halves(4, 20);  // and a lobe 35 mm away from the sphere
+  add_sphere(lobe, Eigen::Vector3d(60, 0, 0), 6, 300, [](const Eigen::Vector3d&) { return 2; });
+  phases.push_back(lobe);
+  phases.push_back(halves(5, 20));  // the lobe is gone
+  const Tracking t = track(phases);
+
+  ASSERT_EQ(t.id.size(), 6u);
+  EXPECT_EQ(t.id[0], (std::vector<int>{0, 1}));
+  EXPECT_EQ(t.id[1], (std::vector<int>{0, 1}));
+  EXPECT_TRUE(events_at(t, 1).empty());
+  // The split: id 1 goes on in one quarter, the other gets a new id.
+  const auto split_events = events_at(t, 2);
+  ASSERT_EQ(split_events.size(), 1u);
+  EXPECT_EQ(split_events[0].kind, TrackEventKind::Split);
+  EXPECT_EQ(split_events[0].from, std::vector<int>{1});
+  EXPECT_EQ(t.id[2][0], 0);
+  EXPECT_TRUE((t.id[2][1] == 1) != (t.id[2][2] == 1));
+  EXPECT_EQ(std::max(t.id[2][1], t.id[2][2]), 2);
+  const auto merge_events = events_at(t, 3);
+  ASSERT_EQ(merge_events.size(), 1u);
+  EXPECT_EQ(merge_events[0].kind, TrackEventKind::Merge);
+  EXPECT_EQ(merge_events[0].from.size(), 2u);
+  EXPECT_EQ(t.id[3], (std::vector<int>{0, 1}));
+  const auto appear = events_at(t, 4);
+  ASSERT_EQ(appear.size(), 1u);
+  EXPECT_EQ(appear[0].kind, TrackEventKind::Appear);
+  EXPECT_EQ(appear[0].to, std::vector<int>{3});
+  EXPECT_EQ(t.id[4], (std::vector<int>{0, 1, 3}));
+  const auto vanish = events_at(t, 5);
+  ASSERT_EQ(vanish.size(), 1u);
+  EXPECT_EQ(vanish[0].kind, TrackEventKind::Vanish);
+  EXPECT_EQ(vanish[0].from, std::vector<int>{3});
+  EXPECT_EQ(t.id[5], (std::vector<int>{0, 1}));
+  EXPECT_EQ(t.ids, 4);
+  // Closing the cycle: phase 5 is phase 0 again.
+  EXPECT_TRUE(events_at(t, 0, true).empty());
+  EXPECT_EQ(t.cycle, (std::vector<std::pair<int, int>>{{0, 0}, {1, 1}}));
+}
+
+TEST(Track, NoiseSizedLabelsAreFollowedButNameNoEvent) {
+  std::vector<PhaseLabels> phases;
+  for (int k = 0; k < 4; ++k) {
+    PhaseLabels p;
+    p.phase = k;
+    // A speck (under 0.5 % of the area) near the pole in odd phases only.
+    add_sphere(p, Eigen::Vector3d::Zero(), 20, 3000, [&](const Eigen::Vector3d& u) {
+      return (k % 2 == 1 && u.z() > 0.995) ? 1 : 0;
+    });
+    phases.push_back(p);
+  }
+  const Tracking t = track(phases);
+  EXPECT_TRUE(t.events.empty());
+  for (const auto& ids : t.id) EXPECT_EQ(ids[0], 0);
+  EXPECT_GE(t.id[1][1], 1);
+  // With the threshold off, the speck's coming and going is named.
+  TrackParams all;
+  all.min_event_area = 0;
+  EXPECT_FALSE(track(phases, all).events.empty());
+}
+
+TEST(Track, LabelWithoutAreaHasNoId) {
+  PhaseLabels p = halves(0, 20);
+  p.labels = 3;  // label 2 has no sample
+  const Tracking t = track({p, halves(1, 20)});
+  EXPECT_EQ(t.id[0], (std::vector<int>{0, 1, -1}));
+}
+
+TEST(Track, RejectsInconsistentInput) {
+  PhaseLabels p = halves(0, 20);
+  p.area.pop_back();
+  EXPECT_THROW(track({p}), ParameterError);
+  TrackParams bad;
+  bad.min_share = 0;
+  EXPECT_THROW(track({halves(0, 20)}, bad), ParameterError);
+}
+
+}  // namespace
+}  // namespace rvmedial

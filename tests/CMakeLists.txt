@@ -29,9 +29,11 @@ rvmedial_test(test_sequence sequence/test_track.cpp)
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
 add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp
-  sequence/test_cycles.cpp)
+  e2e/test_heart_series.cpp sequence/test_cycles.cpp)
 target_link_libraries(test_e2e_heart PRIVATE rvmedial_lib GTest::gtest GTest::gtest_main)
 target_include_directories(test_e2e_heart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_e2e_heart PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}")
+target_compile_definitions(test_e2e_heart PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}"
+  RVMEDIAL_CLI="$<TARGET_FILE:rvmedial>")
+add_dependencies(test_e2e_heart rvmedial)
 gtest_discover_tests(test_e2e_heart DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 1800)
 target_link_libraries(test_voronoi PRIVATE CGAL::CGAL)

@@ -7,7 +7,9 @@
 namespace rvmedial::cli {
 
 Progress::Progress(int phases, bool quiet)
-    : phases_(phases), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0),
+    : phases_(phases),
+      quiet_(quiet),
+      tty_(isatty(STDERR_FILENO) != 0),
       running_(static_cast<std::size_t>(phases)) {}
 
 void Progress::clear() {

@@ -32,7 +32,8 @@ std::vector<PieceFigures> piece_figures(const Scaffold& sc, const Partition& par
               end = sc.complex.face_offsets[static_cast<std::size_t>(f) + 1];
     double r = 0;
     for (int k = begin; k < end; ++k)
-      r += sc.complex.radius[static_cast<std::size_t>(sc.complex.face_vertices[static_cast<std::size_t>(k)])];
+      r += sc.complex.radius[static_cast<std::size_t>(
+          sc.complex.face_vertices[static_cast<std::size_t>(k)])];
     const auto piece = static_cast<std::size_t>(part.face_piece[static_cast<std::size_t>(f)]);
     weighted[piece] += area[static_cast<std::size_t>(f)] * r / (end - begin);
     weight[piece] += area[static_cast<std::size_t>(f)];
@@ -191,7 +192,8 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
 }
 
 bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResult& out) {
-  for (const char* name : {"report.json", "surface.vtp", "medial.vtp", "scaffold.vtp", "scaffold.json"})
+  for (const char* name :
+       {"report.json", "surface.vtp", "medial.vtp", "scaffold.vtp", "scaffold.json"})
     if (!fs::exists(dir / name)) return false;
   nlohmann::json report;
   try {
@@ -232,13 +234,14 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                         r.report["tracking"]["sheet_ids"] == sheet_ids;
   if (!r.resumed) {
     const std::vector<int>& piece = r.regions.sample_piece;
-    write_surface(r.surface, dir / "surface.vtp",
-                  {{"region", map(piece, piece_ids), 1, true},
-                   {"piece", std::vector<double>(piece.begin(), piece.end()), 1, true},
-                   {"sheet",
-                    std::vector<double>(r.regions.sample_sheet.begin(), r.regions.sample_sheet.end()),
-                    1, true},
-                   {"tracked_sheet", map(r.regions.sample_sheet, sheet_ids), 1, true}});
+    write_surface(
+        r.surface, dir / "surface.vtp",
+        {{"region", map(piece, piece_ids), 1, true},
+         {"piece", std::vector<double>(piece.begin(), piece.end()), 1, true},
+         {"sheet",
+          std::vector<double>(r.regions.sample_sheet.begin(), r.regions.sample_sheet.end()), 1,
+          true},
+         {"tracked_sheet", map(r.regions.sample_sheet, sheet_ids), 1, true}});
     write_medial(r.scaffold, r.field, &r.partition, dir / "medial.vtp", &piece_ids);
   } else if (!same_ids) {
     io::map_vtp_array(dir / "surface.vtp", "piece", "region", piece_ids);

@@ -44,7 +44,7 @@ struct PhaseResult {
   int index = 0;
   std::string dir, source;
   double time = std::numeric_limits<double>::quiet_NaN();  // as the input states it
-  std::string error;    // empty on success
+  std::string error;                                       // empty on success
   bool resumed = false;  // loaded from an earlier run's complete outputs
   nlohmann::json report;
   std::vector<PieceFigures> pieces;

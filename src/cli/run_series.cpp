@@ -19,12 +19,15 @@ std::string number(double x) {
 }
 
 // The per-phase figures of summary.json and phases.csv, in that order.
-const char* const kCounts[] = {"sheets", "rim_curves", "seam_curves", "a1a3_points", "a14_points", "pieces"};
-const char* const kTimings[] = {"read",      "surface",   "delaunay",    "medial",        "scaffold",
-                                "curvature", "partition", "surface_map", "reconstruction"};
+const char* const kCounts[] = {"sheets",      "rim_curves", "seam_curves",
+                               "a1a3_points", "a14_points", "pieces"};
+const char* const kTimings[] = {"read",      "surface",     "delaunay",
+                                "medial",    "scaffold",    "curvature",
+                                "partition", "surface_map", "reconstruction"};
 
 nlohmann::json phase_summary(const PhaseResult& r) {
-  nlohmann::json p{{"phase", r.index}, {"dir", r.dir}, {"source", r.source}, {"ok", r.error.empty()}};
+  nlohmann::json p{
+      {"phase", r.index}, {"dir", r.dir}, {"source", r.source}, {"ok", r.error.empty()}};
   if (!std::isnan(r.time)) p["time"] = r.time;
   if (!r.error.empty()) {
     p["error"] = r.error;
@@ -49,7 +52,10 @@ nlohmann::json phase_summary(const PhaseResult& r) {
 nlohmann::json events_json(const Tracking& t) {
   nlohmann::json out = nlohmann::json::array();
   for (const TrackEvent& e : t.events)
-    out.push_back({{"phase", e.phase}, {"kind", to_string(e.kind)}, {"from", e.from}, {"to", e.to},
+    out.push_back({{"phase", e.phase},
+                   {"kind", to_string(e.kind)},
+                   {"from", e.from},
+                   {"to", e.to},
                    {"closing", e.closing}});
   return out;
 }
@@ -59,8 +65,11 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
   // tracking.json: every tracked piece with its figures per phase, then the events.
   nlohmann::json pieces = nlohmann::json::array();
   for (int id = 0; id < tr.pieces.ids; ++id)
-    pieces.push_back({{"id", id}, {"phases", nlohmann::json::array()}, {"piece", nlohmann::json::array()},
-                      {"sheet", nlohmann::json::array()}, {"area_mm2", nlohmann::json::array()},
+    pieces.push_back({{"id", id},
+                      {"phases", nlohmann::json::array()},
+                      {"piece", nlohmann::json::array()},
+                      {"sheet", nlohmann::json::array()},
+                      {"area_mm2", nlohmann::json::array()},
                       {"mean_radius_mm", nlohmann::json::array()},
                       {"surface_area_mm2", nlohmann::json::array()}});
   std::vector<std::vector<std::string>> piece_rows;
@@ -84,7 +93,8 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
     }
   }
   nlohmann::json sheets = nlohmann::json::array();
-  for (int id = 0; id < tr.sheets.ids; ++id) sheets.push_back({{"id", id}, {"phases", nlohmann::json::array()}});
+  for (int id = 0; id < tr.sheets.ids; ++id)
+    sheets.push_back({{"id", id}, {"phases", nlohmann::json::array()}});
   for (std::size_t t = 0; t < tr.phase_of.size(); ++t)
     for (int id : tr.sheets.id[t])
       if (id >= 0)
@@ -108,7 +118,8 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
        {"pieces", pieces},
        {"events", events_json(tr.pieces)},
        {"cycle", cycle(tr.pieces)},
-       {"sheets", {{"tracks", sheets}, {"events", events_json(tr.sheets)}, {"cycle", cycle(tr.sheets)}}}},
+       {"sheets",
+        {{"tracks", sheets}, {"events", events_json(tr.sheets)}, {"cycle", cycle(tr.sheets)}}}},
       outdir / "tracking.json");
   io::write_csv({"id", "phase", "piece", "sheet", "tracked_sheet", "area_mm2", "mean_radius_mm",
                  "surface_area_mm2"},
@@ -116,7 +127,8 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
 
   // series.pvd: the phases that succeeded, surface / medial / scaffold as three blocks.
   bool stated_times = !tr.phase_of.empty();
-  for (int i : tr.phase_of) stated_times = stated_times && !std::isnan(results[static_cast<std::size_t>(i)].time);
+  for (int i : tr.phase_of)
+    stated_times = stated_times && !std::isnan(results[static_cast<std::size_t>(i)].time);
   std::vector<io::PvdEntry> entries;
   for (int i : tr.phase_of) {
     const PhaseResult& r = results[static_cast<std::size_t>(i)];
@@ -136,13 +148,17 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
     const nlohmann::json p = phase_summary(r);
     summary["phases"].push_back(p);
     failed += !r.error.empty();
-    std::vector<std::string> row{std::to_string(r.index), r.dir, r.source, r.error.empty() ? "1" : "0",
-                                 r.error, std::isnan(r.time) ? "" : number(r.time)};
-    auto field = [&](const nlohmann::json& j) { row.push_back(j.is_null() ? "" : number(j.get<double>())); };
+    std::vector<std::string> row{
+        std::to_string(r.index),     r.dir,   r.source,
+        r.error.empty() ? "1" : "0", r.error, std::isnan(r.time) ? "" : number(r.time)};
+    auto field = [&](const nlohmann::json& j) {
+      row.push_back(j.is_null() ? "" : number(j.get<double>()));
+    };
     if (r.error.empty()) {
       for (const char* k : {"volume_ml", "area_mm2", "samples"}) field(p[k]);
       for (const char* c : kCounts) field(p["counts"][c]);
-      for (const char* k : {"cuts", "euler_characteristic", "components", "reconstruction_error"}) field(p[k]);
+      for (const char* k : {"cuts", "euler_characteristic", "components", "reconstruction_error"})
+        field(p[k]);
       for (const char* k : kTimings) field(p["timings_s"].value(k, nlohmann::json()));
     } else {
       row.resize(row.size() + 3 + std::size(kCounts) + 4 + std::size(kTimings));
@@ -155,10 +171,11 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
                          {"piece_events", tr.pieces.events.size()},
                          {"sheet_events", tr.sheets.events.size()}};
   io::write_json(summary, outdir / "summary.json");
-  std::vector<std::string> header{"phase", "dir", "source", "ok", "error", "time", "volume_ml",
-                                  "area_mm2", "samples"};
+  std::vector<std::string> header{"phase", "dir",       "source",   "ok",     "error",
+                                  "time",  "volume_ml", "area_mm2", "samples"};
   for (const char* c : kCounts) header.push_back(c);
-  for (const char* k : {"cuts", "euler_characteristic", "components", "reconstruction_error"}) header.push_back(k);
+  for (const char* k : {"cuts", "euler_characteristic", "components", "reconstruction_error"})
+    header.push_back(k);
   for (const char* k : kTimings) header.push_back(std::string("t_") + k + "_s");
   io::write_csv(header, rows, outdir / "phases.csv");
 }

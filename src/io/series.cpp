@@ -23,11 +23,20 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -76,7 +85,8 @@ PvdInfo inspect_pvd(const fs::path& path) {
     throw InputError(path.string() + ": not a VTK XML file (" + trap.message + ")");
   vtkXMLDataElement* root = parser->GetRootElement();
   vtkXMLDataElement* collection = root ? root->FindNestedElementWithName("Collection") : nullptr;
-  if (!root || std::string(root->GetAttribute("type") ? root->GetAttribute("type") : "") != "Collection" ||
+  if (!root ||
+      std::string(root->GetAttribute("type") ? root->GetAttribute("type") : "") != "Collection" ||
       !collection)
     throw InputError(path.string() + ": not a VTK collection (.pvd) file");
   PvdInfo info;

@@ -9,9 +9,9 @@ namespace rvmedial::io {
 // One file of a time series: its time, its part (block) and name within that time step.
 struct PvdEntry {
   double time = 0;
-  int part = 0;          // ParaView shows each part as a block of the series
-  std::string name;      // the block's name, e.g. "surface"
-  std::string file;      // relative to the .pvd file's folder
+  int part = 0;      // ParaView shows each part as a block of the series
+  std::string name;  // the block's name, e.g. "surface"
+  std::string file;  // relative to the .pvd file's folder
 };
 
 // Writes a VTK collection file (.pvd) atomically. VTK 9.1 has neither a writer nor a reader
@@ -28,6 +28,7 @@ PvdInfo inspect_pvd(const std::filesystem::path& path);
 
 // A CSV table (RFC 4180 quoting where needed), written atomically.
 void write_csv(const std::vector<std::string>& header,
-               const std::vector<std::vector<std::string>>& rows, const std::filesystem::path& path);
+               const std::vector<std::vector<std::string>>& rows,
+               const std::filesystem::path& path);
 
 }  // namespace rvmedial::io

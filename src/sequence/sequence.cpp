@@ -16,10 +16,14 @@ namespace rvmedial {
 
 const char* to_string(TrackEventKind kind) {
   switch (kind) {
-    case TrackEventKind::Split: return "split";
-    case TrackEventKind::Merge: return "merge";
-    case TrackEventKind::Appear: return "appear";
-    case TrackEventKind::Vanish: return "vanish";
+    case TrackEventKind::Split:
+      return "split";
+    case TrackEventKind::Merge:
+      return "merge";
+    case TrackEventKind::Appear:
+      return "appear";
+    case TrackEventKind::Vanish:
+      return "vanish";
   }
   return "?";
 }
@@ -75,7 +79,8 @@ std::vector<double> label_areas(const PhaseLabels& p) {
 }
 
 Links link(const PhaseLabels& a, const PhaseLabels& b, const TrackParams& params) {
-  Links flow{a.labels, b.labels, std::vector<double>(static_cast<std::size_t>(a.labels * b.labels), 0.0)};
+  Links flow{a.labels, b.labels,
+             std::vector<double>(static_cast<std::size_t>(a.labels * b.labels), 0.0)};
   Links ab = flow, ba = flow;  // ab: a's area mapped onto b; ba: b's onto a
   const std::vector<int> to_b = nearest(a, b, params.max_distance_mm);
   const std::vector<int> to_a = nearest(b, a, params.max_distance_mm);
@@ -87,8 +92,12 @@ Links link(const PhaseLabels& a, const PhaseLabels& b, const TrackParams& params
       ba.at(a.label[static_cast<std::size_t>(to_a[j])], b.label[j]) += b.area[j];
   const std::vector<double> area_a = label_areas(a), area_b = label_areas(b);
   auto share = [&](int i, int j) {
-    const double sa = area_a[static_cast<std::size_t>(i)] > 0 ? ab.at(i, j) / area_a[static_cast<std::size_t>(i)] : 0;
-    const double sb = area_b[static_cast<std::size_t>(j)] > 0 ? ba.at(i, j) / area_b[static_cast<std::size_t>(j)] : 0;
+    const double sa = area_a[static_cast<std::size_t>(i)] > 0
+                          ? ab.at(i, j) / area_a[static_cast<std::size_t>(i)]
+                          : 0;
+    const double sb = area_b[static_cast<std::size_t>(j)] > 0
+                          ? ba.at(i, j) / area_b[static_cast<std::size_t>(j)]
+                          : 0;
     return std::max(sa, sb);
   };
   Links out = flow;
@@ -103,10 +112,13 @@ Links link(const PhaseLabels& a, const PhaseLabels& b, const TrackParams& params
     bool linked = false;
     for (int j = 0; j < b.labels; ++j) {
       linked = linked || out.at(i, j) > 0;
-      total += area_a[static_cast<std::size_t>(i)] > 0 ? ab.at(i, j) / area_a[static_cast<std::size_t>(i)] : 0;
+      total += area_a[static_cast<std::size_t>(i)] > 0
+                   ? ab.at(i, j) / area_a[static_cast<std::size_t>(i)]
+                   : 0;
       if (ab.at(i, j) > 0 && (best < 0 || ab.at(i, j) > ab.at(i, best))) best = j;
     }
-    if (!linked && best >= 0 && total >= params.min_share) out.at(i, best) = ab.at(i, best) + ba.at(i, best);
+    if (!linked && best >= 0 && total >= params.min_share)
+      out.at(i, best) = ab.at(i, best) + ba.at(i, best);
   }
   for (int j = 0; j < b.labels; ++j) {
     int best = -1;
@@ -114,10 +126,13 @@ Links link(const PhaseLabels& a, const PhaseLabels& b, const TrackParams& params
     bool linked = false;
     for (int i = 0; i < a.labels; ++i) {
       linked = linked || out.at(i, j) > 0;
-      total += area_b[static_cast<std::size_t>(j)] > 0 ? ba.at(i, j) / area_b[static_cast<std::size_t>(j)] : 0;
+      total += area_b[static_cast<std::size_t>(j)] > 0
+                   ? ba.at(i, j) / area_b[static_cast<std::size_t>(j)]
+                   : 0;
       if (ba.at(i, j) > 0 && (best < 0 || ba.at(i, j) > ba.at(best, j))) best = i;
     }
-    if (!linked && best >= 0 && total >= params.min_share) out.at(best, j) = ab.at(best, j) + ba.at(best, j);
+    if (!linked && best >= 0 && total >= params.min_share)
+      out.at(best, j) = ab.at(best, j) + ba.at(best, j);
   }
   return out;
 }
@@ -156,9 +171,11 @@ void add_events(const Links& l, const std::vector<int>& id_a, const std::vector<
       if (l.at(a, b) > 0 && major_a[static_cast<std::size_t>(a)])
         parents.push_back(id_a[static_cast<std::size_t>(a)]);
     if (parents.empty())
-      events.push_back({phase, TrackEventKind::Appear, {}, {id_b[static_cast<std::size_t>(b)]}, closing});
+      events.push_back(
+          {phase, TrackEventKind::Appear, {}, {id_b[static_cast<std::size_t>(b)]}, closing});
     else if (parents.size() > 1)
-      events.push_back({phase, TrackEventKind::Merge, parents, {id_b[static_cast<std::size_t>(b)]}, closing});
+      events.push_back(
+          {phase, TrackEventKind::Merge, parents, {id_b[static_cast<std::size_t>(b)]}, closing});
   }
   for (int a = 0; a < l.na; ++a) {
     if (!major_a[static_cast<std::size_t>(a)]) continue;
@@ -167,9 +184,11 @@ void add_events(const Links& l, const std::vector<int>& id_a, const std::vector<
       if (l.at(a, b) > 0 && major_b[static_cast<std::size_t>(b)])
         children.push_back(id_b[static_cast<std::size_t>(b)]);
     if (children.empty())
-      events.push_back({phase, TrackEventKind::Vanish, {id_a[static_cast<std::size_t>(a)]}, {}, closing});
+      events.push_back(
+          {phase, TrackEventKind::Vanish, {id_a[static_cast<std::size_t>(a)]}, {}, closing});
     else if (children.size() > 1)
-      events.push_back({phase, TrackEventKind::Split, {id_a[static_cast<std::size_t>(a)]}, children, closing});
+      events.push_back(
+          {phase, TrackEventKind::Split, {id_a[static_cast<std::size_t>(a)]}, children, closing});
   }
 }
 
@@ -180,9 +199,11 @@ Tracking track(const std::vector<PhaseLabels>& phases, const TrackParams& params
       !(params.min_event_area >= 0 && params.min_event_area < 1))
     throw ParameterError("tracking parameters out of range");
   for (const PhaseLabels& p : phases)
-    if (p.positions.rows() != static_cast<Eigen::Index>(p.label.size()) || p.area.size() != p.label.size() ||
+    if (p.positions.rows() != static_cast<Eigen::Index>(p.label.size()) ||
+        p.area.size() != p.label.size() ||
         std::any_of(p.label.begin(), p.label.end(), [&](int l) { return l < -1 || l >= p.labels; }))
-      throw ParameterError("tracking: phase " + std::to_string(p.phase) + " has inconsistent arrays");
+      throw ParameterError("tracking: phase " + std::to_string(p.phase) +
+                           " has inconsistent arrays");
   Tracking out;
   out.id.resize(phases.size());
   std::vector<std::vector<double>> area(phases.size());
@@ -206,17 +227,20 @@ Tracking track(const std::vector<PhaseLabels>& phases, const TrackParams& params
       else
         out.id[t][static_cast<std::size_t>(b)] = fresh(t, b);
     }
-    add_events(l, out.id[t - 1], out.id[t], named[t - 1], named[t], phases[t].phase, false, out.events);
+    add_events(l, out.id[t - 1], out.id[t], named[t - 1], named[t], phases[t].phase, false,
+               out.events);
   }
   if (params.closed_cycle && phases.size() >= 3) {
     const std::size_t last = phases.size() - 1;
     const Links l = link(phases[last], phases[0], params);
-    add_events(l, out.id[last], out.id[0], named[last], named[0], phases[0].phase, true, out.events);
+    add_events(l, out.id[last], out.id[0], named[last], named[0], phases[0].phase, true,
+               out.events);
     for (int a = 0; a < l.na; ++a) {
       const int b = best_child(l, a);
       if (b >= 0 && best_parent(l, b) == a && out.id[last][static_cast<std::size_t>(a)] >= 0 &&
           out.id[0][static_cast<std::size_t>(b)] >= 0)
-        out.cycle.emplace_back(out.id[last][static_cast<std::size_t>(a)], out.id[0][static_cast<std::size_t>(b)]);
+        out.cycle.emplace_back(out.id[last][static_cast<std::size_t>(a)],
+                               out.id[0][static_cast<std::size_t>(b)]);
     }
   }
   return out;

@@ -31,11 +31,11 @@ struct TrackParams {
 
 // One phase as the tracker sees it: its surface samples, each with a label (piece or sheet).
 struct PhaseLabels {
-  int phase = 0;              // the phase's index in the sequence (for naming events)
-  RowMatrix3d positions;      // surface samples, mm
-  std::vector<double> area;   // per sample, mm^2
-  std::vector<int> label;     // per sample, -1 for none
-  int labels = 0;             // labels are 0 .. labels-1
+  int phase = 0;             // the phase's index in the sequence (for naming events)
+  RowMatrix3d positions;     // surface samples, mm
+  std::vector<double> area;  // per sample, mm^2
+  std::vector<int> label;    // per sample, -1 for none
+  int labels = 0;            // labels are 0 .. labels-1
 };
 
 enum class TrackEventKind { Split, Merge, Appear, Vanish };

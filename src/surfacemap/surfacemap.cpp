@@ -35,7 +35,8 @@ SurfaceRegions surface_regions(const Scaffold& s, const Partition& part,
   for (int f = 0; f < s.complex.face_count(); ++f)
     for (int sample : s.complex.generators[static_cast<std::size_t>(f)]) {
       const auto i = static_cast<std::size_t>(sample);
-      if (i >= n) throw ParameterError("surface_regions: a face's generator is not a sample of this surface");
+      if (i >= n)
+        throw ParameterError("surface_regions: a face's generator is not a sample of this surface");
       if (area[static_cast<std::size_t>(f)] > best[i]) {
         best[i] = area[static_cast<std::size_t>(f)];
         out.sample_piece[i] = part.face_piece[static_cast<std::size_t>(f)];
@@ -66,7 +67,8 @@ SurfaceRegions surface_regions(const Scaffold& s, const Partition& part,
   for (int ring = 0; ring < params.max_fill_rings && !frontier.empty(); ++ring) {
     next.clear();
     for (int v : frontier)
-      for (int k = offsets[static_cast<std::size_t>(v)]; k < offsets[static_cast<std::size_t>(v) + 1]; ++k) {
+      for (int k = offsets[static_cast<std::size_t>(v)];
+           k < offsets[static_cast<std::size_t>(v) + 1]; ++k) {
         const auto w = static_cast<std::size_t>(adjacent[static_cast<std::size_t>(k)]);
         if (out.sample_piece[w] >= 0) continue;
         out.sample_piece[w] = out.sample_piece[static_cast<std::size_t>(v)];

@@ -17,12 +17,12 @@ struct SurfaceMapParams {
 };
 
 struct SurfaceRegions {
-  std::vector<int> sample_piece;     // per surface sample: piece index, -1 if unreached
-  std::vector<int> sample_sheet;     // per surface sample: sheet of that piece, -1 likewise
-  std::vector<double> sample_area;   // per sample: a third of its triangles' area, mm^2
-  std::vector<double> piece_area;    // per piece: surface area of its region, mm^2
-  int generated = 0;                 // samples labelled by a face they generate
-  int filled = 0;                    // samples labelled from their neighbours
+  std::vector<int> sample_piece;    // per surface sample: piece index, -1 if unreached
+  std::vector<int> sample_sheet;    // per surface sample: sheet of that piece, -1 likewise
+  std::vector<double> sample_area;  // per sample: a third of its triangles' area, mm^2
+  std::vector<double> piece_area;   // per piece: surface area of its region, mm^2
+  int generated = 0;                // samples labelled by a face they generate
+  int filled = 0;                   // samples labelled from their neighbours
 };
 
 // Each surface sample gets the piece of the medial-axis faces it generates (ties between

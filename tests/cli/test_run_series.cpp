@@ -89,7 +89,8 @@ TEST(CliSeries, OutputsOfACycleAndTheSameWithOneOrTwoThreads) {
   auto r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(one.string()) + " -j 1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("4 of 4 phases done"), std::string::npos) << r.output;
-  r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(two.string()) + " --threads 2");
+  r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(two.string()) +
+              " --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_same_outputs(one, two);
 

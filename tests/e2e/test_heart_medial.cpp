@@ -4,6 +4,8 @@
 // Slow: CTest label "e2e".
 #include <gtest/gtest.h>
 
+#include "support/heart.hpp"
+
 #include <cstdio>
 
 #include "io/image_io.hpp"
@@ -16,11 +18,7 @@
 namespace rvmedial {
 namespace {
 
-std::string phase_file(const char* folder, int phase, const char* ext) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s/%s/phase_%03d.%s", RVMEDIAL_EXAMPLE_DIR, folder, phase, ext);
-  return buf;
-}
+using testing::phase_file;
 
 void expect_ball_topology(const testing::MedialRun& r, const char* what, int phase) {
   const ComplexTopology t = topology(r.complex);

@@ -3,6 +3,8 @@
 // README. Slow: CTest label "e2e".
 #include <gtest/gtest.h>
 
+#include "support/heart.hpp"
+
 #include <cstdio>
 
 #include "core/mesh_measures.hpp"
@@ -13,17 +15,8 @@
 namespace rvmedial {
 namespace {
 
-// examples/biv-me-patient1/README.md, "Volumes of the closed meshes" (ml).
-const double kMeshVolumesMl[25] = {170.10, 165.34, 153.98, 141.76, 129.02, 114.19, 101.58,
-                                   87.71,  82.72,  76.66,  77.62,  78.17,  82.02,  99.26,
-                                   117.97, 122.20, 128.52, 132.95, 135.30, 136.20, 141.97,
-                                   146.95, 158.18, 166.98, 167.83};
-
-std::string phase_file(const char* folder, int phase, const char* ext) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s/%s/phase_%03d.%s", RVMEDIAL_EXAMPLE_DIR, folder, phase, ext);
-  return buf;
-}
+using testing::kMeshVolumesMl;
+using testing::phase_file;
 
 void expect_good_surface(const Surface& s, double reference_ml, double tolerance) {
   const MeshMeasures m = measure_mesh(s.mesh);

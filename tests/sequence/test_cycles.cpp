@@ -78,7 +78,8 @@ TEST(Cycle, GrowingLobeAppearsWhereItIsFirstThere) {
   }
   const Tracking t = track(phases);
   for (const TrackEvent& e : t.events) {
-    std::printf("event phase %d%s: %s from", e.phase, e.closing ? " (closing)" : "", to_string(e.kind));
+    std::printf("event phase %d%s: %s from", e.phase, e.closing ? " (closing)" : "",
+                to_string(e.kind));
     for (int id : e.from) std::printf(" %d", id);
     std::printf(" to");
     for (int id : e.to) std::printf(" %d", id);

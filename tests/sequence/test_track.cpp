@@ -51,7 +51,7 @@ TEST(Track, SplitMergeAppearVanishOverACycle) {
   add_sphere(split, Eigen::Vector3d::Zero(), 20.5, 3000,
              [](const Eigen::Vector3d& u) { return u.x() < 0 ? 0 : (u.y() < 0 ? 1 : 2); });
   phases.push_back(split);
-  phases.push_back(halves(3, 20));  // merged again
+  phases.push_back(halves(3, 20));   // merged again
   PhaseLabels lobe = halves(4, 20);  // and a lobe 35 mm away from the sphere
   add_sphere(lobe, Eigen::Vector3d(60, 0, 0), 6, 300, [](const Eigen::Vector3d&) { return 2; });
   phases.push_back(lobe);
@@ -97,9 +97,8 @@ TEST(Track, NoiseSizedLabelsAreFollowedButNameNoEvent) {
     PhaseLabels p;
     p.phase = k;
     // A speck (under 0.5 % of the area) near the pole in odd phases only.
-    add_sphere(p, Eigen::Vector3d::Zero(), 20, 3000, [&](const Eigen::Vector3d& u) {
-      return (k % 2 == 1 && u.z() > 0.995) ? 1 : 0;
-    });
+    add_sphere(p, Eigen::Vector3d::Zero(), 20, 3000,
+               [&](const Eigen::Vector3d& u) { return (k % 2 == 1 && u.z() > 0.995) ? 1 : 0; });
     phases.push_back(p);
   }
   const Tracking t = track(phases);

@@ -70,9 +70,10 @@ TEST(SurfaceMap, BoxFacesFollowTheMedialSheets) {
       ends_central += sheet == central;
     }
   }
-  std::printf("top and bottom faces: %d of %d middle samples on the central sheet, %d of %d end "
-              "samples\n",
-              middle_central, middle, ends_central, ends);
+  std::printf(
+      "top and bottom faces: %d of %d middle samples on the central sheet, %d of %d end "
+      "samples\n",
+      middle_central, middle, ends_central, ends);
   ASSERT_GT(middle, 100);
   ASSERT_GT(ends, 50);
   EXPECT_GE(middle_central, 0.98 * middle);

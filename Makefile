@@ -29,6 +29,7 @@ demo: build
 bench: build
 	bash scripts/bench-surface.sh
 	bash scripts/bench-medial.sh
+	bash scripts/bench-sequence.sh
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -3,6 +3,8 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
 
 #include "cli/common.hpp"
 #include "cli/progress.hpp"
@@ -10,6 +12,9 @@
 #include "cli/run_series.hpp"
 #include "core/error.hpp"
 #include "io/inputs.hpp"
+
+#include <atomic>
+#include <mutex>
 
 namespace rvmedial::cli {
 
@@ -106,8 +111,42 @@ void run(const RunOptions& o, int& exit_code) {
   std::vector<double> read_seconds;
   std::vector<PhaseResult> results = read_inputs(o, data, read_seconds);
   Progress progress(static_cast<int>(results.size()), o.quiet);
-  // Every phase through every stage, in parallel (each stage is parallel inside as well).
-  tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t i) {
+  // Every phase through every stage, in parallel (each stage is parallel inside as well). A
+  // phase's tracked ids depend on the phases before it only, so as soon as a phase and all
+  // before it are done it is tracked and its last files are written, while later phases run.
+  // Each task takes the next phase in order (not the range split a parallel_for would make).
+  SeriesTracking tracking;
+  Tracker piece_tracker(params.tracking), sheet_tracker(params.tracking);
+  std::mutex frontier_mutex;
+  std::size_t frontier = 0;  // phases before it are tracked
+  std::vector<char> done(results.size(), 0);
+  std::atomic<std::size_t> next{0};
+  double t_track = 0;
+  auto track_ready = [&](std::size_t i) {
+    std::vector<std::size_t> ready;
+    std::vector<std::pair<std::vector<int>, std::vector<int>>> ids;
+    // Isolated: while the tracker's own parallel loops wait, this thread must not pick up
+    // another phase's task, which would come back here for the mutex it holds.
+    tbb::this_task_arena::isolate([&] {
+      std::lock_guard<std::mutex> lock(frontier_mutex);
+      done[i] = 1;
+      Stopwatch clock;
+      for (; frontier < results.size() && done[frontier]; ++frontier) {
+        PhaseResult& r = results[frontier];
+        if (!r.error.empty()) continue;
+        tracking.phase_of.push_back(r.index);
+        ids.emplace_back(piece_tracker.add(r.piece_labels), sheet_tracker.add(r.sheet_labels));
+        r.piece_labels = {};
+        r.sheet_labels = {};
+        ready.push_back(frontier);
+      }
+      t_track += clock.seconds();
+    });
+    for (std::size_t k = 0; k < ready.size(); ++k)
+      finish_phase(results[ready[k]], ids[k].first, ids[k].second, outdir / results[ready[k]].dir);
+  };
+  tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t) {
+    const std::size_t i = next++;
     PhaseResult& r = results[i];
     Stopwatch clock;
     if (r.error.empty()) {
@@ -124,28 +163,14 @@ void run(const RunOptions& o, int& exit_code) {
       }
     }
     progress.done(r.index, done_line(r, clock.seconds()));
+    track_ready(i);
   });
-  // Tracking over the phases that succeeded, then the files that carry tracked ids.
-  SeriesTracking tracking;
-  std::vector<PhaseLabels> pieces, sheets;
-  for (PhaseResult& r : results)
-    if (r.error.empty()) {
-      tracking.phase_of.push_back(r.index);
-      pieces.push_back(std::move(r.piece_labels));
-      sheets.push_back(std::move(r.sheet_labels));
-    }
-  progress.message("rvmedial: tracking pieces and sheets over " + std::to_string(pieces.size()) +
-                   " phases");
-  Stopwatch track_clock;
-  tracking.pieces = track(pieces, params.tracking);
-  tracking.sheets = track(sheets, params.tracking);
-  const double t_track = track_clock.seconds();
-  pieces.clear();
-  sheets.clear();
-  tbb::parallel_for(std::size_t{0}, tracking.phase_of.size(), std::size_t{1}, [&](std::size_t t) {
-    PhaseResult& r = results[static_cast<std::size_t>(tracking.phase_of[t])];
-    finish_phase(r, tracking.pieces.id[t], tracking.sheets.id[t], outdir / r.dir);
-  });
+  {
+    Stopwatch clock;
+    tbb::parallel_invoke([&] { tracking.pieces = piece_tracker.finish(); },
+                         [&] { tracking.sheets = sheet_tracker.finish(); });
+    t_track += clock.seconds();
+  }
   int failed = 0;
   for (const PhaseResult& r : results) failed += !r.error.empty();
   write_series(results, tracking, params.tracking,

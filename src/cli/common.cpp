@@ -126,7 +126,6 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
 void write_scaffold(const Scaffold& s, const Partition* partition,
                     const std::filesystem::path& path) {
   io::PolyDataContent content;
-  content.points = &s.complex.vertices;
   std::vector<double> kind, curve, point, cut;
   for (std::size_t p = 0; p < s.points.size(); ++p) {
     content.verts.push_back(s.points[p].vertex);
@@ -152,7 +151,29 @@ void write_scaffold(const Scaffold& s, const Partition* partition,
       point.push_back(-1);
       cut.push_back(static_cast<double>(k));
     }
-  std::vector<double> radius(s.complex.radius.begin(), s.complex.radius.end());
+  // Only the medial-axis vertices the cells use (a few percent of them), renumbered; point
+  // data `vertex` keeps each one's index in medial.vtp.
+  std::vector<int> index(static_cast<std::size_t>(s.complex.vertex_count()), -1);
+  std::vector<double> vertex, radius;
+  RowMatrix3d points(0, 3);
+  auto use = [&](int& v) {
+    int& i = index[static_cast<std::size_t>(v)];
+    if (i < 0) {
+      i = static_cast<int>(vertex.size());
+      vertex.push_back(v);
+      radius.push_back(s.complex.radius[static_cast<std::size_t>(v)]);
+    }
+    v = i;
+  };
+  for (int& v : content.verts) use(v);
+  for (auto& line : content.lines)
+    for (int& v : line) use(v);
+  points.resize(static_cast<Eigen::Index>(vertex.size()), 3);
+  for (std::size_t i = 0; i < vertex.size(); ++i)
+    points.row(static_cast<Eigen::Index>(i)) =
+        s.complex.vertices.row(static_cast<Eigen::Index>(vertex[i]));
+  content.points = &points;
+  content.point_data.push_back({"vertex", vertex, 1, true});
   content.point_data.push_back({"radius", radius, 1, false});
   content.cell_data.push_back({"kind", kind, 1, true});
   content.cell_data.push_back({"curve", curve, 1, true});

@@ -46,7 +46,8 @@ void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* p
                   const std::filesystem::path& path, const std::vector<int>* tracked = nullptr);
 
 // scaffold.vtp: the junction points as vertex cells (kind 3 or 4, point id), then the rim
-// and seam curves as polylines (kind 1 or 2, curve id), over the medial axis's vertices.
+// and seam curves as polylines (kind 1 or 2, curve id), over the medial-axis vertices they use
+// (point data vertex: the index in medial.vtp; radius).
 // With a partition, its cuts follow as polylines of kind 5 (curve -1, cut id in `cut`).
 void write_scaffold(const Scaffold& s, const Partition* partition,
                     const std::filesystem::path& path);

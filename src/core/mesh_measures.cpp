@@ -186,4 +186,24 @@ ClosedManifold closed_manifold(const std::vector<std::array<int, 3>>& triangles,
   return {true, used - static_cast<int>(triangles.size()) / 2};
 }
 
+double mesh_volume_mm3(const TriangleMesh& mesh) {
+  // As measure_mesh sums it (relative to the bbox centre), so both give the same number.
+  const RowMatrix3d& V = mesh.vertices;
+  if (V.rows() == 0) return 0;
+  const Eigen::Vector3d o = 0.5 * (V.colwise().minCoeff() + V.colwise().maxCoeff()).transpose();
+  double volume = 0;
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = V.row(mesh.triangles(t, 0)).transpose() - o,
+                          b = V.row(mesh.triangles(t, 1)).transpose() - o,
+                          c = V.row(mesh.triangles(t, 2)).transpose() - o;
+    volume += a.dot(b.cross(c)) / 6.0;
+  }
+  return volume;
+}
+
+double bbox_diagonal_mm(const RowMatrix3d& points) {
+  if (points.rows() == 0) return 0;
+  return (points.colwise().maxCoeff() - points.colwise().minCoeff()).norm();
+}
+
 }  // namespace rvmedial

@@ -32,6 +32,10 @@ struct MeshMeasures {
 // Computes every figure above in one pass over the edges; O(F log F).
 MeshMeasures measure_mesh(const TriangleMesh& mesh);
 
+// The two figures hot loops need, without the edge analysis: O(F) and O(V).
+double mesh_volume_mm3(const TriangleMesh& mesh);  // signed, as in MeshMeasures
+double bbox_diagonal_mm(const RowMatrix3d& points);
+
 // Whether triangles (vertex indices below vertex_count) form a closed, consistently
 // oriented 2-manifold: around every used vertex one fan in which each directed edge occurs
 // once and is followed by its reverse. If so, its Euler characteristic V - F/2. O(F),

@@ -97,6 +97,7 @@ void write_polydata(vtkPolyData* poly, const fs::path& path) {
     writer->SetInputData(poly);
     writer->SetDataModeToAppended();
     writer->SetCompressorTypeToZLib();
+    writer->SetCompressionLevel(1);  // fastest zlib: 10 % of a phase went into level 5
     if (writer->Write() != 1 || trap.failed)
       throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
   });

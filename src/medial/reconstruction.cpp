@@ -1,6 +1,6 @@
 #include "medial/reconstruction.hpp"
 
-#include <CGAL/Orthogonal_incremental_neighbor_search.h>
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <boost/iterator/counting_iterator.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -28,7 +29,19 @@ using detail::Point3;
 using KdTraits = CGAL::Search_traits_adapter<std::size_t, CGAL::Pointer_property_map<Point3>::type,
                                              CGAL::Search_traits_3<Kernel>>;
 using KnnSearch = CGAL::Orthogonal_k_neighbor_search<KdTraits>;
-using IncrementalSearch = CGAL::Orthogonal_incremental_neighbor_search<KdTraits>;
+using Sphere = CGAL::Fuzzy_sphere<KdTraits>;
+
+// Lowers `best` to a found ball's signed distance d - r from q (an assignable functor, as
+// CGAL's search copies its output iterator).
+struct Improve {
+  const Point3* q;
+  const Point3* centres;
+  const double* radius;
+  double* best;
+  void operator()(std::size_t i) const {
+    *best = std::min(*best, std::sqrt(CGAL::squared_distance(*q, centres[i])) - radius[i]);
+  }
+};
 
 }  // namespace
 
@@ -41,7 +54,7 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   ReconstructionError out;
   const int nv = c.vertex_count();
   if (nv == 0) {
-    out.hausdorff_mm = out.surface_to_balls_mm = measure_mesh(surface).bbox_diagonal_mm;
+    out.hausdorff_mm = out.surface_to_balls_mm = bbox_diagonal_mm(surface.vertices);
     out.relative = 1;
     return out;
   }
@@ -90,9 +103,8 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
         for (std::size_t u = range.begin(); u != range.end(); ++u) {
           const Eigen::Index s = untouched[u];
           const Point3 q(surface.vertices(s, 0), surface.vertices(s, 1), surface.vertices(s, 2));
-          // Exact: per band, centres in increasing distance d from s; no ball beyond
-          // d - band_max >= best can do better. Seeded with the balls near s's inner pole, where
-          // the best one usually is.
+          // Exact: within a band no ball with d - band_max >= best can do better. Seeded with the
+          // balls near s's inner pole, where the best one usually is.
           const Point3 pole(inner_poles(s, 0), inner_poles(s, 1), inner_poles(s, 2));
           double best = 1e300;
           const KnnSearch seeds(tree, pole, static_cast<unsigned>(params.neighbours), 0, true,
@@ -100,13 +112,15 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
           for (const auto& [index, d2] : seeds)
             best = std::min(best,
                             std::sqrt(CGAL::squared_distance(q, centres[index])) - c.radius[index]);
+          // Per band, a range query of the centres that could do better (d < best + band_max):
+          // a plain sphere search allocates nothing per visited node, unlike the incremental
+          // nearest-neighbour search, which made this stage malloc-bound.
           for (std::size_t b = 0; b < band_tree.size(); ++b) {
-            IncrementalSearch search(*band_tree[b], q, 0, true, distance);
-            for (auto it = search.begin(); it != search.end(); ++it) {
-              const double d = std::sqrt(it->second);
-              if (d - band_max[b] >= best) break;
-              best = std::min(best, d - c.radius[it->first]);
-            }
+            const double reach = best + band_max[b];
+            if (reach <= 0) continue;
+            band_tree[b]->search(boost::make_function_output_iterator(
+                                     Improve{&q, centres.data(), c.radius.data(), &best}),
+                                 Sphere(q, reach, 0, KdTraits(pmap)));
           }
           worst = std::max(worst, std::abs(best));
         }
@@ -127,22 +141,29 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   out.balls_to_surface_mm = tbb::parallel_reduce(
       tbb::blocked_range<int>(0, nv), 0.0,
       [&](const tbb::blocked_range<int>& range, double worst) {
+        std::vector<int> tris;
         for (int i = range.begin(); i != range.end(); ++i) {
-          double d2 = 1e300;
+          // The four samples' triangles, each once (neighbouring samples share most).
+          tris.clear();
           for (int s : c.vertex_samples[static_cast<std::size_t>(i)])
-            for (int t : vertex_triangles[static_cast<std::size_t>(s)])
-              d2 = std::min(
-                  d2, CGAL::squared_distance(centres[static_cast<std::size_t>(i)],
-                                             Kernel::Triangle_3(point(surface.triangles(t, 0)),
-                                                                point(surface.triangles(t, 1)),
-                                                                point(surface.triangles(t, 2)))));
+            tris.insert(tris.end(), vertex_triangles[static_cast<std::size_t>(s)].begin(),
+                        vertex_triangles[static_cast<std::size_t>(s)].end());
+          std::sort(tris.begin(), tris.end());
+          tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+          double d2 = 1e300;
+          for (int t : tris)
+            d2 = std::min(
+                d2, CGAL::squared_distance(centres[static_cast<std::size_t>(i)],
+                                           Kernel::Triangle_3(point(surface.triangles(t, 0)),
+                                                              point(surface.triangles(t, 1)),
+                                                              point(surface.triangles(t, 2)))));
           worst = std::max(worst, std::abs(std::sqrt(d2) - c.radius[static_cast<std::size_t>(i)]));
         }
         return worst;
       },
       [](double a, double b) { return std::max(a, b); });
   out.hausdorff_mm = std::max(out.surface_to_balls_mm, out.balls_to_surface_mm);
-  const double diag = measure_mesh(surface).bbox_diagonal_mm;
+  const double diag = bbox_diagonal_mm(surface.vertices);
   out.relative = diag > 0 ? out.hausdorff_mm / diag : 0;
   return out;
 }

@@ -16,6 +16,11 @@ namespace rvmedial {
 
 namespace {
 
+// The pieces of `faces` only (all faces when null), `edges` being every edge on them (all
+// edges when null); other faces get piece -1. A trial cut needs only its sheet's pieces.
+void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition& p,
+                     const std::vector<int>* faces, const std::vector<int>* edges);
+
 // What the search needs, built once.
 struct Context {
   const Scaffold& s;
@@ -31,6 +36,7 @@ struct Context {
   std::vector<int> edge_sheet;        // sheet of an interior edge's faces, -1 otherwise
   std::vector<std::vector<int>> rim;  // per sheet: its rim vertices
   std::vector<std::vector<int>> sheet_faces, sheet_edges;  // per sheet: faces, interior edges
+  std::vector<std::vector<int>> sheet_touch_edges;         // per sheet: every edge on its faces
   std::vector<int> face_local;                             // a face's index in its sheet's list
 };
 
@@ -54,6 +60,7 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
             {},
             {},
             {},
+            {},
             {}};
   x.sheet_faces.assign(s.sheets.size(), {});
   x.sheet_edges.assign(s.sheets.size(), {});
@@ -67,8 +74,14 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
   x.edge_sheet.assign(x.e.ends.size(), -1);
   x.rim.assign(s.sheets.size(), {});
   std::vector<std::vector<std::pair<int, int>>> adj(nv);
+  x.sheet_touch_edges.assign(s.sheets.size(), {});
   for (std::size_t i = 0; i < x.e.ends.size(); ++i) {
     const auto faces = x.e.faces_of(static_cast<int>(i));
+    for (auto f = faces.begin(); f != faces.end(); ++f) {
+      auto& list =
+          x.sheet_touch_edges[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(*f)])];
+      if (list.empty() || list.back() != static_cast<int>(i)) list.push_back(static_cast<int>(i));
+    }
     if (x.e.face_count[i] == 2) {
       const int a = s.face_sheet[static_cast<std::size_t>(*faces.begin())],
                 b = s.face_sheet[static_cast<std::size_t>(*(faces.begin() + 1))];
@@ -99,21 +112,26 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
   return x;
 }
 
-// Areas of the parts of `sheet` with the current cuts plus `extra` edges cut.
-std::vector<double> part_areas(const Context& x, int sheet, const std::vector<int>& extra) {
+// Areas of the parts of `sheet` with the current cuts plus `extra` edges cut (marked in
+// is_cut for the count, then unmarked: cheaper than a lookup per edge).
+std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& extra) {
   const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
   std::vector<int> parent(faces.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto local = [&](int f) { return x.face_local[static_cast<std::size_t>(f)]; };
-  std::vector<int> cut(extra);
-  std::sort(cut.begin(), cut.end());
+  std::vector<int> marked;
+  for (int i : extra)
+    if (!x.is_cut[static_cast<std::size_t>(i)]) {
+      x.is_cut[static_cast<std::size_t>(i)] = 1;
+      marked.push_back(i);
+    }
   for (int i : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
-    if (x.is_cut[static_cast<std::size_t>(i)] || std::binary_search(cut.begin(), cut.end(), i))
-      continue;
+    if (x.is_cut[static_cast<std::size_t>(i)]) continue;
     const auto fs = x.e.faces_of(i);
     parent[static_cast<std::size_t>(find_root(parent, local(*fs.begin())))] =
         find_root(parent, local(*(fs.begin() + 1)));
   }
+  for (int i : marked) x.is_cut[static_cast<std::size_t>(i)] = 0;
   std::vector<double> area(faces.size(), -1);
   for (std::size_t k = 0; k < faces.size(); ++k) {
     double& a = area[static_cast<std::size_t>(find_root(parent, static_cast<int>(k)))];
@@ -284,10 +302,16 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
     if (candidates.size() > static_cast<std::size_t>(x.p.max_candidates))
       candidates.resize(static_cast<std::size_t>(x.p.max_candidates));
     const std::size_t parts_before = part_areas(x, sheet, {}).size();
-    Partition current;
-    current.cuts = out.cuts;
-    build_pieces(s, x.e, current);
-    const int non_disks_before = non_disks(current, sheet);
+    // Non-disk pieces of this sheet, with the accepted cuts plus `extra` (a trial).
+    auto sheet_non_disks = [&](const Cut* extra) {
+      Partition q;
+      q.cuts = out.cuts;
+      if (extra) q.cuts.push_back(*extra);
+      build_pieces_of(s, x.e, q, &x.sheet_faces[static_cast<std::size_t>(sheet)],
+                      &x.sheet_touch_edges[static_cast<std::size_t>(sheet)]);
+      return non_disks(q, sheet);
+    };
+    int non_disks_before = -1;              // computed when a candidate first gets that far
     std::vector<Eigen::Vector3d> rejected;  // targets tried: their neighbours end alike
     for (const auto& [cost, target] : candidates) {
       const Eigen::Vector3d at = s.complex.vertices.row(target).transpose();
@@ -303,11 +327,8 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
       if (*std::min_element(parts.begin(), parts.end()) < x.p.min_piece_area * sh.area_mm2)
         continue;
       // Nor may a cut leave more of the sheet's pieces that are not disks.
-      Partition trial;
-      trial.cuts = out.cuts;
-      trial.cuts.push_back(cut);
-      build_pieces(s, x.e, trial);
-      if (non_disks(trial, sheet) > non_disks_before) continue;
+      if (non_disks_before < 0) non_disks_before = sheet_non_disks(nullptr);
+      if (sheet_non_disks(&cut) > non_disks_before) continue;
       accept(x, out, std::move(cut), edges);
       break;
     }
@@ -321,6 +342,13 @@ void build_pieces(const Scaffold& s, Partition& p) {
 }
 
 void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p) {
+  build_pieces_of(s, e, p, nullptr, nullptr);
+}
+
+namespace {
+
+void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition& p,
+                     const std::vector<int>* faces, const std::vector<int>* edges) {
   const int nf = s.complex.face_count();
   const auto nv = static_cast<std::size_t>(s.complex.vertex_count());
   std::vector<char> on_cut(nv, 0);
@@ -335,22 +363,35 @@ void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p
     is_cut[i] = on_cut[static_cast<std::size_t>(e.ends[i][0])] &&
                 on_cut[static_cast<std::size_t>(e.ends[i][1])] &&
                 cut_edges.count({e.ends[i][0], e.ends[i][1]}) > 0;
+  // Iterates over the subset, or everything.
+  auto each_face = [&](auto&& fn) {
+    if (faces)
+      for (int f : *faces) fn(f);
+    else
+      for (int f = 0; f < nf; ++f) fn(f);
+  };
+  auto each_edge = [&](auto&& fn) {
+    if (edges)
+      for (int i : *edges) fn(static_cast<std::size_t>(i));
+    else
+      for (std::size_t i = 0; i < e.ends.size(); ++i) fn(i);
+  };
   std::vector<int> parent(static_cast<std::size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
-  for (std::size_t i = 0; i < e.ends.size(); ++i) {
-    if (e.face_count[i] != 2 || is_cut[i]) continue;
-    const auto faces = e.faces_of(static_cast<int>(i));
-    const int a = find_root(parent, *faces.begin()), b = find_root(parent, *(faces.begin() + 1));
-    if (s.face_sheet[static_cast<std::size_t>(*faces.begin())] !=
-        s.face_sheet[static_cast<std::size_t>(*(faces.begin() + 1))])
-      continue;
+  each_edge([&](std::size_t i) {
+    if (e.face_count[i] != 2 || is_cut[i]) return;
+    const auto fs = e.faces_of(static_cast<int>(i));
+    const int a = find_root(parent, *fs.begin()), b = find_root(parent, *(fs.begin() + 1));
+    if (s.face_sheet[static_cast<std::size_t>(*fs.begin())] !=
+        s.face_sheet[static_cast<std::size_t>(*(fs.begin() + 1))])
+      return;
     parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-  }
+  });
   std::vector<int> id(static_cast<std::size_t>(nf), -1);
   p.face_piece.assign(static_cast<std::size_t>(nf), -1);
   p.pieces.clear();
   const std::vector<double> area = face_areas(s.complex);
-  for (int f = 0; f < nf; ++f) {
+  each_face([&](int f) {
     int& r = id[static_cast<std::size_t>(find_root(parent, f))];
     if (r < 0) {
       r = static_cast<int>(p.pieces.size());
@@ -360,7 +401,7 @@ void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p
     p.face_piece[static_cast<std::size_t>(f)] = r;
     ++p.pieces[static_cast<std::size_t>(r)].faces;
     p.pieces[static_cast<std::size_t>(r)].area_mm2 += area[static_cast<std::size_t>(f)];
-  }
+  });
   // Topology of each piece cut open along the cuts: a vertex counts once per piece, and on a
   // cut once per fan of its faces in the piece that no cut separates (a pinch where a rim
   // touches itself does not change the homotopy type); a cut edge with the piece on both
@@ -372,23 +413,25 @@ void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p
   };
   std::vector<std::uint64_t> corners;
   std::vector<std::pair<std::uint64_t, int>> cut_corners;  // (piece, vertex) on a cut -> face
-  for (int f = 0; f < nf; ++f)
+  each_face([&](int f) {
     for (int k = s.complex.face_offsets[static_cast<std::size_t>(f)];
          k < s.complex.face_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
       const int v = s.complex.face_vertices[static_cast<std::size_t>(k)];
       corners.push_back(key(p.face_piece[static_cast<std::size_t>(f)], v));
       if (on_cut[static_cast<std::size_t>(v)]) cut_corners.emplace_back(corners.back(), f);
     }
+  });
   std::sort(corners.begin(), corners.end());
   corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   std::vector<long long> V(np, 0), E(np, 0);
   for (std::uint64_t c : corners) ++V[static_cast<std::size_t>(c >> 32)];
   std::vector<std::pair<std::uint64_t, std::uint64_t>> boundary;    // per piece, as corner keys
   std::map<std::uint64_t, std::vector<std::pair<int, int>>> joins;  // cut corner -> joined faces
-  for (std::size_t i = 0; i < e.ends.size(); ++i) {
-    const auto faces = e.faces_of(static_cast<int>(i));
+  each_edge([&](std::size_t i) {
     std::vector<std::pair<int, int>> in_piece;  // (piece, face)
-    for (int f : faces) in_piece.emplace_back(p.face_piece[static_cast<std::size_t>(f)], f);
+    for (int f : e.faces_of(static_cast<int>(i)))
+      if (p.face_piece[static_cast<std::size_t>(f)] >= 0)
+        in_piece.emplace_back(p.face_piece[static_cast<std::size_t>(f)], f);
     std::sort(in_piece.begin(), in_piece.end());
     for (std::size_t j = 0; j < in_piece.size();) {
       std::size_t k = j;
@@ -405,7 +448,7 @@ void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p
       }
       j = k;
     }
-  }
+  });
   // Extra copies at cut vertices: fans of the piece's faces there.
   std::sort(cut_corners.begin(), cut_corners.end());
   for (std::size_t j = 0; j < cut_corners.size();) {
@@ -450,8 +493,6 @@ void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p
     p.pieces[k].boundary_loops = loops[k];
   }
 }
-
-namespace {
 
 // A piece that is not a disk (a sheet with holes, or one whose boundary comes in several
 // loops) gets the cheapest ridge path joining two of its boundary loops, until it is one

@@ -194,56 +194,65 @@ void add_events(const Links& l, const std::vector<int>& id_a, const std::vector<
 
 }  // namespace
 
-Tracking track(const std::vector<PhaseLabels>& phases, const TrackParams& params) {
+Tracker::Tracker(const TrackParams& params) : params_(params) {
   if (!(params.max_distance_mm > 0) || !(params.min_share > 0 && params.min_share <= 1) ||
       !(params.min_event_area >= 0 && params.min_event_area < 1))
     throw ParameterError("tracking parameters out of range");
-  for (const PhaseLabels& p : phases)
-    if (p.positions.rows() != static_cast<Eigen::Index>(p.label.size()) ||
-        p.area.size() != p.label.size() ||
-        std::any_of(p.label.begin(), p.label.end(), [&](int l) { return l < -1 || l >= p.labels; }))
-      throw ParameterError("tracking: phase " + std::to_string(p.phase) +
-                           " has inconsistent arrays");
-  Tracking out;
-  out.id.resize(phases.size());
-  std::vector<std::vector<double>> area(phases.size());
-  std::vector<std::vector<char>> named(phases.size());
-  for (std::size_t t = 0; t < phases.size(); ++t) {
-    area[t] = label_areas(phases[t]);
-    named[t] = major(area[t], params.min_event_area);
-  }
-  auto fresh = [&](std::size_t t, int label) {
-    return area[t][static_cast<std::size_t>(label)] > 0 ? out.ids++ : -1;
+}
+
+const std::vector<int>& Tracker::add(const PhaseLabels& p) {
+  if (p.positions.rows() != static_cast<Eigen::Index>(p.label.size()) ||
+      p.area.size() != p.label.size() ||
+      std::any_of(p.label.begin(), p.label.end(), [&](int l) { return l < -1 || l >= p.labels; }))
+    throw ParameterError("tracking: phase " + std::to_string(p.phase) + " has inconsistent arrays");
+  const std::vector<double> area = label_areas(p);
+  std::vector<char> named = major(area, params_.min_event_area);
+  auto fresh = [&](int label) {
+    return area[static_cast<std::size_t>(label)] > 0 ? out_.ids++ : -1;
   };
-  if (phases.empty()) return out;
-  for (int l = 0; l < phases[0].labels; ++l) out.id[0].push_back(fresh(0, l));
-  for (std::size_t t = 1; t < phases.size(); ++t) {
-    const Links l = link(phases[t - 1], phases[t], params);
-    out.id[t].assign(static_cast<std::size_t>(phases[t].labels), -1);
+  std::vector<int> ids(static_cast<std::size_t>(p.labels), -1);
+  if (out_.id.empty()) {
+    for (int l = 0; l < p.labels; ++l) ids[static_cast<std::size_t>(l)] = fresh(l);
+    first_ = std::make_unique<PhaseLabels>(p);
+    first_named_ = named;
+  } else {
+    const std::vector<int>& before = out_.id.back();
+    const Links l = link(last_ ? *last_ : *first_, p, params_);
     for (int b = 0; b < l.nb; ++b) {
       const int a = best_parent(l, b);
-      if (a >= 0 && best_child(l, a) == b && out.id[t - 1][static_cast<std::size_t>(a)] >= 0)
-        out.id[t][static_cast<std::size_t>(b)] = out.id[t - 1][static_cast<std::size_t>(a)];
+      if (a >= 0 && best_child(l, a) == b && before[static_cast<std::size_t>(a)] >= 0)
+        ids[static_cast<std::size_t>(b)] = before[static_cast<std::size_t>(a)];
       else
-        out.id[t][static_cast<std::size_t>(b)] = fresh(t, b);
+        ids[static_cast<std::size_t>(b)] = fresh(b);
     }
-    add_events(l, out.id[t - 1], out.id[t], named[t - 1], named[t], phases[t].phase, false,
-               out.events);
+    add_events(l, before, ids, last_named_, named, p.phase, false, out_.events);
+    last_ = std::make_unique<PhaseLabels>(p);
   }
-  if (params.closed_cycle && phases.size() >= 3) {
-    const std::size_t last = phases.size() - 1;
-    const Links l = link(phases[last], phases[0], params);
-    add_events(l, out.id[last], out.id[0], named[last], named[0], phases[0].phase, true,
-               out.events);
+  last_named_ = std::move(named);
+  out_.id.push_back(std::move(ids));
+  return out_.id.back();
+}
+
+Tracking Tracker::finish() {
+  if (params_.closed_cycle && out_.id.size() >= 3) {
+    const Links l = link(*last_, *first_, params_);
+    const std::vector<int>&last = out_.id.back(), &first = out_.id.front();
+    add_events(l, last, first, last_named_, first_named_, first_->phase, true, out_.events);
     for (int a = 0; a < l.na; ++a) {
       const int b = best_child(l, a);
-      if (b >= 0 && best_parent(l, b) == a && out.id[last][static_cast<std::size_t>(a)] >= 0 &&
-          out.id[0][static_cast<std::size_t>(b)] >= 0)
-        out.cycle.emplace_back(out.id[last][static_cast<std::size_t>(a)],
-                               out.id[0][static_cast<std::size_t>(b)]);
+      if (b >= 0 && best_parent(l, b) == a && last[static_cast<std::size_t>(a)] >= 0 &&
+          first[static_cast<std::size_t>(b)] >= 0)
+        out_.cycle.emplace_back(last[static_cast<std::size_t>(a)],
+                                first[static_cast<std::size_t>(b)]);
     }
   }
-  return out;
+  return std::move(out_);
+}
+
+Tracking track(const std::vector<PhaseLabels>& phases, const TrackParams& params) {
+  Tracker tracker(params);
+  for (const PhaseLabels& p : phases) tracker.add(p);
+  return tracker.finish();
 }
 
 }  // namespace rvmedial

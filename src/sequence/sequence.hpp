@@ -2,6 +2,7 @@
 // the overlap of the surface regions they generate, gives each one id across the cycle and
 // names the events (DESIGN.md, "sequence + surface map"). See docs/sequence.md.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,7 @@ struct Tracking {
   std::vector<std::vector<int>> id;  // per phase (as given), per label: tracked id, -1 for a
                                      // label with no surface area (nothing to follow)
   int ids = 0;                       // ids are 0 .. ids-1
-  std::vector<TrackEvent> events;    // in phase order
+  std::vector<TrackEvent> events;    // in phase order, the closing ones last
   // Closing the cycle: pairs (id in the last phase, id in the first) that are each other's
   // best match, so a reader can join the ends of the same piece.
   std::vector<std::pair<int, int>> cycle;
@@ -64,5 +65,22 @@ struct Tracking {
 // label gets a new id. Throws ParameterError for parameters out of range or inconsistent
 // arrays.
 Tracking track(const std::vector<PhaseLabels>& phases, const TrackParams& params = {});
+
+// The same, one phase at a time, so that a phase's ids are known as soon as it and the phases
+// before it are: what track() does, in steps. Keeps copies of the first and the latest phase.
+class Tracker {
+ public:
+  explicit Tracker(const TrackParams& params = {});  // ParameterError when out of range
+  // Adds the next phase; returns its labels' tracked ids.
+  const std::vector<int>& add(const PhaseLabels& phase);
+  // Closes the cycle (closing events are the last events) and returns everything.
+  Tracking finish();
+
+ private:
+  TrackParams params_;
+  Tracking out_;
+  std::unique_ptr<PhaseLabels> first_, last_;  // last_ stays empty while there is one phase
+  std::vector<char> first_named_, last_named_;
+};
 
 }  // namespace rvmedial

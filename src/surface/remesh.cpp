@@ -1,11 +1,14 @@
 #include "surface/remesh.hpp"
 
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+
+#include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
@@ -32,15 +35,26 @@ TriangleMesh remesh_evenly(const TriangleMesh& closed_mesh, const RemeshParams& 
 }
 
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> vertex_normals(const TriangleMesh& mesh) {
-  SurfaceMesh sm = detail::to_surface_mesh(mesh);
-  auto vnormals = sm.add_property_map<SurfaceMesh::Vertex_index, detail::Kernel::Vector_3>(
-                        "v:normal", CGAL::NULL_VECTOR)
-                      .first;
-  PMP::compute_vertex_normals(sm, vnormals);
-  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> n(mesh.vertices.rows(), 3);
-  for (auto v : sm.vertices()) {
-    const auto& x = vnormals[v];
-    n.row(static_cast<Eigen::Index>(v.idx())) << x.x(), x.y(), x.z();
+  // Angle-weighted (Thuermer & Wuethrich 1998): each triangle's unit normal times its angle at
+  // the vertex. CGAL 5.5's compute_vertex_normals solves a small optimisation per vertex (the
+  // most visible normal), 5 % of a heart phase's time, for a normal that is only written out.
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> n =
+      Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(mesh.vertices.rows(), 3);
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    Eigen::Vector3d p[3];
+    for (int k = 0; k < 3; ++k) p[k] = mesh.vertices.row(mesh.triangles(t, k)).transpose();
+    const Eigen::Vector3d face = (p[1] - p[0]).cross(p[2] - p[0]);
+    if (face.norm() == 0) continue;
+    const Eigen::Vector3d unit = face.normalized();
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
+      const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+      n.row(mesh.triangles(t, k)) += angle * unit.transpose();
+    }
+  }
+  for (Eigen::Index v = 0; v < n.rows(); ++v) {
+    const double len = n.row(v).norm();
+    if (len > 0) n.row(v) /= len;
   }
   return n;
 }

@@ -15,7 +15,7 @@ struct RemeshParams {
 // triangles and remeshes it isotropically (new vertices are projected onto the input).
 TriangleMesh remesh_evenly(const TriangleMesh& closed_mesh, const RemeshParams& params = {});
 
-// Unit outward vertex normals (CGAL's area-and-angle weighting of face normals).
+// Unit outward vertex normals: the triangles' normals weighted by their angles at the vertex.
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> vertex_normals(const TriangleMesh& mesh);
 
 }  // namespace rvmedial

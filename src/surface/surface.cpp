@@ -69,7 +69,7 @@ void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surfac
     double c = (target - v_prev) / m0.area_mm2;
     for (int step = 0; step < 4 && std::abs(c) < 2 * params.grid_spacing_mm; ++step) {
       TriangleMesh candidate = contour(phi, c, stride);
-      const double v = std::abs(measure_mesh(candidate).volume_mm3);
+      const double v = std::abs(mesh_volume_mm3(candidate));
       raw = std::move(candidate);
       out.contour_level_mm = c;
       if (std::abs(v - target) < 1e-4 * target || v == v_prev) break;

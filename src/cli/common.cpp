@@ -206,6 +206,19 @@ void add_partition_options(CLI::App& cmd, PartitionParams& p) {
                  "A cut's target lies at least this fraction of the sheet's extent from its source")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--recursive-levels", p.recursive_levels,
+                 "Rounds of recursive subdivision: pieces cut again from the cuts on their "
+                 "boundary (0: off)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--recursive-min-area", p.recursive_min_area,
+                 "Recursion stops at pieces below this fraction of their sheet's area")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  cmd.add_option("--recursive-min-curvature", p.recursive_min_curvature,
+                 "Recursion stops at pieces whose integrated |K| is below this")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
 }
 
 std::vector<std::pair<int, ManualTarget>> read_targets(const std::filesystem::path& path) {

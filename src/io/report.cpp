@@ -131,6 +131,7 @@ nlohmann::json scaffold_graph(const Scaffold& s, const Partition* partition) {
                       {"sheet", c.sheet},
                       {"source_point", c.source_point},
                       {"manual", c.manual},
+                      {"level", c.level},
                       {"length_mm", c.length_mm},
                       {"mean_abs_curvature_per_mm2", c.mean_abs_curvature},
                       {"vertices", c.vertices}});
@@ -159,7 +160,10 @@ nlohmann::json to_json(const PartitionParams& p) {
           {"min_piece_area", p.min_piece_area},
           {"ridge_ratio", p.ridge_ratio},
           {"max_candidates", p.max_candidates},
-          {"min_sheet_area", p.min_sheet_area}};
+          {"min_sheet_area", p.min_sheet_area},
+          {"recursive_levels", p.recursive_levels},
+          {"recursive_min_area", p.recursive_min_area},
+          {"recursive_min_curvature", p.recursive_min_curvature}};
 }
 
 nlohmann::json to_json(const ScaffoldParams& p) {

@@ -32,6 +32,19 @@ struct PartitionParams {
   int max_candidates = 64;
   // Sheets smaller than this fraction of the whole medial axis's area are not cut.
   double min_sheet_area = 0.02;
+  // Optional recursive subdivision, off by default (0 rounds). Each round cuts every piece
+  // again that still holds enough curvature, by the same rules (target distance and both
+  // sides' area relative to the piece, no new non-disk piece; the ridge ratio on the median
+  // |K| of the path, so the ridge must hold over most of its length), along a path from a cut
+  // on its boundary to its rim or a junction; within two median edge lengths of a cut the path
+  // may only move away from it, and its ridge is measured beyond that band, so it cannot
+  // follow the ridge already cut. Stopping rule: a
+  // piece is final when its area is below recursive_min_area of its sheet's, or its integrated
+  // |K| (sum of |K| x vertex area over its free vertices) is below recursive_min_curvature,
+  // or no path passes the rules; and after recursive_levels rounds.
+  int recursive_levels = 0;
+  double recursive_min_area = 0.2;       // fraction of the piece's sheet's area
+  double recursive_min_curvature = 1.0;  // integrated |K| of the piece, dimensionless
 };
 
 struct Cut {
@@ -41,6 +54,8 @@ struct Cut {
   double length_mm = 0;
   double mean_abs_curvature = 0;  // over its vertices inside the sheet, 1/mm^2
   bool manual = false;            // from a targets file
+  int level = 0;                  // 0: a first cut (automatic, manual or disk-making);
+                                  // k: made by the k-th round of recursive subdivision
 };
 
 struct Piece {

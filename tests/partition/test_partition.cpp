@@ -103,6 +103,78 @@ TEST(Partition, CutFollowsARidge) {
   expect_pieces_cover(r.scaffold, part);
 }
 
+// Recursive subdivision. On the same edge sheet, a first cut along the ridge top - mid -
+// bottom (given as a manual target, so that nothing else competes), and a second ridge from
+// mid to the sheet's corner A = (-18, -8, 0), an A1^4 point where it meets the central sheet.
+// The second ridge starts on the first cut, so only recursion can find it: off (the default),
+// two pieces; one round, three, the new cut along the second ridge (within 1.5 mm), starting
+// on the first cut and ending at A; the thin piece on the other side of the first cut holds
+// only the first ridge's curvature, which a recursive cut may not use, so it stays whole.
+TEST(Partition, RecursiveSubdivisionFindsARidgeThatStartsOnACut) {
+  PhantomParams p;
+  p.shape = PhantomShape::RoundedBox;
+  StageRun r = run(p);
+  const Eigen::Vector3d top(-30, -20, 12), mid(-22, -12, 0), bottom(-30, -20, -12),
+      corner(-18, -8, 0);
+  int sheet = -1;
+  double best = 1e300;
+  for (int v = 0; v < r.scaffold.complex.vertex_count(); ++v) {
+    const double d =
+        (r.scaffold.complex.vertices.row(v).transpose() - Eigen::Vector3d(-25, -15, 0)).norm();
+    if (r.scaffold.vertex_kind[static_cast<std::size_t>(v)] == PointKind::Interior && d < best) {
+      best = d;
+      sheet = r.scaffold.vertex_sheet(v);
+    }
+  }
+  ASSERT_GE(sheet, 0);
+  auto first = [&](const Eigen::Vector3d& x) {
+    return std::min(distance_to_segment(x, top, mid), distance_to_segment(x, mid, bottom));
+  };
+  auto second = [&](const Eigen::Vector3d& x) { return distance_to_segment(x, mid, corner); };
+  for (int v = 0; v < r.scaffold.complex.vertex_count(); ++v) {
+    const Eigen::Vector3d x = r.scaffold.complex.vertices.row(v).transpose();
+    r.curvature.gaussian[static_cast<std::size_t>(v)] =
+        first(x) < 0.8 || second(x) < 0.8 ? 0.5 : 0.001;
+  }
+  r.curvature.sheet_mean_abs[static_cast<std::size_t>(sheet)] = 0.01;
+  ManualTarget m;
+  m.source = top;
+  m.target = bottom;
+  auto pieces_on_sheet = [&](const Partition& part) {
+    int n = 0;
+    for (const Piece& piece : part.pieces) n += piece.sheet == sheet;
+    return n;
+  };
+  const Partition flat = partition(r.scaffold, r.curvature, {}, {m});
+  EXPECT_EQ(pieces_on_sheet(flat), 2);
+  PartitionParams rp;
+  rp.recursive_levels = 3;
+  const Partition deep = partition(r.scaffold, r.curvature, rp, {m});
+  EXPECT_EQ(pieces_on_sheet(deep), 3);
+  int recursive = 0;
+  for (const Cut& c : deep.cuts) {
+    // (The curvature laid on every vertex makes ridges on the neighbouring sheets too, near
+    // the box's corners; only this sheet's story is known.)
+    if (c.level == 0 || c.sheet != sheet) continue;
+    ++recursive;
+    EXPECT_EQ(c.level, 1);
+    double worst = 0;
+    for (int v : c.vertices)
+      if (r.curvature.fixed[static_cast<std::size_t>(v)] == 0)
+        worst = std::max(worst, second(r.scaffold.complex.vertices.row(v).transpose()));
+    EXPECT_LT(worst, 1.5);
+    EXPECT_LT(first(r.scaffold.complex.vertices.row(c.vertices.front()).transpose()), 1.0);
+    EXPECT_LT((r.scaffold.complex.vertices.row(c.vertices.back()).transpose() - corner).norm(),
+              2.5);
+    std::printf(
+        "recursive cut: %zu vertices, %.1f mm, farthest inner vertex %.2f mm from the "
+        "second ridge\n",
+        c.vertices.size(), c.length_mm, worst);
+  }
+  EXPECT_EQ(recursive, 1);
+  expect_pieces_cover(r.scaffold, deep);
+}
+
 // A manual target: the cut goes from the A1A3 point nearest the source to the rim vertex
 // nearest the target, and splits that sheet in two.
 TEST(Partition, ManualTargetReplacesTheChoice) {

@@ -17,7 +17,8 @@ rvmedial_test(test_surface surface/test_surface_phantoms.cpp surface/test_mesh_i
               surface/test_inside.cpp)
 rvmedial_test(test_core core/test_mesh_measures.cpp)
 rvmedial_test(test_phantom phantom/test_phantom.cpp)
-rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp cli/test_run_series.cpp)
+rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp cli/test_run_series.cpp
+              io/itk_fixtures.cpp)
 add_dependencies(test_cli rvmedial)
 rvmedial_test(test_voronoi voronoi/test_voronoi.cpp)
 rvmedial_test(test_medial medial/test_medial_analytic.cpp medial/test_medial_properties.cpp)

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/mesh_io.hpp"
+#include "io/series.hpp"
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
 
@@ -219,6 +220,11 @@ TEST(Cli, RunReportsAFailedPhaseAndFinishesTheOthers) {
   EXPECT_EQ(summary["failed"], 1);
   EXPECT_EQ(summary["phases"][1]["ok"], false);
   EXPECT_NE(summary["phases"][1]["error"].get<std::string>().find("p_2.nii.gz"), std::string::npos);
+  // The cycle's files cover the phases that worked: tracked across the gap, in the series.
+  const auto tracking = read_json(out / "tracking.json");
+  ASSERT_EQ(tracking["pieces"].size(), 1u);
+  EXPECT_EQ(tracking["pieces"][0]["phases"], (nlohmann::json{0, 2}));
+  EXPECT_EQ(io::inspect_pvd(out / "series.pvd").times, (std::vector<double>{0, 2}));
 }
 
 }  // namespace

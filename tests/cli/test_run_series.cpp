@@ -5,9 +5,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/itk_fixtures.hpp"
 #include "io/json_io.hpp"
 #include "io/mesh_io.hpp"
 #include "io/series.hpp"
+#include "phantom/phantom.hpp"
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
 
@@ -154,6 +156,28 @@ TEST(CliSeries, ResumeSkipsCompletePhasesOnly) {
   r = run_cli(run + quote(out.string()) + " --resume --rho 7");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("(resumed)"), std::string::npos) << r.output;
+}
+
+// A 4D image (3 time points, 40 ms apart): one phase per time point, and series.pvd uses the
+// times the file states.
+TEST(CliSeries, FourDimensionalImageKeepsItsTimes) {
+  TempDir dir;
+  PhantomParams p;
+  p.semi_axes = {15, 10, 7};
+  p.spacing = {0.6, 0.6, 1.2};
+  const LabelImage img = make_phantom(p);
+  testing::write_4d({img, img, img}, dir / "cycle.nii.gz");
+  const fs::path out = dir / "out";
+  const auto r = run_cli("run " + quote((dir / "cycle.nii.gz").string()) + " -o " +
+                         quote(out.string()) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(io::inspect_pvd(out / "series.pvd").times, (std::vector<double>{0, 40, 80}));
+  const auto report = io::read_json(out / "phase_002" / "report.json");
+  EXPECT_EQ(report["time"], 80);
+  EXPECT_NE(report["input"]["source"].get<std::string>().find("[t=2]"), std::string::npos);
+  const auto tracking = io::read_json(out / "tracking.json");
+  ASSERT_EQ(tracking["pieces"].size(), 1u);
+  EXPECT_TRUE(tracking["events"].empty());
 }
 
 }  // namespace

@@ -1,10 +1,6 @@
 #include "medial/reconstruction.hpp"
 
 #include <CGAL/Fuzzy_sphere.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/property_map.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -16,19 +12,18 @@
 #include <memory>
 #include <numeric>
 
-#include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
+#include "core/kd_tree.hpp"
 #include "core/mesh_measures.hpp"
 
 namespace rvmedial {
 
 namespace {
 
+using detail::KdTraits;
 using detail::Kernel;
+using detail::KnnSearch;
 using detail::Point3;
-using KdTraits = CGAL::Search_traits_adapter<std::size_t, CGAL::Pointer_property_map<Point3>::type,
-                                             CGAL::Search_traits_3<Kernel>>;
-using KnnSearch = CGAL::Orthogonal_k_neighbor_search<KdTraits>;
 using Sphere = CGAL::Fuzzy_sphere<KdTraits>;
 
 // Lowers `best` to a found ball's signed distance d - r from q (an assignable functor, as
@@ -58,10 +53,7 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
     out.relative = 1;
     return out;
   }
-  std::vector<Point3> centres;
-  centres.reserve(static_cast<std::size_t>(nv));
-  for (int i = 0; i < nv; ++i)
-    centres.emplace_back(c.vertices(i, 0), c.vertices(i, 1), c.vertices(i, 2));
+  std::vector<Point3> centres = detail::to_points(c.vertices);  // non-const: the kd-tree's map
   const auto pmap = CGAL::make_property_map(centres);
   KnnSearch::Tree tree(boost::counting_iterator<std::size_t>(0),
                        boost::counting_iterator<std::size_t>(centres.size()),

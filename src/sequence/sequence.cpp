@@ -1,16 +1,12 @@
 #include "sequence/sequence.hpp"
 
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/property_map.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <boost/iterator/counting_iterator.hpp>
 
-#include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
+#include "core/kd_tree.hpp"
 
 namespace rvmedial {
 
@@ -30,20 +26,15 @@ const char* to_string(TrackEventKind kind) {
 
 namespace {
 
-using detail::Kernel;
+using detail::KdTraits;
+using detail::KnnSearch;
 using detail::Point3;
-using KdTraits = CGAL::Search_traits_adapter<std::size_t, CGAL::Pointer_property_map<Point3>::type,
-                                             CGAL::Search_traits_3<Kernel>>;
-using KnnSearch = CGAL::Orthogonal_k_neighbor_search<KdTraits>;
 
 // Per sample of `from`: the nearest sample of `to` within max_distance, else -1.
 std::vector<int> nearest(const PhaseLabels& from, const PhaseLabels& to, double max_distance) {
   std::vector<int> out(from.label.size(), -1);
   if (to.label.empty()) return out;
-  std::vector<Point3> points;
-  points.reserve(to.label.size());
-  for (Eigen::Index i = 0; i < to.positions.rows(); ++i)
-    points.emplace_back(to.positions(i, 0), to.positions(i, 1), to.positions(i, 2));
+  std::vector<Point3> points = detail::to_points(to.positions);  // non-const: the kd-tree's map
   const auto pmap = CGAL::make_property_map(points);
   KnnSearch::Tree tree(boost::counting_iterator<std::size_t>(0),
                        boost::counting_iterator<std::size_t>(points.size()),

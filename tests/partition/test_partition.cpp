@@ -51,6 +51,21 @@ double distance_to_segment(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
   return (x - (a + t * (b - a))).norm();
 }
 
+// The sheet of the interior medial vertex nearest (-25, -15, 0): the rounded box's edge sheet
+// at its vertical edge x = -30, y = -20.
+int edge_sheet(const Scaffold& s) {
+  int sheet = -1;
+  double best = 1e300;
+  for (int v = 0; v < s.complex.vertex_count(); ++v) {
+    const double d = (s.complex.vertices.row(v).transpose() - Eigen::Vector3d(-25, -15, 0)).norm();
+    if (s.vertex_kind[static_cast<std::size_t>(v)] == PointKind::Interior && d < best) {
+      best = d;
+      sheet = s.vertex_sheet(v);
+    }
+  }
+  return sheet;
+}
+
 // The box's edge sheet at the vertical edge x = -30, y = -20 is the triangle (-30,-20,-12),
 // (-30,-20,12), (-18,-8,0), with A1A3 points at its rim's ends. Lay a ridge of curvature
 // (|K| = 0.5 /mm^2 within 0.8 mm, 0.001 elsewhere) along the polyline from the top corner to
@@ -61,17 +76,7 @@ TEST(Partition, CutFollowsARidge) {
   p.shape = PhantomShape::RoundedBox;
   StageRun r = run(p);
   const Eigen::Vector3d top(-30, -20, 12), mid(-22, -12, 0), bottom(-30, -20, -12);
-  // The sheet: that of the interior vertex nearest (-25, -15, 0).
-  int sheet = -1;
-  double best = 1e300;
-  for (int v = 0; v < r.scaffold.complex.vertex_count(); ++v) {
-    const double d =
-        (r.scaffold.complex.vertices.row(v).transpose() - Eigen::Vector3d(-25, -15, 0)).norm();
-    if (r.scaffold.vertex_kind[static_cast<std::size_t>(v)] == PointKind::Interior && d < best) {
-      best = d;
-      sheet = r.scaffold.vertex_sheet(v);
-    }
-  }
+  const int sheet = edge_sheet(r.scaffold);
   ASSERT_GE(sheet, 0);
   auto ridge = [&](const Eigen::Vector3d& x) {
     return std::min(distance_to_segment(x, top, mid), distance_to_segment(x, mid, bottom));
@@ -116,16 +121,7 @@ TEST(Partition, RecursiveSubdivisionFindsARidgeThatStartsOnACut) {
   StageRun r = run(p);
   const Eigen::Vector3d top(-30, -20, 12), mid(-22, -12, 0), bottom(-30, -20, -12),
       corner(-18, -8, 0);
-  int sheet = -1;
-  double best = 1e300;
-  for (int v = 0; v < r.scaffold.complex.vertex_count(); ++v) {
-    const double d =
-        (r.scaffold.complex.vertices.row(v).transpose() - Eigen::Vector3d(-25, -15, 0)).norm();
-    if (r.scaffold.vertex_kind[static_cast<std::size_t>(v)] == PointKind::Interior && d < best) {
-      best = d;
-      sheet = r.scaffold.vertex_sheet(v);
-    }
-  }
+  const int sheet = edge_sheet(r.scaffold);
   ASSERT_GE(sheet, 0);
   auto first = [&](const Eigen::Vector3d& x) {
     return std::min(distance_to_segment(x, top, mid), distance_to_segment(x, mid, bottom));

@@ -38,6 +38,7 @@ struct Context {
   std::vector<std::vector<int>> sheet_faces, sheet_edges;  // per sheet: faces, interior edges
   std::vector<std::vector<int>> sheet_touch_edges;         // per sheet: every edge on its faces
   std::vector<int> face_local;                             // a face's index in its sheet's list
+  std::vector<double> edge_cost;  // per interior edge: its Dijkstra cost (PartitionParams)
 };
 
 bool passable(const Context& x, int v) {
@@ -52,6 +53,7 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
             p,
             detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices),
             face_areas(s.complex),
+            {},
             {},
             {},
             {},
@@ -109,6 +111,18 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
   }
   x.is_cut.assign(x.e.ends.size(), 0);
   x.on_cut.assign(nv, 0);
+  // Edge costs, once: length / (flat_cost + min(mean |K| of its ends / K_sheet, max_ridge)).
+  x.edge_cost.assign(x.e.ends.size(), 0.0);
+  for (std::size_t i = 0; i < x.e.ends.size(); ++i) {
+    const int sheet = x.edge_sheet[i];
+    if (sheet < 0) continue;
+    const int v = x.e.ends[i][0], w = x.e.ends[i][1];
+    const double k_sheet = std::max(c.sheet_mean_abs[static_cast<std::size_t>(sheet)], 1e-12);
+    const double len = (s.complex.vertices.row(v) - s.complex.vertices.row(w)).norm();
+    const double k_mean = 0.5 * (std::abs(c.gaussian[static_cast<std::size_t>(v)]) +
+                                 std::abs(c.gaussian[static_cast<std::size_t>(w)]));
+    x.edge_cost[i] = len / (p.flat_cost + std::min(k_mean / k_sheet, p.max_ridge));
+  }
   return x;
 }
 
@@ -165,7 +179,6 @@ Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
                 const PieceLimit& limit = {}) {
   const auto nv = static_cast<std::size_t>(x.s.complex.vertex_count());
   Search r{std::vector<double>(nv, 1e300), std::vector<int>(nv, -1), std::vector<int>(nv, -1)};
-  const double k_sheet = std::max(x.c.sheet_mean_abs[static_cast<std::size_t>(sheet)], 1e-12);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   for (int v : sources) {
@@ -200,10 +213,7 @@ Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
           continue;
       }
       if (!can_pass(w) && !is_target[static_cast<std::size_t>(w)]) continue;
-      const double len = (x.s.complex.vertices.row(v) - x.s.complex.vertices.row(w)).norm();
-      const double k_mean = 0.5 * (std::abs(x.c.gaussian[static_cast<std::size_t>(v)]) +
-                                   std::abs(x.c.gaussian[static_cast<std::size_t>(w)]));
-      const double nd = d + len / (x.p.flat_cost + std::min(k_mean / k_sheet, x.p.max_ridge));
+      const double nd = d + x.edge_cost[static_cast<std::size_t>(edge)];
       if (nd < r.cost[static_cast<std::size_t>(w)]) {
         r.cost[static_cast<std::size_t>(w)] = nd;
         r.previous[static_cast<std::size_t>(w)] = v;
@@ -431,24 +441,41 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   auto key = [](int piece, int v) {
     return (static_cast<std::uint64_t>(piece) << 32) | static_cast<std::uint32_t>(v);
   };
-  std::vector<std::uint64_t> corners;
+  // Vertices per piece: faces grouped by piece (a counting sort), a stamp per vertex.
   std::vector<std::pair<std::uint64_t, int>> cut_corners;  // (piece, vertex) on a cut -> face
+  std::vector<int> piece_offsets(np + 1, 0), by_piece;
   each_face([&](int f) {
-    for (int k = s.complex.face_offsets[static_cast<std::size_t>(f)];
-         k < s.complex.face_offsets[static_cast<std::size_t>(f) + 1]; ++k) {
-      const int v = s.complex.face_vertices[static_cast<std::size_t>(k)];
-      corners.push_back(key(p.face_piece[static_cast<std::size_t>(f)], v));
-      if (on_cut[static_cast<std::size_t>(v)]) cut_corners.emplace_back(corners.back(), f);
-    }
+    ++piece_offsets[static_cast<std::size_t>(p.face_piece[static_cast<std::size_t>(f)]) + 1];
   });
-  std::sort(corners.begin(), corners.end());
-  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  std::partial_sum(piece_offsets.begin(), piece_offsets.end(), piece_offsets.begin());
+  by_piece.resize(static_cast<std::size_t>(piece_offsets[np]));
+  {
+    std::vector<int> fill(piece_offsets.begin(), piece_offsets.end() - 1);
+    each_face([&](int f) {
+      by_piece[static_cast<std::size_t>(
+          fill[static_cast<std::size_t>(p.face_piece[static_cast<std::size_t>(f)])]++)] = f;
+    });
+  }
   std::vector<long long> V(np, 0), E(np, 0);
-  for (std::uint64_t c : corners) ++V[static_cast<std::size_t>(c >> 32)];
+  std::vector<int> stamp(nv, -1);
+  for (std::size_t k = 0; k < np; ++k)
+    for (int j = piece_offsets[k]; j < piece_offsets[k + 1]; ++j) {
+      const int f = by_piece[static_cast<std::size_t>(j)];
+      for (int c = s.complex.face_offsets[static_cast<std::size_t>(f)];
+           c < s.complex.face_offsets[static_cast<std::size_t>(f) + 1]; ++c) {
+        const int v = s.complex.face_vertices[static_cast<std::size_t>(c)];
+        if (on_cut[static_cast<std::size_t>(v)])
+          cut_corners.emplace_back(key(static_cast<int>(k), v), f);
+        if (stamp[static_cast<std::size_t>(v)] == static_cast<int>(k)) continue;
+        stamp[static_cast<std::size_t>(v)] = static_cast<int>(k);
+        ++V[k];
+      }
+    }
   std::vector<std::pair<std::uint64_t, std::uint64_t>> boundary;    // per piece, as corner keys
   std::map<std::uint64_t, std::vector<std::pair<int, int>>> joins;  // cut corner -> joined faces
+  std::vector<std::pair<int, int>> in_piece;                        // per edge: (piece, face)
   each_edge([&](std::size_t i) {
-    std::vector<std::pair<int, int>> in_piece;  // (piece, face)
+    in_piece.clear();
     for (int f : e.faces_of(static_cast<int>(i)))
       if (p.face_piece[static_cast<std::size_t>(f)] >= 0)
         in_piece.emplace_back(p.face_piece[static_cast<std::size_t>(f)], f);
@@ -564,6 +591,7 @@ void disk_cuts(Context& x, Partition& out, int max_cuts) {
     if (edges.empty()) return;
     accept(x, out, std::move(cut), edges);
   }
+  build_pieces(s, x.e, out);
 }
 
 // One round of recursive subdivision: every piece that still holds enough curvature gets the
@@ -771,13 +799,15 @@ Partition partition(const Scaffold& s, const CurvatureField& c, const PartitionP
   for (std::size_t k = 0; k < s.sheets.size(); ++k)
     if (!manual_sheet[k] && s.sheets[k].area_mm2 >= params.min_sheet_area * total)
       automatic_cuts(x, out, static_cast<int>(k));
-  disk_cuts(x, out, 16);
+  disk_cuts(x, out, 16);  // leaves out.pieces built for its cuts
+  bool current = true;
   for (int level = 1; level <= params.recursive_levels; ++level) {
     const std::size_t cuts = out.cuts.size();
     recursive_cuts(x, out, level);
     if (out.cuts.size() == cuts) break;  // no piece could be cut again
+    current = false;
   }
-  build_pieces(s, x.e, out);
+  if (!current) build_pieces(s, x.e, out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

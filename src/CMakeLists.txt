@@ -31,6 +31,9 @@ add_library(rvmedial_lib STATIC
   scaffold/scaffold.cpp
   curvature/curvature.cpp
   partition/partition.cpp
+  partition/pieces.cpp
+  partition/search.cpp
+  partition/recursive.cpp
   surfacemap/surfacemap.cpp
   sequence/sequence.cpp
   phantom/phantom.cpp

@@ -1,0 +1,239 @@
+#include "partition/search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <queue>
+
+#include "core/union_find.hpp"
+
+namespace rvmedial::partition_detail {
+
+bool passable(const Context& x, int v) {
+  return x.s.vertex_kind[static_cast<std::size_t>(v)] == PointKind::Interior &&
+         x.s.vertex_point[static_cast<std::size_t>(v)] < 0 &&
+         !x.on_cut[static_cast<std::size_t>(v)];
+}
+
+Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p) {
+  Context x{s,
+            c,
+            p,
+            detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices),
+            face_areas(s.complex),
+            {},
+            {},
+            {},
+            {},
+            {},
+            {},
+            {},
+            {},
+            {},
+            {},
+            {}};
+  x.sheet_faces.assign(s.sheets.size(), {});
+  x.sheet_edges.assign(s.sheets.size(), {});
+  x.face_local.resize(static_cast<std::size_t>(s.complex.face_count()));
+  for (int f = 0; f < s.complex.face_count(); ++f) {
+    auto& list = x.sheet_faces[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(f)])];
+    x.face_local[static_cast<std::size_t>(f)] = static_cast<int>(list.size());
+    list.push_back(f);
+  }
+  const auto nv = static_cast<std::size_t>(s.complex.vertex_count());
+  x.edge_sheet.assign(x.e.ends.size(), -1);
+  x.rim.assign(s.sheets.size(), {});
+  std::vector<std::vector<std::pair<int, int>>> adj(nv);
+  x.sheet_touch_edges.assign(s.sheets.size(), {});
+  for (std::size_t i = 0; i < x.e.ends.size(); ++i) {
+    const auto faces = x.e.faces_of(static_cast<int>(i));
+    for (auto f = faces.begin(); f != faces.end(); ++f) {
+      auto& list =
+          x.sheet_touch_edges[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(*f)])];
+      if (list.empty() || list.back() != static_cast<int>(i)) list.push_back(static_cast<int>(i));
+    }
+    if (x.e.face_count[i] == 2) {
+      const int a = s.face_sheet[static_cast<std::size_t>(*faces.begin())],
+                b = s.face_sheet[static_cast<std::size_t>(*(faces.begin() + 1))];
+      if (a != b) continue;
+      x.edge_sheet[i] = a;
+      x.sheet_edges[static_cast<std::size_t>(a)].push_back(static_cast<int>(i));
+      adj[static_cast<std::size_t>(x.e.ends[i][0])].emplace_back(x.e.ends[i][1],
+                                                                 static_cast<int>(i));
+      adj[static_cast<std::size_t>(x.e.ends[i][1])].emplace_back(x.e.ends[i][0],
+                                                                 static_cast<int>(i));
+    } else if (x.e.face_count[i] == 1) {
+      for (int v : x.e.ends[i])
+        x.rim[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(*faces.begin())])]
+            .push_back(v);
+    }
+  }
+  for (auto& r : x.rim) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  x.offsets.assign(nv + 1, 0);
+  for (std::size_t v = 0; v < nv; ++v) {
+    x.adjacent.insert(x.adjacent.end(), adj[v].begin(), adj[v].end());
+    x.offsets[v + 1] = static_cast<int>(x.adjacent.size());
+  }
+  x.is_cut.assign(x.e.ends.size(), 0);
+  x.on_cut.assign(nv, 0);
+  // Edge costs, once: length / (flat_cost + min(mean |K| of its ends / K_sheet, max_ridge)).
+  x.edge_cost.assign(x.e.ends.size(), 0.0);
+  for (std::size_t i = 0; i < x.e.ends.size(); ++i) {
+    const int sheet = x.edge_sheet[i];
+    if (sheet < 0) continue;
+    const int v = x.e.ends[i][0], w = x.e.ends[i][1];
+    const double k_sheet = std::max(c.sheet_mean_abs[static_cast<std::size_t>(sheet)], 1e-12);
+    const double len = (s.complex.vertices.row(v) - s.complex.vertices.row(w)).norm();
+    const double k_mean = 0.5 * (std::abs(c.gaussian[static_cast<std::size_t>(v)]) +
+                                 std::abs(c.gaussian[static_cast<std::size_t>(w)]));
+    x.edge_cost[i] = len / (p.flat_cost + std::min(k_mean / k_sheet, p.max_ridge));
+  }
+  return x;
+}
+
+// Areas of the parts of `sheet` with the current cuts plus `extra` edges cut (marked in
+// is_cut for the count, then unmarked: cheaper than a lookup per edge).
+std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& extra) {
+  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
+  std::vector<int> parent(faces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto local = [&](int f) { return x.face_local[static_cast<std::size_t>(f)]; };
+  std::vector<int> marked;
+  for (int i : extra)
+    if (!x.is_cut[static_cast<std::size_t>(i)]) {
+      x.is_cut[static_cast<std::size_t>(i)] = 1;
+      marked.push_back(i);
+    }
+  for (int i : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
+    if (x.is_cut[static_cast<std::size_t>(i)]) continue;
+    const auto fs = x.e.faces_of(i);
+    parent[static_cast<std::size_t>(find_root(parent, local(*fs.begin())))] =
+        find_root(parent, local(*(fs.begin() + 1)));
+  }
+  for (int i : marked) x.is_cut[static_cast<std::size_t>(i)] = 0;
+  std::vector<double> area(faces.size(), -1);
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    double& a = area[static_cast<std::size_t>(find_root(parent, static_cast<int>(k)))];
+    a = std::max(a, 0.0) + x.face_area[static_cast<std::size_t>(faces[k])];
+  }
+  std::vector<double> out;
+  for (double a : area)
+    if (a >= 0) out.push_back(a);
+  return out;
+}
+
+Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
+                const std::vector<char>& is_target, const std::vector<int>& also_passable,
+                const PieceLimit& limit) {
+  const auto nv = static_cast<std::size_t>(x.s.complex.vertex_count());
+  Search r{std::vector<double>(nv, 1e300), std::vector<int>(nv, -1), std::vector<int>(nv, -1)};
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (int v : sources) {
+    r.cost[static_cast<std::size_t>(v)] = 0;
+    queue.emplace(0.0, v);
+  }
+  std::vector<char> is_source(nv, 0), extra(nv, 0);
+  for (int v : sources) is_source[static_cast<std::size_t>(v)] = 1;
+  for (int v : also_passable) extra[static_cast<std::size_t>(v)] = 1;
+  auto can_pass = [&](int v) { return passable(x, v) || extra[static_cast<std::size_t>(v)]; };
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > r.cost[static_cast<std::size_t>(v)]) continue;
+    if (!is_source[static_cast<std::size_t>(v)] &&
+        (is_target[static_cast<std::size_t>(v)] || !can_pass(v)))
+      continue;
+    for (int k = x.offsets[static_cast<std::size_t>(v)];
+         k < x.offsets[static_cast<std::size_t>(v) + 1]; ++k) {
+      const auto [w, edge] = x.adjacent[static_cast<std::size_t>(k)];
+      if (x.edge_sheet[static_cast<std::size_t>(edge)] != sheet ||
+          x.is_cut[static_cast<std::size_t>(edge)])
+        continue;
+      if (limit.face_piece) {
+        bool inside = true;
+        for (int f : x.e.faces_of(edge))
+          inside = inside && (*limit.face_piece)[static_cast<std::size_t>(f)] == limit.piece;
+        if (!inside) continue;
+        const double dw = (*limit.cut_distance)[static_cast<std::size_t>(w)];
+        if (dw < limit.reach && dw <= (*limit.cut_distance)[static_cast<std::size_t>(v)] &&
+            !is_target[static_cast<std::size_t>(w)])
+          continue;
+      }
+      if (!can_pass(w) && !is_target[static_cast<std::size_t>(w)]) continue;
+      const double nd = d + x.edge_cost[static_cast<std::size_t>(edge)];
+      if (nd < r.cost[static_cast<std::size_t>(w)]) {
+        r.cost[static_cast<std::size_t>(w)] = nd;
+        r.previous[static_cast<std::size_t>(w)] = v;
+        r.via[static_cast<std::size_t>(w)] = edge;
+        queue.emplace(nd, w);
+      }
+    }
+  }
+  return r;
+}
+
+Cut trace(const Context& x, const Search& r, int target, int sheet, int point,
+          std::vector<int>& edges) {
+  Cut cut;
+  cut.sheet = sheet;
+  cut.source_point = point;
+  edges.clear();
+  for (int v = target; v >= 0; v = r.previous[static_cast<std::size_t>(v)]) {
+    cut.vertices.push_back(v);
+    if (r.via[static_cast<std::size_t>(v)] >= 0)
+      edges.push_back(r.via[static_cast<std::size_t>(v)]);
+  }
+  std::reverse(cut.vertices.begin(), cut.vertices.end());
+  // Mean |K| over the cut's vertices inside the sheet (not its ends on the boundary, nor
+  // the junction it starts from, whose curvature is borrowed from their neighbours).
+  double k = 0;
+  int inner = 0;
+  for (std::size_t i = 0; i < cut.vertices.size(); ++i) {
+    const int v = cut.vertices[i];
+    if (i > 0)
+      cut.length_mm +=
+          (x.s.complex.vertices.row(v) - x.s.complex.vertices.row(cut.vertices[i - 1])).norm();
+    if (x.c.fixed[static_cast<std::size_t>(v)]) continue;
+    k += std::abs(x.c.gaussian[static_cast<std::size_t>(v)]);
+    ++inner;
+  }
+  cut.mean_abs_curvature = inner ? k / inner : 0;
+  return cut;
+}
+
+void accept(Context& x, Partition& out, Cut cut, const std::vector<int>& edges) {
+  for (int e : edges) x.is_cut[static_cast<std::size_t>(e)] = 1;
+  for (int v : cut.vertices) x.on_cut[static_cast<std::size_t>(v)] = 1;
+  out.cuts.push_back(std::move(cut));
+}
+
+// The source vertices of a point within a sheet: its members on the sheet's faces.
+std::vector<int> members_in(const Scaffold& s, const ScaffoldPoint& p, int sheet) {
+  std::vector<int> out;
+  for (int v : p.members)
+    for (int k = s.vertex_sheet_offsets[static_cast<std::size_t>(v)];
+         k < s.vertex_sheet_offsets[static_cast<std::size_t>(v) + 1]; ++k)
+      if (s.vertex_sheets[static_cast<std::size_t>(k)] == sheet) out.push_back(v);
+  return out;
+}
+
+// The members of a junction on rims or seams: where a cut from it starts (a cut must start
+// on the sheet's boundary to divide it).
+std::vector<int> boundary_members(const Scaffold& s, const std::vector<int>& members) {
+  std::vector<int> out;
+  for (int v : members)
+    if (s.vertex_kind[static_cast<std::size_t>(v)] != PointKind::Interior) out.push_back(v);
+  return out.empty() ? members : out;
+}
+
+int non_disks(const Partition& p, int sheet) {
+  int n = 0;
+  for (const Piece& piece : p.pieces) n += piece.sheet == sheet && !piece.disk();
+  return n;
+}
+
+}  // namespace rvmedial::partition_detail

@@ -1,0 +1,69 @@
+// Internal to the partition stage: the search context and the path search shared by the
+// first cuts (partition.cpp) and recursive subdivision (recursive.cpp).
+#pragma once
+#include <vector>
+
+#include "curvature/curvature.hpp"
+#include "medial/complex_edges.hpp"
+#include "partition/partition.hpp"
+#include "scaffold/scaffold.hpp"
+
+namespace rvmedial::partition_detail {
+
+// What the search needs, built once.
+struct Context {
+  const Scaffold& s;
+  const CurvatureField& c;
+  const PartitionParams& p;
+  detail::ComplexEdges e;
+  std::vector<double> face_area;
+  // Interior edges inside one sheet, per vertex: (neighbour, edge).
+  std::vector<int> offsets;
+  std::vector<std::pair<int, int>> adjacent;
+  std::vector<char> is_cut;           // per edge
+  std::vector<char> on_cut;           // per vertex
+  std::vector<int> edge_sheet;        // sheet of an interior edge's faces, -1 otherwise
+  std::vector<std::vector<int>> rim;  // per sheet: its rim vertices
+  std::vector<std::vector<int>> sheet_faces, sheet_edges;  // per sheet: faces, interior edges
+  std::vector<std::vector<int>> sheet_touch_edges;         // per sheet: every edge on its faces
+  std::vector<int> face_local;                             // a face's index in its sheet's list
+  std::vector<double> edge_cost;  // per interior edge: its Dijkstra cost (PartitionParams)
+};
+
+// Dijkstra from the source vertices within `sheet`; targets end paths. Returns per target
+// reached its cost, and the predecessor map.
+struct Search {
+  std::vector<double> cost;
+  std::vector<int> previous;  // vertex
+  std::vector<int> via;       // edge
+};
+
+// Within one piece only (recursive subdivision): its interior edges; closer than `reach` to a
+// cut, a path may only move away from it.
+struct PieceLimit {
+  const std::vector<int>* face_piece = nullptr;
+  int piece = -1;
+  const std::vector<double>* cut_distance = nullptr;  // per vertex, up to reach
+  double reach = 0;
+};
+
+bool passable(const Context& x, int v);
+Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p);
+// Areas of the parts of `sheet` with the current cuts plus `extra` edges cut.
+std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& extra);
+Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
+                const std::vector<char>& is_target, const std::vector<int>& also_passable = {},
+                const PieceLimit& limit = {});
+// The path to `target` as a cut (its length and mean |K|); `edges` gets its edges.
+Cut trace(const Context& x, const Search& r, int target, int sheet, int point,
+          std::vector<int>& edges);
+void accept(Context& x, Partition& out, Cut cut, const std::vector<int>& edges);
+// The source vertices of a point within a sheet: its members on the sheet's faces.
+std::vector<int> members_in(const Scaffold& s, const ScaffoldPoint& p, int sheet);
+// The members of a junction on rims or seams (where a cut starts or ends to divide a sheet).
+std::vector<int> boundary_members(const Scaffold& s, const std::vector<int>& members);
+int non_disks(const Partition& p, int sheet);
+// One round of recursive subdivision (partition/recursive.cpp).
+void recursive_cuts(Context& x, Partition& out, int level);
+
+}  // namespace rvmedial::partition_detail

@@ -139,6 +139,56 @@ TEST(Curvature, Sphere) {
     if (fixed[static_cast<std::size_t>(v)]) EXPECT_EQ(m.vertices.row(v), before.vertices.row(v));
 }
 
+// A cap of the sphere of radius R = 20 (height field over a grid, 0.25 mm), noisy, smoothed
+// with its border fixed (as the medial axis's rims are): away from the border K within a few
+// percent of 1/R^2. (A closed sphere has no border to hold it: Laplacian smoothing shrinks it
+// unevenly, see docs/curvature.md.)
+TEST(Curvature, SmoothedNoisySphericalCap) {
+  const double R = 20, h = 10;
+  const int n = 80;
+  TriangleMesh m = grid(n, h, [&](double x, double y) { return std::sqrt(R * R - x * x - y * y); });
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  std::vector<char> fixed(static_cast<std::size_t>(m.vertices.rows()), 0);
+  for (Eigen::Index v = 0; v < m.vertices.rows(); ++v) {
+    if (std::max(std::abs(m.vertices(v, 0)), std::abs(m.vertices(v, 1))) > h - 1e-9)
+      fixed[static_cast<std::size_t>(v)] = 1;
+    else
+      m.vertices(v, 2) += jitter(rng);
+  }
+  std::vector<double> d, area;
+  double bias = 0;  // signed mean error: the smoothing flattens the cap a little
+  auto error = [&](double& mean, double& worst) {
+    angle_deficits(m, d, area);
+    mean = worst = bias = 0;
+    int count = 0;
+    for (Eigen::Index v = 0; v < m.vertices.rows(); ++v) {
+      if (std::hypot(m.vertices(v, 0), m.vertices(v, 1)) > 6) continue;
+      const double signed_e =
+          d[static_cast<std::size_t>(v)] / area[static_cast<std::size_t>(v)] * R * R - 1;
+      const double e = std::abs(signed_e);
+      bias += signed_e;
+      mean += e;
+      worst = std::max(worst, e);
+      ++count;
+    }
+    mean /= count;
+    bias /= count;
+  };
+  double noisy_mean, noisy_worst, mean, worst;
+  error(noisy_mean, noisy_worst);
+  smooth_mesh(m, fixed, {}, {});
+  error(mean, worst);
+  std::printf(
+      "spherical cap: K error mean %.1f %% before smoothing, %.2f %% after (signed mean "
+      "%+.2f %%, worst %.1f %%) within r < 6\n",
+      100 * noisy_mean, 100 * mean, 100 * bias, 100 * worst);
+  EXPECT_GT(noisy_mean, 0.2);
+  EXPECT_LT(mean, 0.04);
+  EXPECT_LT(std::abs(bias), 0.04);
+  EXPECT_LT(worst, 0.15);
+}
+
 // The saddle z = (x^2 - y^2)/(2a), noisy, smoothed with its border fixed: away from the
 // border K within a few percent of -1/a^2 / (1 + r^2/a^2)^2.
 TEST(Curvature, SmoothedNoisySaddle) {

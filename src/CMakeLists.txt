@@ -37,6 +37,7 @@ add_library(rvmedial_lib STATIC
   surfacemap/surfacemap.cpp
   sequence/sequence.cpp
   phantom/phantom.cpp
+  phantom/twisted_slab.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rvmedial_lib PUBLIC RVMEDIAL_VERSION="${PROJECT_VERSION}")

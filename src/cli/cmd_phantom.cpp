@@ -28,9 +28,11 @@ void register_phantom(CLI::App& app, int& exit_code) {
     double major = 30, minor = 10;
   };
   auto opts = std::make_shared<Opts>();
-  cmd->add_option("--shape", opts->shape, "ellipsoid | rounded-box | torus | rounded-prism")
+  cmd->add_option("--shape", opts->shape,
+                  "ellipsoid | rounded-box | torus | rounded-prism | twisted-slab")
       ->capture_default_str()
-      ->check(CLI::IsMember({"ellipsoid", "rounded-box", "torus", "rounded-prism"}));
+      ->check(
+          CLI::IsMember({"ellipsoid", "rounded-box", "torus", "rounded-prism", "twisted-slab"}));
   cmd->add_option("--spacing", opts->spacing, "Voxel size X,Y,Z, mm")
       ->delimiter(',')
       ->expected(3)
@@ -68,9 +70,12 @@ void register_phantom(CLI::App& app, int& exit_code) {
     p.torus_minor = opts->minor;
     const LabelImage img = make_phantom(p);
     io::write_label_image(img, opts->output);
-    std::printf("%s: %s, %d x %d x %d voxels, exact volume %.3f ml\n", opts->output.c_str(),
-                opts->shape.c_str(), img.size[0], img.size[1], img.size[2],
-                phantom_volume_mm3(p) / 1000.0);
+    std::printf("%s: %s, %d x %d x %d voxels", opts->output.c_str(), opts->shape.c_str(),
+                img.size[0], img.size[1], img.size[2]);
+    if (p.shape == PhantomShape::TwistedSlab)
+      std::printf(" (no closed-form volume)\n");
+    else
+      std::printf(", exact volume %.3f ml\n", phantom_volume_mm3(p) / 1000.0);
     exit_code = kOk;
   });
 }

@@ -119,7 +119,9 @@ void disk_cuts(Context& x, Partition& out, int max_cuts) {
       int n = 0;
       for (int f : x.e.faces_of(static_cast<int>(i)))
         n += out.face_piece[static_cast<std::size_t>(f)] == piece;
-      if (n == 1 || (n == 2 && x.is_cut[i])) {
+      // The piece's boundary as build_pieces counts it: edges with one face in the piece, or
+      // three or more (a seam within it), or two across a cut.
+      if (n == 1 || n >= 3 || (n == 2 && x.is_cut[i])) {
         bedges.push_back(x.e.ends[i]);
         for (int v : x.e.ends[i]) index.emplace(v, static_cast<int>(index.size()));
       }

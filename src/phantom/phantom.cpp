@@ -14,8 +14,9 @@ PhantomShape parse_phantom_shape(const std::string& name) {
   if (name == "rounded-box") return PhantomShape::RoundedBox;
   if (name == "torus") return PhantomShape::Torus;
   if (name == "rounded-prism") return PhantomShape::RoundedPrism;
+  if (name == "twisted-slab") return PhantomShape::TwistedSlab;
   throw ParameterError("unknown phantom shape '" + name +
-                       "' (expected ellipsoid, rounded-box, torus or rounded-prism)");
+                       "' (expected ellipsoid, rounded-box, torus, rounded-prism or twisted-slab)");
 }
 
 namespace {
@@ -81,6 +82,8 @@ bool shape_contains(const PhantomParams& p, const Eigen::Vector3d& x) {
       const double q = std::hypot(d[0], d[1]) - p.torus_major;
       return q * q + d[2] * d[2] <= p.torus_minor * p.torus_minor;
     }
+    case PhantomShape::TwistedSlab:
+      return p.twisted.distance(d) <= p.twisted.radius;
     case PhantomShape::RoundedPrism: {
       const double along = std::max(std::abs(d[0]) - p.prism_half_length, 0.0);
       const double across = distance_to_triangle(p.prism_triangle, Eigen::Vector2d(d[1], d[2]));
@@ -96,6 +99,8 @@ Eigen::Vector3d shape_half_extent(const PhantomParams& p);
 
 double phantom_volume_mm3(const PhantomParams& p) {
   if (has_lobe(p)) throw ParameterError("a phantom with a lobe has no closed-form volume");
+  if (p.shape == PhantomShape::TwistedSlab)
+    throw ParameterError("the twisted slab has no closed-form volume");
   switch (p.shape) {
     case PhantomShape::Ellipsoid:
       return 4.0 / 3.0 * M_PI * p.semi_axes.prod();
@@ -136,6 +141,10 @@ Eigen::Vector3d shape_half_extent(const PhantomParams& p) {
     case PhantomShape::Torus: {
       const double R = p.torus_major + p.torus_minor;
       return Eigen::Vector3d(R, R, p.torus_minor);
+    }
+    case PhantomShape::TwistedSlab: {
+      const TwistedSlab& t = p.twisted;
+      return Eigen::Vector3d(t.half_x, t.half_y, t.alpha * t.half_y).array() + t.radius;
     }
     case PhantomShape::RoundedPrism: {
       Eigen::Vector3d h(p.prism_half_length, 0, 0);

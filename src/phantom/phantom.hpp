@@ -2,13 +2,15 @@
 // the same generators; the solids are axis-aligned in physical (LPS) space around `centre`.
 #pragma once
 #include <array>
+
 #include <string>
+#include "phantom/twisted_slab.hpp"
 
 #include "core/types.hpp"
 
 namespace rvmedial {
 
-enum class PhantomShape { Ellipsoid, RoundedBox, Torus, RoundedPrism };
+enum class PhantomShape { Ellipsoid, RoundedBox, Torus, RoundedPrism, TwistedSlab };
 
 struct PhantomParams {
   PhantomShape shape = PhantomShape::Ellipsoid;
@@ -26,6 +28,7 @@ struct PhantomParams {
                                                 Eigen::Vector2d(0, 16)};
   double prism_half_length = 25;  // mm
   double prism_radius = 4;        // mm
+  TwistedSlab twisted;            // the twisted slab's patch and offset (phantom/twisted_slab.hpp)
   // A lobe: an axis-aligned ellipsoid with these semi-axes (mm) at lobe_centre (relative to
   // centre, mm), united with the shape. Zero semi-axes: no lobe.
   Eigen::Vector3d lobe_semi_axes = Eigen::Vector3d::Zero();
@@ -34,15 +37,15 @@ struct PhantomParams {
   int label = 1;         // label value of the solid
 };
 
-// Parses "ellipsoid", "rounded-box", "torus" or "rounded-prism"; throws ParameterError
-// otherwise.
+// Parses "ellipsoid", "rounded-box", "torus", "rounded-prism" or "twisted-slab"; throws
+// ParameterError otherwise.
 PhantomShape parse_phantom_shape(const std::string& name);
 
 // True when the physical point lies inside the solid.
 bool phantom_contains(const PhantomParams& p, const Eigen::Vector3d& x);
 
 // Exact volume of the solid, mm^3 (the rounded box by Steiner's formula). A solid with a
-// lobe has no closed form: ParameterError.
+// lobe, or the twisted slab, has no closed form: ParameterError.
 double phantom_volume_mm3(const PhantomParams& p);
 
 // Half-extent of the solid's axis-aligned bounding box, mm.

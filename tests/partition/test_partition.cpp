@@ -171,6 +171,46 @@ TEST(Partition, RecursiveSubdivisionFindsARidgeThatStartsOnACut) {
   expect_pieces_cover(r.scaffold, deep);
 }
 
+// The twisted slab (phantom/twisted_slab.hpp, alpha 0.3, w 6 mm, 50 x 24 mm with a hole of
+// 5 mm): its medial axis is the twisted annulus S, whose Gaussian curvature
+// -(alpha/w)^2 sech^4(u/w) / (1 + |grad f|^2)^2 makes a ridge along u = 0 from the hole to the
+// outer rim (0.0025 /mm^2 at its centre, 25 times less beyond |u| = 2w). The sheet is an
+// annulus, so the partition's disk-making cut joins its two rims, and the cheapest path between
+// them is the ridge: every inner vertex of the cut within 1.5 mm (a quarter of the band's
+// width) of u = 0. (The smoothed Voronoi axis measures |K| a few times above the exact value,
+// sampling noise, but the ridge stands out where it should.)
+TEST(Partition, DiskCutFollowsTheTwistedSlabsRidge) {
+  PhantomParams p;
+  p.shape = PhantomShape::TwistedSlab;
+  const StageRun r = run(p);
+  const ComplexTopology t = topology(r.scaffold.complex);
+  EXPECT_EQ(t.euler_characteristic, 0);
+  EXPECT_EQ(t.components, 1);
+  const ScaffoldCounts n = r.scaffold.counts();
+  EXPECT_EQ(n.sheets, 1);  // (its rims carry a few A1A3 points of sampling noise, whose
+                           // automatic cuts the rules reject)
+  const Partition part = partition(r.scaffold, r.curvature);
+  ASSERT_EQ(part.cuts.size(), 1u);
+  ASSERT_EQ(part.pieces.size(), 1u);
+  EXPECT_TRUE(part.pieces[0].disk());
+  const Cut& c = part.cuts[0];
+  double worst = 0;
+  for (int v : c.vertices)
+    if (!r.curvature.fixed[static_cast<std::size_t>(v)])
+      worst = std::max(worst, std::abs(r.scaffold.complex.vertices(v, 0)));
+  std::printf(
+      "twisted slab: cut of %zu vertices, %.1f mm, farthest inner vertex %.2f mm from the "
+      "ridge u = 0; sheet mean |K| %.5f, cut %.5f /mm^2\n",
+      c.vertices.size(), c.length_mm, worst, r.curvature.sheet_mean_abs[0], c.mean_abs_curvature);
+  EXPECT_LT(worst, 1.5);
+  EXPECT_GT(c.mean_abs_curvature, 2 * r.curvature.sheet_mean_abs[0]);
+  // It joins the hole's rim (radius 5) to the outer rim (|v| = 12).
+  const Eigen::Vector3d a = r.scaffold.complex.vertices.row(c.vertices.front()).transpose(),
+                        b = r.scaffold.complex.vertices.row(c.vertices.back()).transpose();
+  EXPECT_NEAR(std::min(a.head<2>().norm(), b.head<2>().norm()), 5, 1.0);
+  EXPECT_NEAR(std::max(std::abs(a.y()), std::abs(b.y())), 12, 1.0);
+}
+
 // A manual target: the cut goes from the A1A3 point nearest the source to the rim vertex
 // nearest the target, and splits that sheet in two.
 TEST(Partition, ManualTargetReplacesTheChoice) {

@@ -4,6 +4,9 @@
 #include "core/error.hpp"
 #include "phantom/phantom.hpp"
 
+#include <Eigen/Geometry>
+#include <cmath>
+
 namespace rvmedial {
 namespace {
 
@@ -56,6 +59,39 @@ TEST(Phantom, ParsesShapesAndRejectsUnknown) {
   p.torus_major = 5;
   p.torus_minor = 10;
   EXPECT_THROW(make_phantom(p), ParameterError);
+}
+
+// The twisted slab's distance: a point at height t along the patch's unit normal is at
+// distance t (inside the domain, away from its border); its curvature is the closed form's.
+TEST(Phantom, TwistedSlabDistanceAndCurvature) {
+  const TwistedSlab t;
+  for (double u : {-20.0, -3.0, 0.0, 2.0, 15.0})
+    for (double v : {-9.0, -6.0, 7.0, 10.0}) {
+      const double e = 1e-5;
+      const Eigen::Vector3d su = (t.point(u + e, v) - t.point(u - e, v)) / (2 * e),
+                            sv = (t.point(u, v + e) - t.point(u, v - e)) / (2 * e);
+      const Eigen::Vector3d n = su.cross(sv).normalized();
+      for (double h : {-2.5, 1.0, 2.0})
+        EXPECT_NEAR(t.distance(t.point(u, v) + h * n), std::abs(h), 1e-4);
+      // K = (L N - M^2) / (E G - F^2) from finite differences of the parametrisation.
+      const double d = 1e-3;
+      const Eigen::Vector3d suu = (t.point(u + d, v) - 2 * t.point(u, v) + t.point(u - d, v)) /
+                                  (d * d),
+                            svv = (t.point(u, v + d) - 2 * t.point(u, v) + t.point(u, v - d)) /
+                                  (d * d),
+                            suv = (t.point(u + d, v + d) - t.point(u + d, v - d) -
+                                   t.point(u - d, v + d) + t.point(u - d, v - d)) /
+                                  (4 * d * d);
+      const double K = (suu.dot(n) * svv.dot(n) - std::pow(suv.dot(n), 2)) /
+                       (su.squaredNorm() * sv.squaredNorm() - std::pow(su.dot(sv), 2));
+      EXPECT_NEAR(t.gaussian_curvature(u, v), K, 1e-6) << u << ", " << v;
+    }
+  EXPECT_NEAR(t.distance({0, 0, 0}), t.hole, 1e-6);  // the hole: nearest is its rim
+  PhantomParams p;
+  p.shape = PhantomShape::TwistedSlab;
+  EXPECT_THROW(phantom_volume_mm3(p), ParameterError);
+  EXPECT_TRUE(phantom_contains(p, p.centre + t.point(10, 5)));
+  EXPECT_FALSE(phantom_contains(p, p.centre + Eigen::Vector3d(0, 0, 0)));
 }
 
 }  // namespace

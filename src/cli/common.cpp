@@ -124,7 +124,8 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
 }
 
 void write_scaffold(const Scaffold& s, const Partition* partition,
-                    const std::filesystem::path& path) {
+                    const std::filesystem::path& path, const RowMatrix3d* positions) {
+  const RowMatrix3d& at = positions ? *positions : s.complex.vertices;
   io::PolyDataContent content;
   std::vector<double> kind, curve, point, cut;
   for (std::size_t p = 0; p < s.points.size(); ++p) {
@@ -170,8 +171,7 @@ void write_scaffold(const Scaffold& s, const Partition* partition,
     for (int& v : line) use(v);
   points.resize(static_cast<Eigen::Index>(vertex.size()), 3);
   for (std::size_t i = 0; i < vertex.size(); ++i)
-    points.row(static_cast<Eigen::Index>(i)) =
-        s.complex.vertices.row(static_cast<Eigen::Index>(vertex[i]));
+    points.row(static_cast<Eigen::Index>(i)) = at.row(static_cast<Eigen::Index>(vertex[i]));
   content.points = &points;
   content.point_data.push_back({"vertex", vertex, 1, true});
   content.point_data.push_back({"radius", radius, 1, false});

@@ -49,8 +49,10 @@ void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* p
 // and seam curves as polylines (kind 1 or 2, curve id), over the medial-axis vertices they use
 // (point data vertex: the index in medial.vtp; radius).
 // With a partition, its cuts follow as polylines of kind 5 (curve -1, cut id in `cut`).
+// `positions`: where to draw the vertices (run: the smoothed ones, as in medial.vtp; rims,
+// seams and junctions do not move in smoothing, cuts do); default the scaffold's own.
 void write_scaffold(const Scaffold& s, const Partition* partition,
-                    const std::filesystem::path& path);
+                    const std::filesystem::path& path, const RowMatrix3d* positions = nullptr);
 
 // Manual targets for the partition, from a JSON file: {"targets": [{"phase": N (optional:
 // every phase), "source": [x, y, z], "target": [x, y, z]}, ...]}, mm (LPS).

@@ -187,7 +187,7 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   if (!std::isnan(out.time)) out.report["time"] = out.time;
   out.report["scaffold"]["counts"]["pieces"] = out.partition.pieces.size();  // as scaffold.json
   on_stage("writing");
-  write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp");
+  write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp", &out.field.mesh.vertices);
   io::write_json(io::scaffold_graph(out.scaffold, &out.partition), dir / "scaffold.json");
 }
 

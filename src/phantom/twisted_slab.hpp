@@ -11,12 +11,12 @@
 namespace rvmedial {
 
 struct TwistedSlab {
-  double half_x = 25;   // mm
-  double half_y = 12;   // mm
-  double alpha = 0.3;   // tilt of the halves: slope of z along v, dimensionless
-  double width = 6;     // w: width of the twisted band, mm
-  double hole = 5;      // radius of the hole at the centre, mm
-  double radius = 3;    // r: the offset (half the slab's thickness), mm
+  double half_x = 25;  // mm
+  double half_y = 12;  // mm
+  double alpha = 0.3;  // tilt of the halves: slope of z along v, dimensionless
+  double width = 6;    // w: width of the twisted band, mm
+  double hole = 5;     // radius of the hole at the centre, mm
+  double radius = 3;   // r: the offset (half the slab's thickness), mm
 
   Eigen::Vector3d point(double u, double v) const;  // S(u, v)
   double gaussian_curvature(double u, double v) const;

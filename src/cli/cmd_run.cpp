@@ -149,8 +149,16 @@ void run(const RunOptions& o, int& exit_code) {
     const std::size_t i = next++;
     PhaseResult& r = results[i];
     Stopwatch clock;
+    bool reused = false;
+    if (r.error.empty() && o.resume) {
+      try {
+        reused = load_phase(outdir / r.dir, parameters_json(params, r.index), r);
+      } catch (const Error&) {
+        reused = false;  // an unreadable earlier output: the phase is computed again
+      }
+    }
     if (r.error.empty()) {
-      if (!(o.resume && load_phase(outdir / r.dir, parameters_json(params, r.index), r))) {
+      if (!reused) {
         try {
           process_phase(
               std::move(data[i]), params, read_seconds[i], outdir / r.dir,

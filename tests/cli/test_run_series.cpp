@@ -152,6 +152,16 @@ TEST(CliSeries, ResumeSkipsCompletePhasesOnly) {
     ++resumed;
   EXPECT_EQ(resumed, 3u) << r.output;
   expect_same_outputs(fresh, out);
+  // An unreadable earlier output is computed again, not an error.
+  std::ofstream(out / "phase_001" / "surface.vtp") << "garbage";
+  r = run_cli(run + quote(out.string()) + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  resumed = 0;
+  for (auto at = r.output.find("(resumed)"); at != std::string::npos;
+       at = r.output.find("(resumed)", at + 1))
+    ++resumed;
+  EXPECT_EQ(resumed, 3u) << r.output;
+  expect_same_outputs(fresh, out);
   // Other parameters: nothing can be reused.
   r = run_cli(run + quote(out.string()) + " --resume --rho 7");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -13,7 +13,9 @@
 #include "core/error.hpp"
 #include "io/inputs.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <mutex>
 
 namespace rvmedial::cli {
@@ -111,6 +113,23 @@ void run(const RunOptions& o, int& exit_code) {
   std::vector<double> read_seconds;
   std::vector<PhaseResult> results = read_inputs(o, data, read_seconds);
   Progress progress(static_cast<int>(results.size()), o.quiet);
+  // Phase folders of an earlier, longer run are not this run's: say so (they are left alone).
+  std::vector<std::string> stale;
+  if (fs::is_directory(outdir))
+    for (const auto& e : fs::directory_iterator(outdir)) {
+      const std::string name = e.path().filename().string();
+      int n = -1;
+      if (e.is_directory() && std::sscanf(name.c_str(), "phase_%d", &n) == 1 &&
+          name == phase_dir_name(static_cast<std::size_t>(std::max(n, 0))) &&
+          n >= static_cast<int>(results.size()))
+        stale.push_back(name);
+    }
+  std::sort(stale.begin(), stale.end());
+  if (!stale.empty())
+    progress.message("rvmedial: warning: " + outdir.string() + " holds " +
+                     std::to_string(stale.size()) + " phase folder(s) from an earlier run (" +
+                     stale.front() + (stale.size() > 1 ? " ... " + stale.back() : "") +
+                     ") that this run does not have; series.pvd and the tables leave them out");
   // Every phase through every stage, in parallel (each stage is parallel inside as well). A
   // phase's tracked ids depend on the phases before it only, so as soon as a phase and all
   // before it are done it is tracked and its last files are written, while later phases run.
@@ -183,6 +202,7 @@ void run(const RunOptions& o, int& exit_code) {
   for (const PhaseResult& r : results) failed += !r.error.empty();
   write_series(results, tracking, params.tracking,
                {{"version", RVMEDIAL_VERSION},
+                {"stale_phase_folders", stale},
                 {"threads", threads},
                 {"tracking_seconds", t_track},
                 {"seconds", total.seconds()}},

@@ -178,6 +178,7 @@ TEST(CliSeries, FourDimensionalImageKeepsItsTimes) {
   const LabelImage img = make_phantom(p);
   testing::write_4d({img, img, img}, dir / "cycle.nii.gz");
   const fs::path out = dir / "out";
+  fs::create_directories(out / "phase_005");  // left by an earlier, longer run
   const auto r = run_cli("run " + quote((dir / "cycle.nii.gz").string()) + " -o " +
                          quote(out.string()) + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -188,6 +189,8 @@ TEST(CliSeries, FourDimensionalImageKeepsItsTimes) {
   const auto tracking = io::read_json(out / "tracking.json");
   ASSERT_EQ(tracking["pieces"].size(), 1u);
   EXPECT_TRUE(tracking["events"].empty());
+  EXPECT_EQ(io::read_json(out / "summary.json")["stale_phase_folders"],
+            nlohmann::json::array({"phase_005"}));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 # One static library holds every stage; the CLI links it, and so do the tests.
 add_library(rvmedial_lib STATIC
   core/mesh_measures.cpp
+  core/mesh_vertices.cpp
   io/atomic_file.cpp
   io/image_io.cpp
   io/mesh_io.cpp

@@ -36,7 +36,7 @@ void register_surface(CLI::App& app, int& exit_code) {
                            " but the file has " + std::to_string(phases.size()) + " time point(s)");
     const Surface s = surface_of(phases[static_cast<std::size_t>(opts->phase)], opts->surface);
     write_surface(s, opts->output);
-    const MeshMeasures m = measure_mesh(s.mesh);
+    const MeshMeasures& m = s.measures;
     if (opts->json) {
       nlohmann::json j = io::surface_report(s, m);
       j["output"] = opts->output;

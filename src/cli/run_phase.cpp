@@ -59,9 +59,8 @@ nlohmann::json pieces_json(const std::vector<PieceFigures>& pieces) {
 }
 
 // The tracker's view of a phase: its surface samples labelled by piece, and by sheet.
-void set_labels(PhaseResult& r, const TriangleMesh& mesh, const std::vector<int>& sample_piece,
-                int sheets) {
-  const std::vector<double> area = vertex_areas(mesh);
+void set_labels(PhaseResult& r, const TriangleMesh& mesh, const std::vector<double>& area,
+                const std::vector<int>& sample_piece, int sheets) {
   for (PhaseLabels* l : {&r.piece_labels, &r.sheet_labels}) {
     l->phase = r.index;
     l->positions = mesh.vertices;
@@ -132,7 +131,8 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   });
   const double t_map = map_clock.seconds();
   out.pieces = piece_figures(out.scaffold, out.partition, out.regions);
-  set_labels(out, mesh, out.regions.sample_piece, static_cast<int>(out.scaffold.sheets.size()));
+  set_labels(out, mesh, out.regions.sample_area, out.regions.sample_piece,
+             static_cast<int>(out.scaffold.sheets.size()));
   on_stage("reconstruction");
   Stopwatch rec_clock;
   // The report's medial axis is the pruned one, as written to medial.vtp.
@@ -154,7 +154,7 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
       {"input", {{"source", source}, {"kind", kind}}},
       {"phase", out.index},
       {"parameters", parameters_json(params, out.index)},
-      {"surface", io::surface_report(out.surface, measure_mesh(mesh))},
+      {"surface", io::surface_report(out.surface, out.surface.measures)},
       {"medial", medial_json},
       {"scaffold", io::scaffold_report(out.scaffold)},
       {"curvature",
@@ -215,7 +215,8 @@ bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResu
     sample_piece[i] = static_cast<int>(surface.values[i]);
     if (sample_piece[i] >= static_cast<int>(out.pieces.size())) return false;
   }
-  set_labels(out, surface.mesh, sample_piece, report["scaffold"]["counts"]["sheets"].get<int>());
+  set_labels(out, surface.mesh, vertex_areas(surface.mesh), sample_piece,
+             report["scaffold"]["counts"]["sheets"].get<int>());
   out.report = std::move(report);
   out.resumed = true;
   return true;

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.hpp"
+#include "core/mesh_vertices.hpp"
 
 namespace rvmedial {
 
@@ -22,37 +23,6 @@ double total_area(const TriangleMesh& m) {
                    .norm();
   }
   return a;
-}
-
-// Neighbours of each vertex (CSR): the other vertices of its triangles in its own group (the
-// group of its first triangle), so that a vertex is never pulled across a seam.
-void neighbours(const TriangleMesh& m, const std::vector<int>& group, std::vector<int>& offsets,
-                std::vector<int>& list) {
-  const auto nv = static_cast<std::size_t>(m.vertices.rows());
-  std::vector<int> own(nv, -2);
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c) {
-      int& g = own[static_cast<std::size_t>(m.triangles(t, c))];
-      if (g == -2) g = group.empty() ? -1 : group[static_cast<std::size_t>(t)];
-    }
-  std::vector<std::vector<int>> adj(nv);
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
-    const int g = group.empty() ? -1 : group[static_cast<std::size_t>(t)];
-    for (int c = 0; c < 3; ++c) {
-      const int v = m.triangles(t, c);
-      if (own[static_cast<std::size_t>(v)] != g) continue;
-      adj[static_cast<std::size_t>(v)].push_back(m.triangles(t, (c + 1) % 3));
-      adj[static_cast<std::size_t>(v)].push_back(m.triangles(t, (c + 2) % 3));
-    }
-  }
-  offsets.assign(nv + 1, 0);
-  list.clear();
-  for (std::size_t v = 0; v < nv; ++v) {
-    std::sort(adj[v].begin(), adj[v].end());
-    adj[v].erase(std::unique(adj[v].begin(), adj[v].end()), adj[v].end());
-    list.insert(list.end(), adj[v].begin(), adj[v].end());
-    offsets[v + 1] = static_cast<int>(list.size());
-  }
 }
 
 }  // namespace
@@ -81,7 +51,7 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
   if (!(p.lambda > 0 && p.lambda <= 1))
     throw ParameterError("the smoothing weight lambda must be in (0, 1]");
   std::vector<int> offsets, list;
-  neighbours(m, triangle_group, offsets, list);
+  vertex_neighbours(m, triangle_group, offsets, list);
   const auto nv = static_cast<std::size_t>(m.vertices.rows());
   // Triangles at each vertex, for the area of its star.
   std::vector<int> star_offsets(nv + 1, 0), star;

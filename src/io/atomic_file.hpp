@@ -2,6 +2,7 @@
 #pragma once
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace rvmedial::io {
 
@@ -11,5 +12,8 @@ namespace rvmedial::io {
 // exception propagates; `path` is untouched. Creates missing parent folders.
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp)>& writer);
+
+// Writes `text` to `path` the same way.
+void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace rvmedial::io

@@ -8,12 +8,7 @@
 namespace rvmedial::io {
 
 void write_json(const nlohmann::json& j, const std::filesystem::path& path) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp);
-    out << j.dump(2) << '\n';
-    out.close();
-    if (!out) throw OutputError(path.string() + ": cannot write JSON");
-  });
+  write_text_atomically(path, j.dump(2) + '\n');
 }
 
 nlohmann::json to_json(const Eigen::Vector3d& v) {

@@ -237,14 +237,7 @@ const VtpArrayInfo* VtpInfo::cell_array(const std::string& name) const {
 }
 
 VtpInfo inspect_vtp(const fs::path& path) {
-  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
-  vtkNew<vtkXMLPolyDataReader> reader;
-  VtkErrorTrap trap(reader);
-  reader->SetFileName(path.string().c_str());
-  reader->Update();
-  if (trap.failed)
-    throw InputError(path.string() + ": cannot read VTK PolyData (" + trap.message + ")");
-  vtkPolyData* poly = reader->GetOutput();
+  const vtkSmartPointer<vtkPolyData> poly = detail::read_polydata(path);
   VtpInfo info;
   info.points = poly->GetNumberOfPoints();
   info.verts = poly->GetNumberOfVerts();

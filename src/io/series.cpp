@@ -6,7 +6,6 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <cstdio>
-#include <fstream>
 #include <set>
 
 #include "core/error.hpp"
@@ -49,15 +48,6 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  write_atomically(path, [&](const fs::path& tmp) {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) throw OutputError(path.string() + ": cannot write (disk full or no permission?)");
-  });
-}
-
 }  // namespace
 
 void write_pvd(const std::vector<PvdEntry>& entries, const fs::path& path) {
@@ -73,7 +63,7 @@ void write_pvd(const std::vector<PvdEntry>& entries, const fs::path& path) {
             xml_escape(e.file) + "\"/>\n";
   }
   text += "  </Collection>\n</VTKFile>\n";
-  write_text(path, text);
+  write_text_atomically(path, text);
 }
 
 PvdInfo inspect_pvd(const fs::path& path) {
@@ -122,7 +112,7 @@ void write_csv(const std::vector<std::string>& header,
   };
   line(header);
   for (const auto& r : rows) line(r);
-  write_text(path, text);
+  write_text_atomically(path, text);
 }
 
 }  // namespace rvmedial::io

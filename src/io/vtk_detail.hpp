@@ -4,6 +4,7 @@
 #include <vtkCommand.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 
 #include <filesystem>
 #include <string>
@@ -29,6 +30,9 @@ class VtkErrorTrap {
  private:
   vtkNew<vtkCallbackCommand> cb_;
 };
+
+// Reads VTK XML PolyData; InputError naming the file when it is missing or unreadable.
+vtkSmartPointer<vtkPolyData> read_polydata(const std::filesystem::path& path);
 
 // Writes VTK XML PolyData (binary, zlib-compressed, appended) atomically; OutputError on
 // failure.

@@ -19,19 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-vtkSmartPointer<vtkPolyData> read_polydata(const fs::path& path) {
-  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
-  vtkNew<vtkXMLPolyDataReader> reader;
-  detail::VtkErrorTrap trap(reader);
-  reader->SetFileName(path.string().c_str());
-  reader->Update();
-  if (trap.failed)
-    throw InputError(path.string() + ": cannot read VTK PolyData (" + trap.message +
-                     "); delete the phase folder to compute it again");
-  vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
-  return poly;
-}
-
 void map_array(vtkDataSetAttributes* data, const std::string& from, const std::string& to,
                const std::vector<int>& lookup) {
   vtkDataArray* source = data->GetArray(from.c_str());
@@ -52,7 +39,7 @@ void map_array(vtkDataSetAttributes* data, const std::string& from, const std::s
 }  // namespace
 
 VtpMesh read_vtp_mesh(const fs::path& path, const std::string& point_array) {
-  vtkSmartPointer<vtkPolyData> poly = read_polydata(path);
+  vtkSmartPointer<vtkPolyData> poly = detail::read_polydata(path);
   vtkDataArray* array = poly->GetPointData()->GetArray(point_array.c_str());
   if (!array)
     throw InputError(path.string() + ": has no point array '" + point_array +
@@ -81,13 +68,24 @@ VtpMesh read_vtp_mesh(const fs::path& path, const std::string& point_array) {
 
 void map_vtp_array(const fs::path& path, const std::string& from, const std::string& to,
                    const std::vector<int>& lookup) {
-  vtkSmartPointer<vtkPolyData> poly = read_polydata(path);
+  vtkSmartPointer<vtkPolyData> poly = detail::read_polydata(path);
   map_array(poly->GetPointData(), from, to, lookup);
   map_array(poly->GetCellData(), from, to, lookup);
   detail::write_polydata(poly, path);
 }
 
 namespace detail {
+
+vtkSmartPointer<vtkPolyData> read_polydata(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
+  vtkNew<vtkXMLPolyDataReader> reader;
+  VtkErrorTrap trap(reader);
+  reader->SetFileName(path.string().c_str());
+  reader->Update();
+  if (trap.failed)
+    throw InputError(path.string() + ": cannot read VTK PolyData (" + trap.message + ")");
+  return reader->GetOutput();
+}
 
 void write_polydata(vtkPolyData* poly, const fs::path& path) {
   write_atomically(path, [&](const fs::path& tmp) {

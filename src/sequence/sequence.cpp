@@ -69,7 +69,9 @@ std::vector<double> label_areas(const PhaseLabels& p) {
   return area;
 }
 
-Links link(const PhaseLabels& a, const PhaseLabels& b, const TrackParams& params) {
+// `area_a`, `area_b`: the labels' region areas (label_areas).
+Links link(const PhaseLabels& a, const PhaseLabels& b, const std::vector<double>& area_a,
+           const std::vector<double>& area_b, const TrackParams& params) {
   Links flow{a.labels, b.labels,
              std::vector<double>(static_cast<std::size_t>(a.labels * b.labels), 0.0)};
   Links ab = flow, ba = flow;  // ab: a's area mapped onto b; ba: b's onto a
@@ -81,7 +83,6 @@ Links link(const PhaseLabels& a, const PhaseLabels& b, const TrackParams& params
   for (std::size_t j = 0; j < to_a.size(); ++j)
     if (b.label[j] >= 0 && to_a[j] >= 0 && a.label[static_cast<std::size_t>(to_a[j])] >= 0)
       ba.at(a.label[static_cast<std::size_t>(to_a[j])], b.label[j]) += b.area[j];
-  const std::vector<double> area_a = label_areas(a), area_b = label_areas(b);
   auto share = [&](int i, int j) {
     const double sa = area_a[static_cast<std::size_t>(i)] > 0
                           ? ab.at(i, j) / area_a[static_cast<std::size_t>(i)]
@@ -196,19 +197,18 @@ const std::vector<int>& Tracker::add(const PhaseLabels& p) {
       p.area.size() != p.label.size() ||
       std::any_of(p.label.begin(), p.label.end(), [&](int l) { return l < -1 || l >= p.labels; }))
     throw ParameterError("tracking: phase " + std::to_string(p.phase) + " has inconsistent arrays");
-  const std::vector<double> area = label_areas(p);
-  std::vector<char> named = major(area, params_.min_event_area);
+  auto seen = std::make_unique<Seen>(Seen{p, label_areas(p), {}});
+  seen->named = major(seen->area, params_.min_event_area);
   auto fresh = [&](int label) {
-    return area[static_cast<std::size_t>(label)] > 0 ? out_.ids++ : -1;
+    return seen->area[static_cast<std::size_t>(label)] > 0 ? out_.ids++ : -1;
   };
   std::vector<int> ids(static_cast<std::size_t>(p.labels), -1);
-  if (out_.id.empty()) {
+  if (!first_) {
     for (int l = 0; l < p.labels; ++l) ids[static_cast<std::size_t>(l)] = fresh(l);
-    first_ = std::make_unique<PhaseLabels>(p);
-    first_named_ = named;
+    first_ = std::make_unique<Seen>(*seen);
   } else {
     const std::vector<int>& before = out_.id.back();
-    const Links l = link(last_ ? *last_ : *first_, p, params_);
+    const Links l = link(last_->labels, p, last_->area, seen->area, params_);
     for (int b = 0; b < l.nb; ++b) {
       const int a = best_parent(l, b);
       if (a >= 0 && best_child(l, a) == b && before[static_cast<std::size_t>(a)] >= 0)
@@ -216,19 +216,19 @@ const std::vector<int>& Tracker::add(const PhaseLabels& p) {
       else
         ids[static_cast<std::size_t>(b)] = fresh(b);
     }
-    add_events(l, before, ids, last_named_, named, p.phase, false, out_.events);
-    last_ = std::make_unique<PhaseLabels>(p);
+    add_events(l, before, ids, last_->named, seen->named, p.phase, false, out_.events);
   }
-  last_named_ = std::move(named);
+  last_ = std::move(seen);
   out_.id.push_back(std::move(ids));
   return out_.id.back();
 }
 
 Tracking Tracker::finish() {
   if (params_.closed_cycle && out_.id.size() >= 3) {
-    const Links l = link(*last_, *first_, params_);
+    const Links l = link(last_->labels, first_->labels, last_->area, first_->area, params_);
     const std::vector<int>&last = out_.id.back(), &first = out_.id.front();
-    add_events(l, last, first, last_named_, first_named_, first_->phase, true, out_.events);
+    add_events(l, last, first, last_->named, first_->named, first_->labels.phase, true,
+               out_.events);
     for (int a = 0; a < l.na; ++a) {
       const int b = best_child(l, a);
       if (b >= 0 && best_parent(l, b) == a && last[static_cast<std::size_t>(a)] >= 0 &&

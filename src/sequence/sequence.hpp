@@ -77,10 +77,16 @@ class Tracker {
   Tracking finish();
 
  private:
+  // A phase as kept between calls: its labels, their region areas and whether each is large
+  // enough to be named in events.
+  struct Seen {
+    PhaseLabels labels;
+    std::vector<double> area;
+    std::vector<char> named;
+  };
   TrackParams params_;
   Tracking out_;
-  std::unique_ptr<PhaseLabels> first_, last_;  // last_ stays empty while there is one phase
-  std::vector<char> first_named_, last_named_;
+  std::unique_ptr<Seen> first_, last_;
 };
 
 }  // namespace rvmedial

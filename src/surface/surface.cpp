@@ -80,7 +80,8 @@ void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surfac
     }
   }
   out.mesh = remesh_evenly(raw, {params.target_edge_mm, params.remesh_iterations});
-  const MeshMeasures m = measure_mesh(out.mesh);
+  out.measures = measure_mesh(out.mesh);
+  const MeshMeasures& m = out.measures;
   if (!m.closed() || !m.manifold() || m.components != 1)
     throw Error("internal error: the surface is not a closed manifold (boundary edges " +
                 std::to_string(m.boundary_edges) + ", non-manifold edges " +

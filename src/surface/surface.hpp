@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh_measures.hpp"
 #include "core/types.hpp"
 
 namespace rvmedial {
@@ -32,7 +33,8 @@ struct SurfaceParams {
 };
 
 struct Surface {
-  TriangleMesh mesh;  // closed, manifold, one component, triangles outward
+  TriangleMesh mesh;      // closed, manifold, one component, triangles outward
+  MeshMeasures measures;  // of `mesh` (computed once, for the stage's own check)
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> normals;  // unit, outward
   int label = 0;                                // label used (0 for mesh input)
   std::vector<double> discarded_components_ml;  // other components of the label, ml

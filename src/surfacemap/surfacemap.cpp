@@ -1,23 +1,11 @@
 #include "surfacemap/surfacemap.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "core/mesh_vertices.hpp"
 
 namespace rvmedial {
-
-std::vector<double> vertex_areas(const TriangleMesh& mesh) {
-  std::vector<double> area(static_cast<std::size_t>(mesh.vertices.rows()), 0.0);
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0)).transpose(),
-                          b = mesh.vertices.row(mesh.triangles(t, 1)).transpose(),
-                          c = mesh.vertices.row(mesh.triangles(t, 2)).transpose();
-    const double third = (b - a).cross(c - a).norm() / 6;
-    for (int k = 0; k < 3; ++k) area[static_cast<std::size_t>(mesh.triangles(t, k))] += third;
-  }
-  return area;
-}
 
 SurfaceRegions surface_regions(const Scaffold& s, const Partition& part,
                                const TriangleMesh& surface, const SurfaceMapParams& params) {
@@ -44,20 +32,8 @@ SurfaceRegions surface_regions(const Scaffold& s, const Partition& part,
     }
   // The rest: breadth-first from the labelled samples, in sample order, over the surface's
   // edges (an unlabelled sample takes the label of the neighbour that reaches it first).
-  std::vector<int> offsets(n + 1, 0), adjacent;
-  for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
-    for (int k = 0; k < 3; ++k) offsets[static_cast<std::size_t>(surface.triangles(t, k)) + 1] += 2;
-  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
-  adjacent.resize(static_cast<std::size_t>(offsets[n]));
-  {
-    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-    for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const auto v = static_cast<std::size_t>(surface.triangles(t, k));
-        adjacent[static_cast<std::size_t>(fill[v]++)] = surface.triangles(t, (k + 1) % 3);
-        adjacent[static_cast<std::size_t>(fill[v]++)] = surface.triangles(t, (k + 2) % 3);
-      }
-  }
+  std::vector<int> offsets, adjacent;
+  vertex_neighbours(surface, {}, offsets, adjacent);
   std::vector<int> frontier, next;
   for (std::size_t i = 0; i < n; ++i)
     if (out.sample_piece[i] >= 0) {

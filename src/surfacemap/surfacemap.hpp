@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include "core/mesh_vertices.hpp"  // vertex_areas, used with the regions
 #include "core/types.hpp"
 #include "partition/partition.hpp"
 #include "scaffold/scaffold.hpp"
@@ -31,8 +32,5 @@ struct SurfaceRegions {
 // `surface` holds the samples the medial axis was built from.
 SurfaceRegions surface_regions(const Scaffold& scaffold, const Partition& partition,
                                const TriangleMesh& surface, const SurfaceMapParams& params = {});
-
-// A third of the area of each vertex's triangles (the vertex's share of the surface), mm^2.
-std::vector<double> vertex_areas(const TriangleMesh& mesh);
 
 }  // namespace rvmedial

@@ -1,11 +1,9 @@
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
-#include <tuple>
 #include <unordered_map>
 
 #include <Eigen/Dense>
@@ -19,14 +17,8 @@ namespace rvmedial::detail {
 
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 constexpr char kUnknown = -1, kOut = 0, kIn = 1;
 using Tri = std::array<int, 3>;
-
-K::Point_3 pt(const Triangulation& t, int s) {
-  const Vec3& p = t.point[static_cast<std::size_t>(s)];
-  return {p[0], p[1], p[2]};
-}
 
 Eigen::Vector3d vec(const Triangulation& t, int s) {
   const Vec3& p = t.point[static_cast<std::size_t>(s)];
@@ -56,7 +48,7 @@ void topology_figures(const Triangulation& t, const std::vector<char>& label, Vo
       const auto a = static_cast<std::size_t>((f + 1) % 4),
                  b = static_cast<std::size_t>((f + 2) % 4),
                  d = static_cast<std::size_t>((f + 3) % 4);
-      tris.push_back(f % 2 == 0 ? Tri{v[a], v[d], v[b]} : Tri{v[a], v[b], v[d]});
+      tris.push_back(f % 2 == 0 ? Tri{v[a], v[b], v[d]} : Tri{v[a], v[d], v[b]});
     }
   }
   const ClosedManifold m = closed_manifold(tris, t.sample_count());
@@ -64,6 +56,27 @@ void topology_figures(const Triangulation& t, const std::vector<char>& label, Vo
   stats.boundary_manifold = m.closed_manifold;
   stats.boundary_euler_characteristic = m.euler_characteristic;
   stats.solid_euler_characteristic = m.euler_characteristic / 2;
+}
+
+// The surface triangles as Delaunay facets (walls), with what each says about its two
+// cells.
+struct WallScan {
+  // Per triangle: the smaller cell having it as a facet and that facet's local index, or
+  // (-1, -1) when the triangle is not a Delaunay facet.
+  std::vector<std::pair<int, int>> where;
+  std::vector<unsigned char> wall;  // per cell, bit i: facet opposite vertex i is a triangle
+  std::vector<char> label;          // per cell: what its walls say, kUnknown without walls
+  std::vector<char> contradictory;  // per cell: two of its walls disagree
+};
+
+// The surface's triangles, in its order, in internal sample numbers.
+std::vector<Tri> internal_triangles(const Triangulation& t, const TriangleMesh& surface) {
+  std::vector<Tri> tris(static_cast<std::size_t>(surface.triangles.rows()));
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      tris[i][static_cast<std::size_t>(c)] =
+          t.internal[static_cast<std::size_t>(surface.triangles(static_cast<Eigen::Index>(i), c))];
+  return tris;
 }
 
 // Per triangle, a cell having it as a facet and that facet's local index, or (-1, -1).
@@ -108,6 +121,54 @@ std::vector<std::pair<int, int>> locate_facets(const Triangulation& t,
   return where;
 }
 
+// Which side of triangle `tri`, facet f of cell c, the cell lies on: inside when the
+// triangle (counter-clockwise seen from outside the surface) runs the way the facet does
+// seen from outside the positively oriented cell, outside when it runs the other way.
+char side_of_wall(const Triangulation& t, int c, int f, const Tri& tri) {
+  const auto& v = t.cell_vertex[static_cast<std::size_t>(c)];
+  const int a = v[static_cast<std::size_t>((f + 1) % 4)],
+            b = v[static_cast<std::size_t>((f + 2) % 4)],
+            d = v[static_cast<std::size_t>((f + 3) % 4)];
+  const Tri out_ccw = f % 2 == 0 ? Tri{a, b, d} : Tri{a, d, b};
+  int r = 0;
+  while (tri[static_cast<std::size_t>(r)] != out_ccw[0]) ++r;
+  return tri[static_cast<std::size_t>((r + 1) % 3)] == out_ccw[1] ? kIn : kOut;
+}
+
+// The walls' labels, given where the triangles are (locate_facets).
+WallScan scan_walls(const Triangulation& t, const std::vector<Tri>& tris,
+                    std::vector<std::pair<int, int>> where) {
+  const auto nc = static_cast<std::size_t>(t.cell_count());
+  WallScan out;
+  out.where = std::move(where);
+  out.wall.assign(nc, 0);
+  out.label.assign(nc, kUnknown);
+  out.contradictory.assign(nc, 0);
+  // Per wall (in parallel): its cell's side, and the other cell's local facet; then the
+  // labels in wall order.
+  std::vector<std::pair<char, int>> side(tris.size(), {kUnknown, -1});
+  tbb::parallel_for(std::size_t{0}, tris.size(), [&](std::size_t w) {
+    const auto [cell, l] = out.where[w];
+    if (cell < 0) return;
+    const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
+    side[w] = {side_of_wall(t, cell, l, tris[w]), other < 0 ? -1 : t.mirror(other, cell)};
+  });
+  auto mark = [&](int c, int f, char lab) {
+    const auto i = static_cast<std::size_t>(c);
+    out.wall[i] |= static_cast<unsigned char>(1u << f);
+    if (out.label[i] != kUnknown && out.label[i] != lab) out.contradictory[i] = 1;
+    out.label[i] = lab;
+  };
+  for (std::size_t w = 0; w < tris.size(); ++w) {
+    const auto [cell, l] = out.where[w];
+    if (cell < 0) continue;
+    mark(cell, l, side[w].first);
+    const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
+    if (other >= 0) mark(other, side[w].second, side[w].first == kIn ? kOut : kIn);
+  }
+  return out;
+}
+
 bool is_delaunay_facet(const Triangulation& t, const Tri& tri) {
   return find_facet(t, tri[0], tri[1], tri[2]).first >= 0;
 }
@@ -115,19 +176,11 @@ bool is_delaunay_facet(const Triangulation& t, const Tri& tri) {
 // A surface triangle that is not a Delaunay facet leaves a gap in the walls of the flood
 // fill. Such triangles sit on nearly flat quads whose other diagonal is Delaunay: flipping
 // the surface edge (which keeps the surface a closed manifold with the same samples)
-// closes the gap. Returns the wall triangles; `missing` gets those still not Delaunay.
-std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surface,
-                                std::vector<Tri>& missing,
-                                std::vector<std::pair<int, int>>& where) {
-  std::vector<Tri> tris(static_cast<std::size_t>(surface.triangles.rows()));
-  for (std::size_t i = 0; i < tris.size(); ++i)
-    for (int c = 0; c < 3; ++c)
-      tris[i][static_cast<std::size_t>(c)] = surface.triangles(static_cast<Eigen::Index>(i), c);
-  where = locate_facets(t, tris);
+// closes the gap. Flips `tris` in place and locates the flipped ones in `where`.
+void flip_to_delaunay(const Triangulation& t, std::vector<Tri>& tris,
+                      std::vector<std::pair<int, int>>& where) {
   std::vector<char> ok(tris.size());
   for (std::size_t i = 0; i < tris.size(); ++i) ok[i] = where[i].first >= 0;
-  missing.clear();
-  if (std::all_of(ok.begin(), ok.end(), [](char v) { return v != 0; })) return tris;
   // Triangles at each sample: a CSR of the input, and the changed lists after flips.
   std::vector<int> offsets(static_cast<std::size_t>(t.sample_count()) + 1, 0), at(3 * tris.size());
   for (const Tri& tri : tris)
@@ -192,13 +245,10 @@ std::vector<Tri> delaunay_walls(const Triangulation& t, const TriangleMesh& surf
       }
     }
   }
-  for (std::size_t i = 0; i < tris.size(); ++i)
-    if (!ok[i]) missing.push_back(tris[i]);
-  for (int i : flipped)
-    where[static_cast<std::size_t>(i)] =
-        find_facet(t, tris[static_cast<std::size_t>(i)][0], tris[static_cast<std::size_t>(i)][1],
-                   tris[static_cast<std::size_t>(i)][2]);
-  return tris;
+  for (int i : flipped) {
+    const Tri& tri = tris[static_cast<std::size_t>(i)];
+    where[static_cast<std::size_t>(i)] = find_facet(t, tri[0], tri[1], tri[2]);
+  }
 }
 
 // Cells labelled by the exact centroid test: those around the missing triangles'
@@ -243,50 +293,20 @@ std::vector<int> exact_cells(const Triangulation& t, const std::vector<Tri>& mis
 std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface,
                               const VoronoiParams& params, VoronoiStats& stats) {
   const std::size_t nc = t.cell_vertex.size();
-  std::vector<char> label(nc, kUnknown);
-  std::vector<unsigned char> wall(nc, 0);  // bit i: facet opposite vertex i is a surface triangle
-  std::vector<char> contradictory(nc, 0);
+  std::vector<Tri> tris = internal_triangles(t, surface);
+  std::vector<std::pair<int, int>> where = locate_facets(t, tris);
+  if (std::any_of(where.begin(), where.end(), [](const auto& w) { return w.first < 0; }))
+    flip_to_delaunay(t, tris, where);
+  WallScan scan = scan_walls(t, tris, std::move(where));
   std::vector<Tri> missing;
-  std::vector<std::pair<int, int>> where;
-  const std::vector<Tri> walls = delaunay_walls(t, surface, missing, where);
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    if (scan.where[i].first < 0) missing.push_back(tris[i]);
   stats.missing_surface_triangles = static_cast<int>(missing.size());
-
-  // Per wall (in parallel): which side is outside, and the other cell's local facet; then
-  // the labels in wall order.
-  std::vector<std::pair<char, int>> side_of(walls.size(), {0, -1});
-  tbb::parallel_for(std::size_t{0}, walls.size(), [&](std::size_t w) {
-    const auto [cell, l] = where[w];
-    if (cell < 0) return;  // still missing after the flips
-    const Tri& tri = walls[w];
-    const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
-    // The triangle is counter-clockwise seen from outside: a positive orientation of
-    // (a, b, c, d) puts d on the outer side, so `cell` is then outside.
-    const bool cell_outside =
-        CGAL::orientation(
-            pt(t, tri[0]), pt(t, tri[1]), pt(t, tri[2]),
-            pt(t, t.cell_vertex[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)])) ==
-        CGAL::POSITIVE;
-    side_of[w] = {cell_outside ? char{1} : char{0}, other < 0 ? -1 : t.mirror(other, cell)};
-  });
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    const auto [cell, l] = where[w];
-    if (cell < 0) continue;
-    const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
-    const bool cell_outside = side_of[w].first != 0;
-    const std::array<std::tuple<int, char, int>, 2> sides{
-        {{cell, cell_outside ? kOut : kIn, l},
-         {other, cell_outside ? kIn : kOut, side_of[w].second}}};
-    for (const auto& [side, lab, local] : sides) {
-      if (side < 0) continue;
-      const auto idx = static_cast<std::size_t>(side);
-      wall[idx] |= static_cast<unsigned char>(1u << local);
-      if (label[idx] != kUnknown && label[idx] != lab) contradictory[idx] = 1;
-      label[idx] = lab;
-    }
-  }
+  std::vector<char>& label = scan.label;
+  const std::vector<unsigned char>& wall = scan.wall;
   // Exact labels around surface triangles missing from the triangulation (and for cells
   // whose walls disagree): the flood fill would leak through the gap.
-  const std::vector<int> exact = exact_cells(t, missing, params.repair_rings, contradictory);
+  const std::vector<int> exact = exact_cells(t, missing, params.repair_rings, scan.contradictory);
   if (!exact.empty()) {
     const InsideTest inside(surface);
     for (int i : exact) {

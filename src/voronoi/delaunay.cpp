@@ -3,10 +3,12 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
 #include "core/error.hpp"
@@ -37,49 +39,109 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
                      std::to_string(kMaxSamples) +
                      " supported: use a coarser surface (--edge, in mm)");
   Triangulation t;
-  t.point.resize(static_cast<std::size_t>(n));
+  std::vector<Vec3> given(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i)
-    t.point[static_cast<std::size_t>(i)] = {surface.vertices(i, 0), surface.vertices(i, 1),
-                                            surface.vertices(i, 2)};
-  std::vector<int> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  tbb::parallel_sort(order.begin(), order.end(), [&](int a, int b) {
-    return t.point[static_cast<std::size_t>(a)] < t.point[static_cast<std::size_t>(b)];
-  });
-  t.rank.resize(static_cast<std::size_t>(n));
-  for (std::size_t r = 0; r < order.size(); ++r)
-    t.rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
-  std::vector<Delaunay::Cell_handle> cells;
-  {
-    Delaunay dt;
+    given[static_cast<std::size_t>(i)] = {surface.vertices(i, 0), surface.vertices(i, 1),
+                                          surface.vertices(i, 2)};
+  // The lexicographic ranks while CGAL inserts: only the centres need them.
+  std::vector<int> rank(static_cast<std::size_t>(n));
+  auto ranks = [&] {
+    std::vector<int> order(static_cast<std::size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    tbb::parallel_sort(order.begin(), order.end(), [&](int a, int b) {
+      return given[static_cast<std::size_t>(a)] < given[static_cast<std::size_t>(b)];
+    });
+    for (std::size_t r = 0; r < order.size(); ++r)
+      rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
+  };
+  auto dt = std::make_unique<Delaunay>();
+  auto triangulate = [&] {
     std::vector<std::pair<Point, int>> pts;
     pts.reserve(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < t.point.size(); ++i)
-      pts.emplace_back(to_point(t.point[i]), static_cast<int>(i));
+    for (std::size_t i = 0; i < given.size(); ++i)
+      pts.emplace_back(to_point(given[i]), static_cast<int>(i));
     // Range insertion sorts spatially; CGAL's symbolic perturbation makes the triangulation
     // of cospherical points independent of the insertion order.
-    dt.insert(pts.begin(), pts.end());
-    if (dt.dimension() < 3) throw InputError("the surface samples are coplanar: there is no solid");
-    if (static_cast<Eigen::Index>(dt.number_of_vertices()) != n)
-      throw InputError("the surface has " +
-                       std::to_string(n - static_cast<Eigen::Index>(dt.number_of_vertices())) +
-                       " coincident samples");
-    cells.reserve(dt.number_of_finite_cells());
-    for (Delaunay::Cell_handle c : dt.all_cell_handles()) {
-      c->info() = dt.is_infinite(c) ? -1 : static_cast<int>(cells.size());
-      if (c->info() >= 0) cells.push_back(c);
+    dt->insert(pts.begin(), pts.end());
+  };
+  tbb::parallel_invoke(ranks, triangulate);
+  if (dt->dimension() < 3) throw InputError("the surface samples are coplanar: there is no solid");
+  if (static_cast<Eigen::Index>(dt->number_of_vertices()) != n)
+    throw InputError("the surface has " +
+                     std::to_string(n - static_cast<Eigen::Index>(dt->number_of_vertices())) +
+                     " coincident samples");
+  // Samples renumbered in CGAL's insertion order (a spatial, Hilbert order: CGAL stores the
+  // vertices in the order it inserted them), and cells sorted by their first sample in that
+  // order (CGAL reuses freed cells in any order). Things near each other in space are then
+  // near each other in memory, which every later pass over the arrays gains from; nothing
+  // downstream depends on either order.
+  t.original.resize(static_cast<std::size_t>(n));
+  t.internal.resize(static_cast<std::size_t>(n));
+  t.point.resize(static_cast<std::size_t>(n));
+  t.rank.resize(static_cast<std::size_t>(n));
+  {
+    int k = 0;
+    for (Delaunay::Vertex_handle v : dt->finite_vertex_handles()) {
+      const auto i = static_cast<std::size_t>(v->info()), ki = static_cast<std::size_t>(k);
+      t.original[ki] = v->info();
+      t.internal[i] = k;
+      t.point[ki] = given[i];
+      t.rank[ki] = rank[i];
+      v->info() = k++;
     }
-    t.cell_vertex.resize(cells.size());
-    t.cell_neighbor.resize(cells.size());
-    tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t i) {
-      const Delaunay::Cell_handle c = cells[i];
-      for (int k = 0; k < 4; ++k) {
-        t.cell_vertex[i][static_cast<std::size_t>(k)] = c->vertex(k)->info();
-        t.cell_neighbor[i][static_cast<std::size_t>(k)] = c->neighbor(k)->info();  // -1: infinite
-      }
-    });
-  }  // the CGAL triangulation is no longer needed
+  }
+  std::vector<Delaunay::Cell_handle> finite;
+  finite.reserve(dt->number_of_finite_cells());
+  std::vector<int> first_offsets(static_cast<std::size_t>(n) + 1, 0), first;
+  first.reserve(dt->number_of_finite_cells());
+  for (Delaunay::Cell_handle c : dt->all_cell_handles()) {
+    c->info() = -1;
+    if (dt->is_infinite(c)) continue;
+    const int m = std::min(std::min(c->vertex(0)->info(), c->vertex(1)->info()),
+                           std::min(c->vertex(2)->info(), c->vertex(3)->info()));
+    finite.push_back(c);
+    first.push_back(m);
+    ++first_offsets[static_cast<std::size_t>(m) + 1];
+  }
+  std::partial_sum(first_offsets.begin(), first_offsets.end(), first_offsets.begin());
+  std::vector<Delaunay::Cell_handle> cells(finite.size());
+  for (std::size_t i = 0; i < finite.size(); ++i) {
+    const int pos = first_offsets[static_cast<std::size_t>(first[i])]++;
+    finite[i]->info() = pos;
+    cells[static_cast<std::size_t>(pos)] = finite[i];
+  }
+  finite = {};
+  t.cell_vertex.resize(cells.size());
+  t.cell_neighbor.resize(cells.size());
+  tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t i) {
+    const Delaunay::Cell_handle c = cells[i];
+    for (int k = 0; k < 4; ++k) {
+      t.cell_vertex[i][static_cast<std::size_t>(k)] = c->vertex(k)->info();
+      t.cell_neighbor[i][static_cast<std::size_t>(k)] = c->neighbor(k)->info();  // -1: infinite
+    }
+  });
+  cells = {};
+  // CGAL's triangulation is no longer needed: freed while the cells at each sample are listed.
+  const std::size_t nc = t.cell_vertex.size();
+  tbb::parallel_invoke(
+      [&] { dt.reset(); },
+      [&] {
+        t.vertex_cell_offsets.assign(static_cast<std::size_t>(n) + 1, 0);
+        for (const auto& cv : t.cell_vertex)
+          for (int s : cv) ++t.vertex_cell_offsets[static_cast<std::size_t>(s) + 1];
+        std::partial_sum(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end(),
+                         t.vertex_cell_offsets.begin());
+        t.vertex_cells.resize(4 * nc);
+        std::vector<int> fill(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end() - 1);
+        for (std::size_t c = 0; c < nc; ++c)
+          for (int s : t.cell_vertex[c])
+            t.vertex_cells[static_cast<std::size_t>(fill[static_cast<std::size_t>(s)]++)] =
+                static_cast<int>(c);
+      });
+  return t;
+}
 
+void circumcentres(Triangulation& t) {
   const std::size_t nc = t.cell_vertex.size();
   t.centre.resize(nc);
   t.radius.resize(nc);
@@ -97,19 +159,6 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
     t.centre[i] = {c.x(), c.y(), c.z()};
     t.radius[i] = std::sqrt(CGAL::squared_distance(c, p0));
   });
-
-  t.vertex_cell_offsets.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (const auto& cv : t.cell_vertex)
-    for (int s : cv) ++t.vertex_cell_offsets[static_cast<std::size_t>(s) + 1];
-  std::partial_sum(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end(),
-                   t.vertex_cell_offsets.begin());
-  t.vertex_cells.resize(4 * nc);
-  std::vector<int> fill(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end() - 1);
-  for (std::size_t c = 0; c < nc; ++c)
-    for (int s : t.cell_vertex[c])
-      t.vertex_cells[static_cast<std::size_t>(fill[static_cast<std::size_t>(s)]++)] =
-          static_cast<int>(c);
-  return t;
 }
 
 std::pair<int, int> find_facet(const Triangulation& t, int a, int b, int c) {

@@ -13,7 +13,12 @@ namespace rvmedial::detail {
 
 using Vec3 = std::array<double, 3>;
 
+// Samples are numbered internally in CGAL's insertion order (spatially coherent), not the
+// surface's: original[s] is internal sample s's vertex index in the surface, internal[i]
+// the other way. Everything below uses internal numbers; the stage's output the surface's.
 struct Triangulation {
+  std::vector<int> original;
+  std::vector<int> internal;
   std::vector<Vec3> point;  // per sample, mm
   // Per sample: its place in the lexicographic (x, y, z) order of the points. Keys built
   // from ranks order things by the points themselves, so that shuffled samples give the
@@ -24,8 +29,8 @@ struct Triangulation {
   // the convex hull.
   std::vector<std::array<int, 4>> cell_vertex;
   std::vector<std::array<int, 4>> cell_neighbor;
-  std::vector<Vec3> centre;    // circumcentre per cell, mm
-  std::vector<double> radius;  // circumradius per cell, mm
+  std::vector<Vec3> centre;    // circumcentre per cell, mm (circumcentres())
+  std::vector<double> radius;  // circumradius per cell, mm (circumcentres())
   // Cells at each sample: vertex_cells[vertex_cell_offsets[s] .. vertex_cell_offsets[s+1]).
   std::vector<int> vertex_cell_offsets;
   std::vector<int> vertex_cells;
@@ -44,8 +49,12 @@ struct Triangulation {
 // Samples are limited to 2^21 so that three or four ranks pack into one 64-bit key.
 constexpr int kMaxSamples = 1 << 21;
 
-// Delaunay triangulation of the mesh vertices (CGAL, exact predicates), as flat arrays.
+// Delaunay triangulation of the mesh vertices (CGAL, exact predicates), as flat arrays:
+// everything but the centres and radii.
 Triangulation build_triangulation(const TriangleMesh& surface);
+
+// Fills t.centre and t.radius.
+void circumcentres(Triangulation& t);
 
 // A cell having triangle (a, b, c) as a facet, and that facet's local index; (-1, -1) when
 // the triangle is not a Delaunay facet.

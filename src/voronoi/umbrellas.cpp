@@ -47,11 +47,11 @@ std::vector<Eigen::Vector3d> inner_poles(const Triangulation& t, const std::vect
     }
     if (best_cell < 0) {  // no inside cell at p: cannot happen for a closed surface
       axis[static_cast<std::size_t>(s)] = Eigen::Vector3d::UnitZ();
-      out.inner_pole.row(s) = p.transpose();
+      out.inner_pole.row(t.original[static_cast<std::size_t>(s)]) = p.transpose();
       return;
     }
     const Eigen::Vector3d pole = vec(t.centre[static_cast<std::size_t>(best_cell)]);
-    out.inner_pole.row(s) = pole.transpose();
+    out.inner_pole.row(t.original[static_cast<std::size_t>(s)]) = pole.transpose();
     axis[static_cast<std::size_t>(s)] = (pole - p).normalized();
   });
   return axis;
@@ -173,10 +173,13 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
       }
     }
   };
+  // Written in the surface's sample order (each task's samples are still its own).
+  auto original = [&](int s) {
+    return static_cast<std::size_t>(t.original[static_cast<std::size_t>(s)]);
+  };
   out.umbrella_offsets.assign(static_cast<std::size_t>(ns) + 1, 0);
   in_parallel([&](int lo, int hi) {
-    for_each_umbrella_facet(
-        lo, hi, [&](int s, int) { ++out.umbrella_offsets[static_cast<std::size_t>(s) + 1]; });
+    for_each_umbrella_facet(lo, hi, [&](int s, int) { ++out.umbrella_offsets[original(s) + 1]; });
   });
   std::partial_sum(out.umbrella_offsets.begin(), out.umbrella_offsets.end(),
                    out.umbrella_offsets.begin());
@@ -185,9 +188,9 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
   std::vector<int> fill(out.umbrella_offsets.begin(), out.umbrella_offsets.end() - 1);
   in_parallel([&](int lo, int hi) {
     for_each_umbrella_facet(lo, hi, [&](int s, int slot) {
-      out.umbrella_normals.row(fill[static_cast<std::size_t>(s)]++) =
+      out.umbrella_normals.row(fill[original(s)]++) =
           facet_normal[static_cast<std::size_t>(slot)].transpose();
-      double& radius = out.umbrella_radius[static_cast<std::size_t>(s)];
+      double& radius = out.umbrella_radius[original(s)];
       radius = std::max(radius, facet_radius[static_cast<std::size_t>(slot)]);
     });
   });

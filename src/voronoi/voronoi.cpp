@@ -5,6 +5,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
@@ -63,9 +64,8 @@ int reposition_slivers(Triangulation& t, const std::vector<char>& inside) {
     return Eigen::Vector3d(p[0], p[1], p[2]);
   };
   std::vector<char> bad(static_cast<std::size_t>(t.cell_count()), 0);
-  std::vector<int> fix;
-  for (int c = 0; c < t.cell_count(); ++c) {
-    if (!inside[static_cast<std::size_t>(c)]) continue;
+  tbb::parallel_for(0, t.cell_count(), [&](int c) {
+    if (!inside[static_cast<std::size_t>(c)]) return;
     const auto& v = t.cell_vertex[static_cast<std::size_t>(c)];
     const Eigen::Vector3d a = vec(v[0]), b = vec(v[1]), d = vec(v[2]), e = vec(v[3]);
     double longest = 0;
@@ -75,11 +75,12 @@ int reposition_slivers(Triangulation& t, const std::vector<char>& inside) {
     const Vec3& x = t.centre[static_cast<std::size_t>(c)];
     if (volume6 < 1e-12 * longest * longest * longest || !std::isfinite(x[0]) ||
         !std::isfinite(x[1]) || !std::isfinite(x[2]) ||
-        !(t.radius[static_cast<std::size_t>(c)] <= limit)) {
+        !(t.radius[static_cast<std::size_t>(c)] <= limit))
       bad[static_cast<std::size_t>(c)] = 1;
-      fix.push_back(c);
-    }
-  }
+  });
+  std::vector<int> fix;
+  for (int c = 0; c < t.cell_count(); ++c)
+    if (bad[static_cast<std::size_t>(c)]) fix.push_back(c);
   for (std::vector<int> left = fix; !left.empty();) {
     std::vector<std::pair<int, Vec3>> moved;
     std::vector<int> still;
@@ -278,11 +279,13 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
             if (!facet_ring(t, vertex, c, e, ring)) continue;
             const int p = cv[static_cast<std::size_t>(kEdgeEnds[e][0])],
                       q = cv[static_cast<std::size_t>(kEdgeEnds[e][1])];
+            const int op = t.original[static_cast<std::size_t>(p)],
+                      oq = t.original[static_cast<std::size_t>(q)];
             const auto ra = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(p)]),
                        rb = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(q)]);
             const int size = ring.size() >= 3 ? static_cast<int>(ring.size()) : 0;
             part.found.push_back({(std::min(ra, rb) << 32) | std::max(ra, rb),
-                                  {std::min(p, q), std::max(p, q)},
+                                  {std::min(op, oq), std::max(op, oq)},
                                   size,
                                   part.rings.size(),
                                   nullptr});
@@ -361,39 +364,57 @@ std::vector<std::array<int, 2>> voronoi_edges(const Triangulation& t,
 
 InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
   if (params.repair_rings < 1) throw ParameterError("repair rings must be >= 1");
-  const auto start = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const auto start = Clock::now();
   Triangulation t = build_triangulation(surface);
   InnerVoronoi out;
   out.stats.delaunay_vertices = t.sample_count();
   out.stats.delaunay_cells = t.cell_count();
-  out.stats.delaunay_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  auto lap = [&, last = std::chrono::steady_clock::now()](double& slot) mutable {
-    const auto now = std::chrono::steady_clock::now();
-    slot = std::chrono::duration<double>(now - last).count();
-    last = now;
-  };
-  const std::vector<char> inside = label_cells(t, surface, params, out.stats);
-  lap(out.stats.labels_seconds);
+  out.stats.delaunay_seconds = seconds_since(start);
+  // Independent passes run side by side, so that one's sequential steps leave no core idle:
+  // the labels with the circumcentres, then the Voronoi vertices and facets with the poles
+  // and umbrellas. Each stage's time is its own wall time.
+  std::vector<char> inside;
+  const auto labels_start = Clock::now();
+  tbb::parallel_invoke(
+      [&] {
+        inside = label_cells(t, surface, params, out.stats);
+        out.stats.labels_seconds = seconds_since(labels_start);
+      },
+      [&] { circumcentres(t); });
   out.stats.repositioned_cells = reposition_slivers(t, inside);
-  std::vector<int> representative;
-  const std::vector<int> vertex = merge_cospherical(t, inside, out.stats, representative);
-  out.vertices.resize(static_cast<Eigen::Index>(representative.size()), 3);
-  out.radius.resize(representative.size());
-  out.vertex_samples.resize(representative.size());
-  for (std::size_t v = 0; v < representative.size(); ++v) {
-    const auto cell = static_cast<std::size_t>(representative[v]);
-    for (int k = 0; k < 3; ++k)
-      out.vertices(static_cast<Eigen::Index>(v), k) = t.centre[cell][static_cast<std::size_t>(k)];
-    out.radius[v] = t.radius[cell];
-    out.vertex_samples[v] = t.cell_vertex[cell];
-  }
-  lap(out.stats.merge_seconds);
-  inner_facets(t, vertex, out);
-  out.edges = voronoi_edges(t, vertex, static_cast<int>(representative.size()));
-  lap(out.stats.facets_seconds);
-  poles_and_umbrellas(t, inside, out);
-  lap(out.stats.umbrella_seconds);
+  auto vertices_and_facets = [&] {
+    const auto merge_start = Clock::now();
+    std::vector<int> representative;
+    const std::vector<int> vertex = merge_cospherical(t, inside, out.stats, representative);
+    out.vertices.resize(static_cast<Eigen::Index>(representative.size()), 3);
+    out.radius.resize(representative.size());
+    out.vertex_samples.resize(representative.size());
+    tbb::parallel_for(std::size_t{0}, representative.size(), [&](std::size_t v) {
+      const auto cell = static_cast<std::size_t>(representative[v]);
+      for (int k = 0; k < 3; ++k)
+        out.vertices(static_cast<Eigen::Index>(v), k) = t.centre[cell][static_cast<std::size_t>(k)];
+      out.radius[v] = t.radius[cell];
+      for (int k = 0; k < 4; ++k)
+        out.vertex_samples[v][static_cast<std::size_t>(k)] =
+            t.original[static_cast<std::size_t>(t.cell_vertex[cell][static_cast<std::size_t>(k)])];
+    });
+    out.stats.merge_seconds = seconds_since(merge_start);
+    const auto facets_start = Clock::now();
+    tbb::parallel_invoke(
+        [&] { inner_facets(t, vertex, out); },
+        [&] { out.edges = voronoi_edges(t, vertex, static_cast<int>(representative.size())); });
+    out.stats.facets_seconds = seconds_since(facets_start);
+  };
+  auto umbrellas = [&] {
+    const auto umbrella_start = Clock::now();
+    poles_and_umbrellas(t, inside, out);
+    out.stats.umbrella_seconds = seconds_since(umbrella_start);
+  };
+  tbb::parallel_invoke(vertices_and_facets, umbrellas);
   return out;
 }
 

@@ -120,16 +120,26 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
   auto has_facet = [&](int c, int f) {
     return ((in_umbrella[static_cast<std::size_t>(c)] >> (3 * f)) & 7u) != 0;
   };
-  std::vector<int> first_facet(static_cast<std::size_t>(nc) + 1, 0);
+  // Per cell, its umbrella facets' slots and its (sample, facet) memberships' slots.
+  std::vector<int> first_facet(static_cast<std::size_t>(nc) + 1, 0),
+      first_member(static_cast<std::size_t>(nc) + 1, 0);
   for (int c = 0; c < nc; ++c) {
     int n = 0;
     for (int f = 0; f < 4; ++f) n += has_facet(c, f);
     first_facet[static_cast<std::size_t>(c) + 1] = first_facet[static_cast<std::size_t>(c)] + n;
+    first_member[static_cast<std::size_t>(c) + 1] =
+        first_member[static_cast<std::size_t>(c)] +
+        __builtin_popcount(in_umbrella[static_cast<std::size_t>(c)]);
   }
   std::vector<Eigen::Vector3d> facet_normal(static_cast<std::size_t>(first_facet.back()));
   std::vector<double> facet_radius(facet_normal.size());
+  // (sample, facet slot) per membership, in cell order; sample -1 for a flat facet
+  // (numerically zero area), which has no plane to measure against and is left out.
+  std::vector<std::pair<int, int>> member(static_cast<std::size_t>(first_member.back()));
   tbb::parallel_for(0, nc, [&](int c) {
+    const std::uint16_t bits = in_umbrella[static_cast<std::size_t>(c)];
     int slot = first_facet[static_cast<std::size_t>(c)];
+    int m = first_member[static_cast<std::size_t>(c)];
     for (int f = 0; f < 4; ++f) {
       if (!has_facet(c, f)) continue;
       const std::array<int, 3> tri = facet_samples(t, c, f);
@@ -137,16 +147,22 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
         const Vec3& p = t.point[static_cast<std::size_t>(tri[static_cast<std::size_t>(i)])];
         return K::Point_3(p[0], p[1], p[2]);
       };
-      facet_normal[static_cast<std::size_t>(slot)] = unit_normal(t, tri);
+      const Eigen::Vector3d normal = unit_normal(t, tri);
+      facet_normal[static_cast<std::size_t>(slot)] = normal;
       facet_radius[static_cast<std::size_t>(slot)] =
           std::sqrt(CGAL::squared_radius(P(0), P(1), P(2)));
+      for (int k = 0; k < 3; ++k)
+        if (bits & (1u << (3 * f + k)))
+          member[static_cast<std::size_t>(m++)] = {
+              normal.squaredNorm() > 0 ? t.cell_vertex[static_cast<std::size_t>(c)]
+                                                      [static_cast<std::size_t>((f + 1 + k) % 4)]
+                                       : -1,
+              slot};
       ++slot;
     }
   });
-  // Scattered to the samples in cell order (streaming through the cells is faster than
-  // gathering per sample), by one task per range of samples, each streaming through every
-  // cell and writing only its own samples. A flat facet (numerically zero area) has no plane
-  // to measure against and is left out.
+  // Scattered to the samples in cell order, by one task per range of samples, each streaming
+  // through every membership and writing only its own samples.
   const int ns = t.sample_count();
   const int chunks = std::max(1, tbb::this_task_arena::max_concurrency());
   auto in_parallel = [&](auto&& body) {
@@ -156,22 +172,8 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
     });
   };
   auto for_each_umbrella_facet = [&](int lo, int hi, auto&& visit) {
-    for (int c = 0; c < nc; ++c) {
-      const std::uint16_t bits = in_umbrella[static_cast<std::size_t>(c)];
-      if (!bits) continue;
-      int slot = first_facet[static_cast<std::size_t>(c)];
-      for (int f = 0; f < 4; ++f) {
-        if (!has_facet(c, f)) continue;
-        if (facet_normal[static_cast<std::size_t>(slot)].squaredNorm() > 0)
-          for (int k = 0; k < 3; ++k)
-            if (bits & (1u << (3 * f + k))) {
-              const int s = t.cell_vertex[static_cast<std::size_t>(c)]
-                                         [static_cast<std::size_t>((f + 1 + k) % 4)];
-              if (s >= lo && s < hi) visit(s, slot);
-            }
-        ++slot;
-      }
-    }
+    for (const auto& [s, slot] : member)
+      if (s >= lo && s < hi) visit(s, slot);
   };
   // Written in the surface's sample order (each task's samples are still its own).
   auto original = [&](int s) {

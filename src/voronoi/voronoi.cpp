@@ -181,19 +181,35 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
         key[static_cast<std::size_t>(best[static_cast<std::size_t>(r)])])
       best[static_cast<std::size_t>(r)] = i;
   }
-  // Sorted as one 128-bit word: the key (84 bits) above the cell index (44 bits).
-  std::vector<u128> order;
-  order.reserve(static_cast<std::size_t>(nc));
+  // Classes sorted by their representative's key (unique: no two cells share four points):
+  // bucketed by the key's top 21 bits, the smallest point rank (a counting sort), then each
+  // small bucket sorted.
+  const int ns = t.sample_count();
+  std::vector<int> bucket(static_cast<std::size_t>(ns) + 1, 0);
+  auto top = [&](int c) {
+    return static_cast<std::size_t>(key[static_cast<std::size_t>(c)] >> 63);
+  };
   for (int i = 0; i < nc; ++i)
-    if (inside[static_cast<std::size_t>(i)] && root[static_cast<std::size_t>(i)] == i) {
-      const int b = best[static_cast<std::size_t>(i)];
-      order.push_back((key[static_cast<std::size_t>(b)] << 44) | static_cast<u128>(b));
-    }
-  tbb::parallel_sort(order.begin(), order.end());
-  representative.resize(order.size());
+    if (inside[static_cast<std::size_t>(i)] && root[static_cast<std::size_t>(i)] == i)
+      ++bucket[top(best[static_cast<std::size_t>(i)]) + 1];
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+  representative.resize(static_cast<std::size_t>(bucket.back()));
+  {
+    std::vector<int> fill(bucket.begin(), bucket.end() - 1);
+    for (int i = 0; i < nc; ++i)
+      if (inside[static_cast<std::size_t>(i)] && root[static_cast<std::size_t>(i)] == i) {
+        const int b = best[static_cast<std::size_t>(i)];
+        representative[static_cast<std::size_t>(fill[top(b)]++)] = b;
+      }
+  }
+  tbb::parallel_for(0, ns, [&](int r) {
+    std::sort(representative.begin() + bucket[static_cast<std::size_t>(r)],
+              representative.begin() + bucket[static_cast<std::size_t>(r) + 1], [&](int a, int b) {
+                return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+              });
+  });
   std::vector<int> class_id(static_cast<std::size_t>(nc), -1);
-  tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t k) {
-    representative[k] = static_cast<int>(order[k] & ((u128{1} << 44) - 1));
+  tbb::parallel_for(std::size_t{0}, representative.size(), [&](std::size_t k) {
     class_id[static_cast<std::size_t>(root[static_cast<std::size_t>(representative[k])])] =
         static_cast<int>(k);
   });
@@ -208,11 +224,13 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
 
 constexpr int kEdgeEnds[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
                                  {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+// The local edge joining local vertices i and j (kEdgeEnds' inverse).
+constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
 
 // The Voronoi polygon dual to local edge e of cell c: the vertex ids of the cells around
 // the edge, in circulation order, consecutive repeats removed, from the smallest id and in
 // the direction of its smaller neighbour. False when a cell around the edge is outside or
-// has a smaller index than c (each edge is taken from its smallest cell only).
+// has a smaller index than c (c must be the smallest cell around the edge).
 bool facet_ring(const Triangulation& t, const std::vector<int>& vertex, int c, int e,
                 std::vector<int>& ring) {
   ring.clear();
@@ -260,39 +278,46 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
     std::vector<Found> found;
     std::vector<int> rings;
   };
-  // One walk per inner edge; the rings go into per-thread buffers.
+  // One walk per inner edge, from the smallest cell around it (the walk then never meets a
+  // smaller one): a sample's cells are listed in increasing order, so for sample a the first
+  // of its cells having b > a as a vertex is the smallest cell around edge ab. The rings go
+  // into per-thread buffers.
+  const int ns = t.sample_count();
   tbb::enumerable_thread_specific<Part> parts;
-  tbb::parallel_for(
-      tbb::blocked_range<int>(0, t.cell_count()), [&](const tbb::blocked_range<int>& r) {
-        std::vector<int> ring;
-        Part& part = parts.local();
-        for (int c = r.begin(); c != r.end(); ++c) {
-          if (vertex[static_cast<std::size_t>(c)] < 0) continue;
-          const auto& nb = t.cell_neighbor[static_cast<std::size_t>(c)];
-          const auto& cv = t.cell_vertex[static_cast<std::size_t>(c)];
-          for (int e = 0; e < 6; ++e) {
-            // The two cells next to c around the edge are across the facets opposite its
-            // other two vertices: if either is smaller (or outside), c does not own the edge.
-            const int n1 = nb[static_cast<std::size_t>(kEdgeEnds[e][2])],
-                      n2 = nb[static_cast<std::size_t>(kEdgeEnds[e][3])];
-            if (n1 < c || n2 < c) continue;
-            if (!facet_ring(t, vertex, c, e, ring)) continue;
-            const int p = cv[static_cast<std::size_t>(kEdgeEnds[e][0])],
-                      q = cv[static_cast<std::size_t>(kEdgeEnds[e][1])];
-            const int op = t.original[static_cast<std::size_t>(p)],
-                      oq = t.original[static_cast<std::size_t>(q)];
-            const auto ra = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(p)]),
-                       rb = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(q)]);
-            const int size = ring.size() >= 3 ? static_cast<int>(ring.size()) : 0;
-            part.found.push_back({(std::min(ra, rb) << 32) | std::max(ra, rb),
-                                  {std::min(op, oq), std::max(op, oq)},
-                                  size,
-                                  part.rings.size(),
-                                  nullptr});
-            if (size > 0) part.rings.insert(part.rings.end(), ring.begin(), ring.end());
-          }
+  tbb::enumerable_thread_specific<std::vector<int>> seen_by(
+      [&] { return std::vector<int>(static_cast<std::size_t>(ns), -1); });
+  tbb::parallel_for(tbb::blocked_range<int>(0, ns), [&](const tbb::blocked_range<int>& r) {
+    std::vector<int> ring;
+    Part& part = parts.local();
+    std::vector<int>& seen = seen_by.local();  // seen[b] == a: edge ab is taken
+    for (int a = r.begin(); a != r.end(); ++a) {
+      for (int k = t.vertex_cell_offsets[static_cast<std::size_t>(a)];
+           k < t.vertex_cell_offsets[static_cast<std::size_t>(a) + 1]; ++k) {
+        const int c = t.vertex_cells[static_cast<std::size_t>(k)];
+        const auto& cv = t.cell_vertex[static_cast<std::size_t>(c)];
+        int ia = 0;
+        while (cv[static_cast<std::size_t>(ia)] != a) ++ia;
+        for (int j = 0; j < 4; ++j) {
+          const int b = cv[static_cast<std::size_t>(j)];
+          if (b <= a || seen[static_cast<std::size_t>(b)] == a) continue;
+          seen[static_cast<std::size_t>(b)] = a;
+          if (vertex[static_cast<std::size_t>(c)] < 0) continue;  // an outside cell on ab
+          if (!facet_ring(t, vertex, c, kEdgeOf[ia][j], ring)) continue;
+          const int oa = t.original[static_cast<std::size_t>(a)],
+                    ob = t.original[static_cast<std::size_t>(b)];
+          const auto ra = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(a)]),
+                     rb = static_cast<std::uint64_t>(t.rank[static_cast<std::size_t>(b)]);
+          const int size = ring.size() >= 3 ? static_cast<int>(ring.size()) : 0;
+          part.found.push_back({(std::min(ra, rb) << 32) | std::max(ra, rb),
+                                {std::min(oa, ob), std::max(oa, ob)},
+                                size,
+                                part.rings.size(),
+                                nullptr});
+          if (size > 0) part.rings.insert(part.rings.end(), ring.begin(), ring.end());
         }
-      });
+      }
+    }
+  });
   std::vector<Found> all;
   for (Part& part : parts) {
     for (Found& f : part.found) f.rings = &part.rings;

@@ -48,7 +48,9 @@ CollapseResult collapse(const CollapseInput& in, const std::vector<char>& remova
                         const std::vector<double>* priority) {
   const std::vector<int>& offsets = *in.ring_offsets;
   const int nf = offsets.empty() ? 0 : static_cast<int>(offsets.size()) - 1;
-  const ComplexEdges edges = complex_edges(offsets, *in.ring);
+  ComplexEdges computed;
+  if (!in.face_edges) computed = complex_edges(offsets, *in.ring);
+  const ComplexEdges& edges = in.face_edges ? *in.face_edges : computed;
   const int ne_faces = static_cast<int>(edges.ends.size());
   std::vector<std::array<int, 2>> all_edges = edges.ends;  // face edges, then bare edges
   if (in.extra_edges) {

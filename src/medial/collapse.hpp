@@ -4,6 +4,7 @@
 #include <array>
 #include <vector>
 
+#include "medial/complex_edges.hpp"
 #include "medial/medial.hpp"
 
 namespace rvmedial::detail {
@@ -15,6 +16,8 @@ struct CollapseInput {
   const std::vector<int>* ring = nullptr;
   const std::vector<std::array<int, 2>>* extra_edges = nullptr;  // smaller id first, sorted
   int vertex_count = 0;
+  // complex_edges(*ring_offsets, *ring) when the caller has it (computed otherwise).
+  const ComplexEdges* face_edges = nullptr;
 };
 
 struct CollapseResult {

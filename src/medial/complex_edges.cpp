@@ -18,7 +18,7 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
   // follow (smaller end, larger end).
   std::vector<int> corner_face(nk), lower(nk), other(nk);
   std::vector<int> offsets(static_cast<std::size_t>(nv) + 1, 0);
-  for (std::size_t f = 0; f < nf; ++f) {
+  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
     const int b = ring_offsets[f], e = ring_offsets[f + 1];
     for (int k = b; k < e; ++k) {
       const int u = ring[static_cast<std::size_t>(k)],
@@ -26,9 +26,9 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
       corner_face[static_cast<std::size_t>(k)] = static_cast<int>(f);
       lower[static_cast<std::size_t>(k)] = std::min(u, w);
       other[static_cast<std::size_t>(k)] = std::max(u, w);
-      ++offsets[static_cast<std::size_t>(std::min(u, w)) + 1];
     }
-  }
+  });
+  for (int v : lower) ++offsets[static_cast<std::size_t>(v) + 1];
   std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
   std::vector<int> sorted(nk);
   {

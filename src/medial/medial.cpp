@@ -1,6 +1,7 @@
 #include "medial/medial.hpp"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,21 +27,11 @@ bool steep_at(const InnerVoronoi& v, int p, const Eigen::Vector3d& u, double sin
   return true;
 }
 
-}  // namespace
-
-MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
-                     const MedialParams& params) {
-  if (!(params.theta_deg > 0 && params.theta_deg < 90))
-    throw ParameterError("theta must be between 0 and 90 degrees");
-  if (!(params.rho > 0)) throw ParameterError("rho must be > 0");
-  const int nf = v.facet_count();
+// 1 chosen by the angle condition, 2 by the ratio condition only, 0 not chosen, per facet.
+void select(const InnerVoronoi& v, const TriangleMesh& surface, const MedialParams& params,
+            std::vector<char>& chosen) {
   const double sin_theta = std::sin(params.theta_deg * M_PI / 180.0);
-  MedialStats stats;
-  stats.inner_facets = nf;
-
-  // 1 chosen by the angle condition, 2 by the ratio condition only, 0 not chosen.
-  std::vector<char> chosen(static_cast<std::size_t>(nf), 0);
-  tbb::parallel_for(0, nf, [&](int f) {
+  tbb::parallel_for(0, v.facet_count(), [&](int f) {
     const auto [p, q] = v.generators[static_cast<std::size_t>(f)];
     const Eigen::Vector3d d =
         surface.vertices.row(q).transpose() - surface.vertices.row(p).transpose();
@@ -52,6 +43,25 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
              len > params.rho * v.umbrella_radius[static_cast<std::size_t>(q)])
       chosen[static_cast<std::size_t>(f)] = 2;
   });
+}
+
+}  // namespace
+
+MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
+                     const MedialParams& params) {
+  if (!(params.theta_deg > 0 && params.theta_deg < 90))
+    throw ParameterError("theta must be between 0 and 90 degrees");
+  if (!(params.rho > 0)) throw ParameterError("rho must be > 0");
+  const int nf = v.facet_count();
+  MedialStats stats;
+  stats.inner_facets = nf;
+
+  // The facets chosen, and the complex's edges (for the peel) meanwhile: they do not depend on the
+  // choice.
+  std::vector<char> chosen(static_cast<std::size_t>(nf), 0);
+  detail::ComplexEdges face_edges;
+  tbb::parallel_invoke([&] { face_edges = detail::complex_edges(v.ring_offsets, v.ring); },
+                       [&] { select(v, surface, params, chosen); });
   stats.chosen_angle = static_cast<int>(std::count(chosen.begin(), chosen.end(), 1));
   stats.chosen_ratio = static_cast<int>(std::count(chosen.begin(), chosen.end(), 2));
   for (char& c : chosen) c = c != 0;
@@ -63,7 +73,8 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
   std::vector<char> removable(chosen.size());
   for (std::size_t f = 0; f < chosen.size(); ++f) removable[f] = !chosen[f];
   const detail::CollapseResult kept = detail::collapse(
-      {&v.ring_offsets, &v.ring, &v.edges, static_cast<int>(v.vertices.rows())}, removable);
+      {&v.ring_offsets, &v.ring, &v.edges, static_cast<int>(v.vertices.rows()), &face_edges},
+      removable);
   MedialComplex out = detail::extract(
       {&v.vertices, &v.radius, &v.vertex_samples, &v.ring_offsets, &v.ring, &v.generators, &chosen},
       kept);

@@ -1,13 +1,15 @@
 // Google Benchmark of the medial stage (Delaunay + labels + poles + umbrellas + selection +
 // peel: voronoi() then medial()) against CGAL's bare Delaunay triangulation of the same
 // samples, on ellipsoid surfaces (40 x 25 x 15 mm) of about 20k, 50k, 100k and 200k samples.
-// The ratio medial / Delaunay per size is the figure to watch; scripts/bench-medial.sh runs
-// each size in its own process and reports peak memory too.
+// The ratio medial / Delaunay per size is the figure to watch (BM_MedialOverDelaunay times
+// the two side by side); scripts/bench-medial.sh runs each size in its own process and
+// reports peak memory too.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -64,6 +66,40 @@ void BM_MedialStage(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
 
+// The two side by side: each iteration runs the bare Delaunay and then the medial stage on
+// the same samples, so that the ratio is not skewed by the machine's speed drifting between
+// two separately timed benchmarks (on a shared VM it drifts by 15-25 %). Reports both
+// times and the ratio of their sums; the iteration time is the medial stage's.
+void BM_MedialOverDelaunay(benchmark::State& state) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Clock = std::chrono::steady_clock;
+  const TriangleMesh& s = ellipsoid(static_cast<int>(state.range(0)));
+  std::vector<K::Point_3> pts;
+  for (Eigen::Index i = 0; i < s.vertices.rows(); ++i)
+    pts.emplace_back(s.vertices(i, 0), s.vertices(i, 1), s.vertices(i, 2));
+  double bare = 0, stage = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    {
+      CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
+      benchmark::DoNotOptimize(dt.number_of_cells());
+    }
+    const auto t1 = Clock::now();
+    const InnerVoronoi v = voronoi(s);
+    benchmark::DoNotOptimize(medial(v, s).face_count());
+    const auto t2 = Clock::now();
+    bare += std::chrono::duration<double>(t1 - t0).count();
+    stage += std::chrono::duration<double>(t2 - t1).count();
+    state.SetIterationTime(std::chrono::duration<double>(t2 - t1).count());
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["delaunay_ms"] = 1000 * bare / n;
+  state.counters["medial_ms"] = 1000 * stage / n;
+  state.counters["ratio"] = stage / bare;
+  state.counters["samples"] = static_cast<double>(s.vertices.rows());
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+}
+
 // The scaffold stage (pruning, classes, junctions, curves, sheets) on the medial stage's
 // output; its time against BM_MedialStage's, and per medial-axis face.
 void BM_Scaffold(benchmark::State& state) {
@@ -88,6 +124,13 @@ BENCHMARK(BM_MedialStage)
     ->Arg(50000)
     ->Arg(100000)
     ->Arg(200000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MedialOverDelaunay)
+    ->Arg(20000)
+    ->Arg(50000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaffold)
     ->Arg(20000)

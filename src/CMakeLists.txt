@@ -61,3 +61,7 @@ add_executable(rvmedial
 )
 target_link_libraries(rvmedial PRIVATE rvmedial_lib CLI11::CLI11)
 set_target_properties(rvmedial PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# CGAL's parallel spatial sort (before the Delaunay insertion) needs its TBB switch; only
+# this file uses it, so the rest of CGAL stays as it is.
+set_source_files_properties(voronoi/delaunay.cpp PROPERTIES COMPILE_DEFINITIONS
+                            CGAL_LINKED_WITH_TBB)

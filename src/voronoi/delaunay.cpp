@@ -1,7 +1,10 @@
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/parallel_sort.h>
@@ -10,6 +13,8 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
+
+#include <Eigen/Geometry>
 
 #include "core/error.hpp"
 #include "voronoi/delaunay_detail.hpp"
@@ -56,13 +61,24 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
   };
   auto dt = std::make_unique<Delaunay>();
   auto triangulate = [&] {
-    std::vector<std::pair<Point, int>> pts;
-    pts.reserve(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < given.size(); ++i)
-      pts.emplace_back(to_point(given[i]), static_cast<int>(i));
-    // Range insertion sorts spatially; CGAL's symbolic perturbation makes the triangulation
-    // of cospherical points independent of the insertion order.
-    dt->insert(pts.begin(), pts.end());
+    // CGAL's own range insertion, with its spatial sort run in parallel: sorted the same way
+    // (multiscale Hilbert order), then inserted one by one, each next to the last.
+    // CGAL's symbolic perturbation makes the triangulation of cospherical points independent
+    // of the insertion order.
+    std::vector<Point> pts(given.size());
+    for (std::size_t i = 0; i < given.size(); ++i) pts[i] = to_point(given[i]);
+    std::vector<std::size_t> order(given.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    using Pmap = CGAL::Pointer_property_map<Point>::type;
+    CGAL::spatial_sort<CGAL::Parallel_tag>(
+        order.begin(), order.end(),
+        CGAL::Spatial_sort_traits_adapter_3<K, Pmap>(CGAL::make_property_map(pts)));
+    Delaunay::Cell_handle hint;
+    for (std::size_t i : order) {
+      const Delaunay::Vertex_handle v = dt->insert(pts[i], hint);
+      v->info() = static_cast<int>(i);
+      hint = v->cell();
+    }
   };
   tbb::parallel_invoke(ranks, triangulate);
   if (dt->dimension() < 3) throw InputError("the surface samples are coplanar: there is no solid");
@@ -145,6 +161,18 @@ void circumcentres(Triangulation& t) {
   const std::size_t nc = t.cell_vertex.size();
   t.centre.resize(nc);
   t.radius.resize(nc);
+  t.unsound.resize(nc);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const Vec3& p : t.point)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[static_cast<std::size_t>(k)]);
+      hi[k] = std::max(hi[k], p[static_cast<std::size_t>(k)]);
+    }
+  const double limit = 0.5 * (hi - lo).norm();
+  auto vec = [&](int s) {
+    const Vec3& p = t.point[static_cast<std::size_t>(s)];
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
   tbb::parallel_for(std::size_t{0}, nc, [&](std::size_t i) {
     // Points in lexicographic order, so that the rounding of the construction does not
     // depend on the order CGAL stores them in (shuffled input gives identical output).
@@ -158,6 +186,14 @@ void circumcentres(Triangulation& t) {
                                        to_point(t.point[static_cast<std::size_t>(v[3])]));
     t.centre[i] = {c.x(), c.y(), c.z()};
     t.radius[i] = std::sqrt(CGAL::squared_distance(c, p0));
+    const auto& cv = t.cell_vertex[i];
+    const Eigen::Vector3d a = vec(cv[0]), b = vec(cv[1]), d = vec(cv[2]), e = vec(cv[3]);
+    const double longest =
+        std::sqrt(std::max({(a - b).squaredNorm(), (a - d).squaredNorm(), (a - e).squaredNorm(),
+                            (b - d).squaredNorm(), (b - e).squaredNorm(), (d - e).squaredNorm()}));
+    const double volume6 = std::abs((b - a).cross(d - a).dot(e - a));
+    t.unsound[i] = volume6 < 1e-12 * longest * longest * longest || !std::isfinite(c.x()) ||
+                   !std::isfinite(c.y()) || !std::isfinite(c.z()) || !(t.radius[i] <= limit);
   });
 }
 

@@ -31,6 +31,10 @@ struct Triangulation {
   std::vector<std::array<int, 4>> cell_neighbor;
   std::vector<Vec3> centre;    // circumcentre per cell, mm (circumcentres())
   std::vector<double> radius;  // circumradius per cell, mm (circumcentres())
+  // Per cell (circumcentres()): its circumcentre cannot be trusted: numerically flat (volume
+  // below 1e-12 of the cube of the longest edge), not finite, or a radius above half the
+  // samples' bounding-box diagonal, which no inner ball can have.
+  std::vector<char> unsound;
   // Cells at each sample: vertex_cells[vertex_cell_offsets[s] .. vertex_cell_offsets[s+1]).
   std::vector<int> vertex_cell_offsets;
   std::vector<int> vertex_cells;

@@ -45,39 +45,18 @@ u128 cell_key(const Triangulation& t, int c) {
 
 // An inside cell whose four points are numerically coplanar (grid-aligned samples on two
 // faces of a box: a rectangle, which is also concyclic) has an ill-defined circumcentre that
-// rounding throws anywhere, though its neighbours' are sound. Such cells (volume below 1e-12
-// of the cube of their longest edge, a centre that is not finite, or a radius above half the
-// samples' bounding-box diagonal, which no inner ball can have) get the mean of their sound
-// inside neighbours' centres (sorted, so that the rounding is canonical), in rounds so that
-// runs of them are filled from their ends; a cell with no sound inside cell near it keeps
-// its centroid. The topology is unchanged; the radius is the mean distance to the four points.
+// rounding throws anywhere, though its neighbours' are sound. Such cells (t.unsound, see
+// circumcentres()) get the mean of their sound inside neighbours' centres (sorted, so that the
+// rounding is canonical), in rounds so that runs of them are filled from their ends; a cell with no
+// sound inside cell near it keeps its centroid. The topology is unchanged; the radius is the mean
+// distance to the four points.
 int reposition_slivers(Triangulation& t, const std::vector<char>& inside) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (const Vec3& p : t.point)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[static_cast<std::size_t>(k)]);
-      hi[k] = std::max(hi[k], p[static_cast<std::size_t>(k)]);
-    }
-  const double limit = 0.5 * (hi - lo).norm();
   auto vec = [&](int s) {
     const Vec3& p = t.point[static_cast<std::size_t>(s)];
     return Eigen::Vector3d(p[0], p[1], p[2]);
   };
-  std::vector<char> bad(static_cast<std::size_t>(t.cell_count()), 0);
-  tbb::parallel_for(0, t.cell_count(), [&](int c) {
-    if (!inside[static_cast<std::size_t>(c)]) return;
-    const auto& v = t.cell_vertex[static_cast<std::size_t>(c)];
-    const Eigen::Vector3d a = vec(v[0]), b = vec(v[1]), d = vec(v[2]), e = vec(v[3]);
-    double longest = 0;
-    for (const Eigen::Vector3d& x : {a, b, d, e})
-      for (const Eigen::Vector3d& y : {a, b, d, e}) longest = std::max(longest, (x - y).norm());
-    const double volume6 = std::abs((b - a).cross(d - a).dot(e - a));
-    const Vec3& x = t.centre[static_cast<std::size_t>(c)];
-    if (volume6 < 1e-12 * longest * longest * longest || !std::isfinite(x[0]) ||
-        !std::isfinite(x[1]) || !std::isfinite(x[2]) ||
-        !(t.radius[static_cast<std::size_t>(c)] <= limit))
-      bad[static_cast<std::size_t>(c)] = 1;
-  });
+  std::vector<char> bad(static_cast<std::size_t>(t.cell_count()));
+  for (std::size_t c = 0; c < bad.size(); ++c) bad[c] = inside[c] && t.unsound[c];
   std::vector<int> fix;
   for (int c = 0; c < t.cell_count(); ++c)
     if (bad[static_cast<std::size_t>(c)]) fix.push_back(c);

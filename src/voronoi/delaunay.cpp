@@ -106,27 +106,31 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
       v->info() = k++;
     }
   }
-  std::vector<Delaunay::Cell_handle> finite;
-  finite.reserve(dt->number_of_finite_cells());
-  std::vector<int> first_offsets(static_cast<std::size_t>(n) + 1, 0), first;
-  first.reserve(dt->number_of_finite_cells());
-  for (Delaunay::Cell_handle c : dt->all_cell_handles()) {
+  std::vector<Delaunay::Cell_handle> all;
+  all.reserve(dt->number_of_cells());
+  for (Delaunay::Cell_handle c : dt->all_cell_handles()) all.push_back(c);
+  std::vector<int> first(all.size());  // per cell: its first sample, -1 if infinite
+  const Delaunay::Vertex_handle infinite = dt->infinite_vertex();
+  tbb::parallel_for(std::size_t{0}, all.size(), [&](std::size_t i) {
+    const Delaunay::Cell_handle c = all[i];
     c->info() = -1;
-    if (dt->is_infinite(c)) continue;
-    const int m = std::min(std::min(c->vertex(0)->info(), c->vertex(1)->info()),
-                           std::min(c->vertex(2)->info(), c->vertex(3)->info()));
-    finite.push_back(c);
-    first.push_back(m);
-    ++first_offsets[static_cast<std::size_t>(m) + 1];
-  }
+    first[i] = c->has_vertex(infinite)
+                   ? -1
+                   : std::min(std::min(c->vertex(0)->info(), c->vertex(1)->info()),
+                              std::min(c->vertex(2)->info(), c->vertex(3)->info()));
+  });
+  std::vector<int> first_offsets(static_cast<std::size_t>(n) + 1, 0);
+  for (int m : first)
+    if (m >= 0) ++first_offsets[static_cast<std::size_t>(m) + 1];
   std::partial_sum(first_offsets.begin(), first_offsets.end(), first_offsets.begin());
-  std::vector<Delaunay::Cell_handle> cells(finite.size());
-  for (std::size_t i = 0; i < finite.size(); ++i) {
+  std::vector<Delaunay::Cell_handle> cells(static_cast<std::size_t>(first_offsets.back()));
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (first[i] < 0) continue;
     const int pos = first_offsets[static_cast<std::size_t>(first[i])]++;
-    finite[i]->info() = pos;
-    cells[static_cast<std::size_t>(pos)] = finite[i];
+    all[i]->info() = pos;
+    cells[static_cast<std::size_t>(pos)] = all[i];
   }
-  finite = {};
+  all = {};
   t.cell_vertex.resize(cells.size());
   t.cell_neighbor.resize(cells.size());
   tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t i) {

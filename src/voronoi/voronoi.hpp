@@ -31,11 +31,13 @@ struct VoronoiStats {
   // Of the inside region's boundary surface; both Euler figures are 0 unless it is manifold.
   int boundary_euler_characteristic = 0;
   bool boundary_manifold = false;  // the inside region's boundary is a closed 2-manifold
-  double delaunay_seconds = 0;     // time of the Delaunay triangulation alone
-  double labels_seconds = 0;       // inside/outside labels and their topology check
-  double merge_seconds = 0;        // cospherical merging
-  double facets_seconds = 0;       // inner facets and edges
-  double umbrella_seconds = 0;     // poles and umbrellas
+  // Wall time of each step; the labels run beside the circumcentres, merging and facets
+  // beside the poles and umbrellas, so these overlap.
+  double delaunay_seconds = 0;  // Delaunay triangulation and its copy into flat arrays
+  double labels_seconds = 0;    // inside/outside labels and their topology check
+  double merge_seconds = 0;     // cospherical merging
+  double facets_seconds = 0;    // inner facets and edges
+  double umbrella_seconds = 0;  // poles and umbrellas
 };
 
 // The part of the Voronoi diagram inside the solid.

@@ -34,6 +34,93 @@ Point to_point(const Vec3& p) {
   return {p[0], p[1], p[2]};
 }
 
+// CGAL's own range insertion, with its spatial sort run in parallel: sorted the same way
+// (multiscale Hilbert order), then inserted one by one, each next to the last. Vertex info:
+// the sample's index in `given`. CGAL's symbolic perturbation makes the triangulation of
+// cospherical points independent of the insertion order.
+void insert_samples(const std::vector<Vec3>& given, Delaunay& dt) {
+  std::vector<Point> pts(given.size());
+  for (std::size_t i = 0; i < given.size(); ++i) pts[i] = to_point(given[i]);
+  std::vector<std::size_t> order(given.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  using Pmap = CGAL::Pointer_property_map<Point>::type;
+  CGAL::spatial_sort<CGAL::Parallel_tag>(
+      order.begin(), order.end(),
+      CGAL::Spatial_sort_traits_adapter_3<K, Pmap>(CGAL::make_property_map(pts)));
+  Delaunay::Cell_handle hint;
+  for (std::size_t i : order) {
+    const Delaunay::Vertex_handle v = dt.insert(pts[i], hint);
+    v->info() = static_cast<int>(i);
+    hint = v->cell();
+  }
+}
+
+// Samples renumbered in CGAL's insertion order (a spatial, Hilbert order: CGAL stores the
+// vertices in the order it inserted them); vertex info becomes the internal number.
+void renumber_samples(Delaunay& dt, const std::vector<Vec3>& given, const std::vector<int>& rank,
+                      Triangulation& t) {
+  const std::size_t n = given.size();
+  t.original.resize(n);
+  t.internal.resize(n);
+  t.point.resize(n);
+  t.rank.resize(n);
+  int k = 0;
+  for (Delaunay::Vertex_handle v : dt.finite_vertex_handles()) {
+    const auto i = static_cast<std::size_t>(v->info()), ki = static_cast<std::size_t>(k);
+    t.original[ki] = v->info();
+    t.internal[i] = k;
+    t.point[ki] = given[i];
+    t.rank[ki] = rank[i];
+    v->info() = k++;
+  }
+}
+
+// The finite cells sorted by their first sample in the internal order (CGAL reuses freed
+// cells in any order); cell info becomes the position, -1 for infinite cells.
+std::vector<Delaunay::Cell_handle> cells_in_spatial_order(Delaunay& dt, std::size_t n) {
+  std::vector<Delaunay::Cell_handle> all;
+  all.reserve(dt.number_of_cells());
+  for (Delaunay::Cell_handle c : dt.all_cell_handles()) all.push_back(c);
+  std::vector<int> first(all.size());  // per cell: its first sample, -1 if infinite
+  const Delaunay::Vertex_handle infinite = dt.infinite_vertex();
+  tbb::parallel_for(std::size_t{0}, all.size(), [&](std::size_t i) {
+    const Delaunay::Cell_handle c = all[i];
+    c->info() = -1;
+    first[i] = c->has_vertex(infinite)
+                   ? -1
+                   : std::min(std::min(c->vertex(0)->info(), c->vertex(1)->info()),
+                              std::min(c->vertex(2)->info(), c->vertex(3)->info()));
+  });
+  std::vector<int> first_offsets(n + 1, 0);
+  for (int m : first)
+    if (m >= 0) ++first_offsets[static_cast<std::size_t>(m) + 1];
+  std::partial_sum(first_offsets.begin(), first_offsets.end(), first_offsets.begin());
+  std::vector<Delaunay::Cell_handle> cells(static_cast<std::size_t>(first_offsets.back()));
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (first[i] < 0) continue;
+    const int pos = first_offsets[static_cast<std::size_t>(first[i])]++;
+    all[i]->info() = pos;
+    cells[static_cast<std::size_t>(pos)] = all[i];
+  }
+  return cells;
+}
+
+// t.vertex_cell_offsets and t.vertex_cells from t.cell_vertex (each list in cell order).
+void list_cells_at_samples(Triangulation& t) {
+  const std::size_t nc = t.cell_vertex.size();
+  t.vertex_cell_offsets.assign(t.point.size() + 1, 0);
+  for (const auto& cv : t.cell_vertex)
+    for (int s : cv) ++t.vertex_cell_offsets[static_cast<std::size_t>(s) + 1];
+  std::partial_sum(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end(),
+                   t.vertex_cell_offsets.begin());
+  t.vertex_cells.resize(4 * nc);
+  std::vector<int> fill(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end() - 1);
+  for (std::size_t c = 0; c < nc; ++c)
+    for (int s : t.cell_vertex[c])
+      t.vertex_cells[static_cast<std::size_t>(fill[static_cast<std::size_t>(s)]++)] =
+          static_cast<int>(c);
+}
+
 }  // namespace
 
 Triangulation build_triangulation(const TriangleMesh& surface) {
@@ -43,7 +130,6 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
     throw InputError("the surface has " + std::to_string(n) + " samples, more than the " +
                      std::to_string(kMaxSamples) +
                      " supported: use a coarser surface (--edge, in mm)");
-  Triangulation t;
   std::vector<Vec3> given(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i)
     given[static_cast<std::size_t>(i)] = {surface.vertices(i, 0), surface.vertices(i, 1),
@@ -60,77 +146,19 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
       rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
   };
   auto dt = std::make_unique<Delaunay>();
-  auto triangulate = [&] {
-    // CGAL's own range insertion, with its spatial sort run in parallel: sorted the same way
-    // (multiscale Hilbert order), then inserted one by one, each next to the last.
-    // CGAL's symbolic perturbation makes the triangulation of cospherical points independent
-    // of the insertion order.
-    std::vector<Point> pts(given.size());
-    for (std::size_t i = 0; i < given.size(); ++i) pts[i] = to_point(given[i]);
-    std::vector<std::size_t> order(given.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    using Pmap = CGAL::Pointer_property_map<Point>::type;
-    CGAL::spatial_sort<CGAL::Parallel_tag>(
-        order.begin(), order.end(),
-        CGAL::Spatial_sort_traits_adapter_3<K, Pmap>(CGAL::make_property_map(pts)));
-    Delaunay::Cell_handle hint;
-    for (std::size_t i : order) {
-      const Delaunay::Vertex_handle v = dt->insert(pts[i], hint);
-      v->info() = static_cast<int>(i);
-      hint = v->cell();
-    }
-  };
-  tbb::parallel_invoke(ranks, triangulate);
+  tbb::parallel_invoke(ranks, [&] { insert_samples(given, *dt); });
   if (dt->dimension() < 3) throw InputError("the surface samples are coplanar: there is no solid");
   if (static_cast<Eigen::Index>(dt->number_of_vertices()) != n)
     throw InputError("the surface has " +
                      std::to_string(n - static_cast<Eigen::Index>(dt->number_of_vertices())) +
                      " coincident samples");
-  // Samples renumbered in CGAL's insertion order (a spatial, Hilbert order: CGAL stores the
-  // vertices in the order it inserted them), and cells sorted by their first sample in that
-  // order (CGAL reuses freed cells in any order). Things near each other in space are then
+  // Internal samples and cells in a spatial order: things near each other in space are then
   // near each other in memory, which every later pass over the arrays gains from; nothing
   // downstream depends on either order.
-  t.original.resize(static_cast<std::size_t>(n));
-  t.internal.resize(static_cast<std::size_t>(n));
-  t.point.resize(static_cast<std::size_t>(n));
-  t.rank.resize(static_cast<std::size_t>(n));
-  {
-    int k = 0;
-    for (Delaunay::Vertex_handle v : dt->finite_vertex_handles()) {
-      const auto i = static_cast<std::size_t>(v->info()), ki = static_cast<std::size_t>(k);
-      t.original[ki] = v->info();
-      t.internal[i] = k;
-      t.point[ki] = given[i];
-      t.rank[ki] = rank[i];
-      v->info() = k++;
-    }
-  }
-  std::vector<Delaunay::Cell_handle> all;
-  all.reserve(dt->number_of_cells());
-  for (Delaunay::Cell_handle c : dt->all_cell_handles()) all.push_back(c);
-  std::vector<int> first(all.size());  // per cell: its first sample, -1 if infinite
-  const Delaunay::Vertex_handle infinite = dt->infinite_vertex();
-  tbb::parallel_for(std::size_t{0}, all.size(), [&](std::size_t i) {
-    const Delaunay::Cell_handle c = all[i];
-    c->info() = -1;
-    first[i] = c->has_vertex(infinite)
-                   ? -1
-                   : std::min(std::min(c->vertex(0)->info(), c->vertex(1)->info()),
-                              std::min(c->vertex(2)->info(), c->vertex(3)->info()));
-  });
-  std::vector<int> first_offsets(static_cast<std::size_t>(n) + 1, 0);
-  for (int m : first)
-    if (m >= 0) ++first_offsets[static_cast<std::size_t>(m) + 1];
-  std::partial_sum(first_offsets.begin(), first_offsets.end(), first_offsets.begin());
-  std::vector<Delaunay::Cell_handle> cells(static_cast<std::size_t>(first_offsets.back()));
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (first[i] < 0) continue;
-    const int pos = first_offsets[static_cast<std::size_t>(first[i])]++;
-    all[i]->info() = pos;
-    cells[static_cast<std::size_t>(pos)] = all[i];
-  }
-  all = {};
+  Triangulation t;
+  renumber_samples(*dt, given, rank, t);
+  const std::vector<Delaunay::Cell_handle> cells =
+      cells_in_spatial_order(*dt, static_cast<std::size_t>(n));
   t.cell_vertex.resize(cells.size());
   t.cell_neighbor.resize(cells.size());
   tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t i) {
@@ -140,24 +168,8 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
       t.cell_neighbor[i][static_cast<std::size_t>(k)] = c->neighbor(k)->info();  // -1: infinite
     }
   });
-  cells = {};
   // CGAL's triangulation is no longer needed: freed while the cells at each sample are listed.
-  const std::size_t nc = t.cell_vertex.size();
-  tbb::parallel_invoke(
-      [&] { dt.reset(); },
-      [&] {
-        t.vertex_cell_offsets.assign(static_cast<std::size_t>(n) + 1, 0);
-        for (const auto& cv : t.cell_vertex)
-          for (int s : cv) ++t.vertex_cell_offsets[static_cast<std::size_t>(s) + 1];
-        std::partial_sum(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end(),
-                         t.vertex_cell_offsets.begin());
-        t.vertex_cells.resize(4 * nc);
-        std::vector<int> fill(t.vertex_cell_offsets.begin(), t.vertex_cell_offsets.end() - 1);
-        for (std::size_t c = 0; c < nc; ++c)
-          for (int s : t.cell_vertex[c])
-            t.vertex_cells[static_cast<std::size_t>(fill[static_cast<std::size_t>(s)]++)] =
-                static_cast<int>(c);
-      });
+  tbb::parallel_invoke([&] { dt.reset(); }, [&] { list_cells_at_samples(t); });
   return t;
 }
 

@@ -133,7 +133,8 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
   }
   std::vector<Eigen::Vector3d> facet_normal(static_cast<std::size_t>(first_facet.back()));
   std::vector<double> facet_radius(facet_normal.size());
-  // (sample, facet slot) per membership, in cell order; sample -1 for a flat facet
+  // (sample in the surface's numbering, facet slot) per membership, in cell order; sample -1
+  // for a flat facet
   // (numerically zero area), which has no plane to measure against and is left out.
   std::vector<std::pair<int, int>> member(static_cast<std::size_t>(first_member.back()));
   tbb::parallel_for(0, nc, [&](int c) {
@@ -154,9 +155,10 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
       for (int k = 0; k < 3; ++k)
         if (bits & (1u << (3 * f + k)))
           member[static_cast<std::size_t>(m++)] = {
-              normal.squaredNorm() > 0 ? t.cell_vertex[static_cast<std::size_t>(c)]
-                                                      [static_cast<std::size_t>((f + 1 + k) % 4)]
-                                       : -1,
+              normal.squaredNorm() > 0
+                  ? t.original[static_cast<std::size_t>(t.cell_vertex[static_cast<std::size_t>(
+                        c)][static_cast<std::size_t>((f + 1 + k) % 4)])]
+                  : -1,
               slot};
       ++slot;
     }
@@ -175,13 +177,10 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
     for (const auto& [s, slot] : member)
       if (s >= lo && s < hi) visit(s, slot);
   };
-  // Written in the surface's sample order (each task's samples are still its own).
-  auto original = [&](int s) {
-    return static_cast<std::size_t>(t.original[static_cast<std::size_t>(s)]);
-  };
   out.umbrella_offsets.assign(static_cast<std::size_t>(ns) + 1, 0);
   in_parallel([&](int lo, int hi) {
-    for_each_umbrella_facet(lo, hi, [&](int s, int) { ++out.umbrella_offsets[original(s) + 1]; });
+    for_each_umbrella_facet(
+        lo, hi, [&](int s, int) { ++out.umbrella_offsets[static_cast<std::size_t>(s) + 1]; });
   });
   std::partial_sum(out.umbrella_offsets.begin(), out.umbrella_offsets.end(),
                    out.umbrella_offsets.begin());
@@ -190,9 +189,9 @@ void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside
   std::vector<int> fill(out.umbrella_offsets.begin(), out.umbrella_offsets.end() - 1);
   in_parallel([&](int lo, int hi) {
     for_each_umbrella_facet(lo, hi, [&](int s, int slot) {
-      out.umbrella_normals.row(fill[original(s)]++) =
+      out.umbrella_normals.row(fill[static_cast<std::size_t>(s)]++) =
           facet_normal[static_cast<std::size_t>(slot)].transpose();
-      double& radius = out.umbrella_radius[original(s)];
+      double& radius = out.umbrella_radius[static_cast<std::size_t>(s)];
       radius = std::max(radius, facet_radius[static_cast<std::size_t>(slot)]);
     });
   });

@@ -56,10 +56,12 @@ int reposition_slivers(Triangulation& t, const std::vector<char>& inside) {
     return Eigen::Vector3d(p[0], p[1], p[2]);
   };
   std::vector<char> bad(static_cast<std::size_t>(t.cell_count()));
-  for (std::size_t c = 0; c < bad.size(); ++c) bad[c] = inside[c] && t.unsound[c];
   std::vector<int> fix;
-  for (int c = 0; c < t.cell_count(); ++c)
+  for (int c = 0; c < t.cell_count(); ++c) {
+    bad[static_cast<std::size_t>(c)] =
+        inside[static_cast<std::size_t>(c)] && t.unsound[static_cast<std::size_t>(c)];
     if (bad[static_cast<std::size_t>(c)]) fix.push_back(c);
+  }
   for (std::vector<int> left = fix; !left.empty();) {
     std::vector<std::pair<int, Vec3>> moved;
     std::vector<int> still;
@@ -208,8 +210,8 @@ constexpr int kEdgeOf[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 
 
 // The Voronoi polygon dual to local edge e of cell c: the vertex ids of the cells around
 // the edge, in circulation order, consecutive repeats removed, from the smallest id and in
-// the direction of its smaller neighbour. False when a cell around the edge is outside or
-// has a smaller index than c (c must be the smallest cell around the edge).
+// the direction of its smaller neighbour. c must be the smallest cell around the edge.
+// False when a cell around the edge is outside (or beyond the hull).
 bool facet_ring(const Triangulation& t, const std::vector<int>& vertex, int c, int e,
                 std::vector<int>& ring) {
   ring.clear();
@@ -232,7 +234,7 @@ bool facet_ring(const Triangulation& t, const std::vector<int>& vertex, int c, i
         next_shared = s;
     }
     const int next = t.cell_neighbor[static_cast<std::size_t>(cur)][static_cast<std::size_t>(out)];
-    if (next < c || vertex[static_cast<std::size_t>(next)] < 0) return false;  // also next == -1
+    if (next < 0 || vertex[static_cast<std::size_t>(next)] < 0) return false;
     shared = next_shared;
     cur = next;
   } while (cur != c);

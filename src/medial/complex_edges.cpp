@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 namespace rvmedial::detail {
 
@@ -97,6 +98,83 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
         last_face = corner_face[static_cast<std::size_t>(k)];
       }
     }
+  });
+  return out;
+}
+
+ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vector<int>& ring,
+                           const std::vector<std::array<int, 2>>& all_edges) {
+  ComplexEdges out;
+  const std::size_t nf = ring_offsets.empty() ? 0 : ring_offsets.size() - 1;
+  const std::size_t nk = ring.size(), na = all_edges.size();
+  int nv = 0;
+  for (const auto& e : all_edges) nv = std::max(nv, e[1] + 1);
+  // The listed edges by smaller end.
+  std::vector<int> first(static_cast<std::size_t>(nv) + 1, 0);
+  for (const auto& e : all_edges) ++first[static_cast<std::size_t>(e[0]) + 1];
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  // Per corner, its listed edge; per listed edge, the faces on it (a face that uses an edge
+  // twice counts once).
+  std::vector<int> listed(nk, -1), count(na, 0);
+  bool missing = false;
+  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
+    const int b = ring_offsets[f], e = ring_offsets[f + 1];
+    for (int k = b; k < e; ++k) {
+      const int u = ring[static_cast<std::size_t>(k)],
+                w = ring[static_cast<std::size_t>(k + 1 < e ? k + 1 : b)];
+      const int lo = std::min(u, w), hi = std::max(u, w);
+      int id = -1;
+      if (lo >= 0 && lo < nv)
+        for (int i = first[static_cast<std::size_t>(lo)];
+             i < first[static_cast<std::size_t>(lo) + 1] && id < 0; ++i)
+          if (all_edges[static_cast<std::size_t>(i)][1] == hi) id = i;
+      if (id < 0) {
+        __atomic_store_n(&missing, true, __ATOMIC_RELAXED);
+        return;
+      }
+      listed[static_cast<std::size_t>(k)] = id;
+      bool again = false;
+      for (int j = b; j < k && !again; ++j) again = listed[static_cast<std::size_t>(j)] == id;
+      if (!again) __atomic_fetch_add(&count[static_cast<std::size_t>(id)], 1, __ATOMIC_RELAXED);
+    }
+  });
+  if (missing) throw std::logic_error("complex_edges: a ring edge is not in the edge list");
+  // Edge ids: the used listed edges, in list order.
+  std::vector<int> id_of(na, -1);
+  int ne = 0;
+  for (std::size_t i = 0; i < na; ++i)
+    if (count[i] > 0) id_of[i] = ne++;
+  out.ends.resize(static_cast<std::size_t>(ne));
+  out.face_count.resize(static_cast<std::size_t>(ne));
+  tbb::parallel_for(std::size_t{0}, na, [&](std::size_t i) {
+    if (id_of[i] < 0) return;
+    out.ends[static_cast<std::size_t>(id_of[i])] = all_edges[i];
+    out.face_count[static_cast<std::size_t>(id_of[i])] = count[i];
+  });
+  out.edge_of_corner.resize(nk);
+  tbb::parallel_for(std::size_t{0}, nk, [&](std::size_t k) {
+    out.edge_of_corner[k] = id_of[static_cast<std::size_t>(listed[k])];
+  });
+  out.face_offsets.assign(static_cast<std::size_t>(ne) + 1, 0);
+  std::partial_sum(out.face_count.begin(), out.face_count.end(), out.face_offsets.begin() + 1);
+  out.faces.resize(static_cast<std::size_t>(out.face_offsets.back()));
+  // Faces per edge in increasing order: filled in any order, then each short list sorted.
+  std::vector<int> fill(out.face_offsets.begin(), out.face_offsets.end() - 1);
+  tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
+    const int b = ring_offsets[f], e = ring_offsets[f + 1];
+    for (int k = b; k < e; ++k) {
+      const int edge = out.edge_of_corner[static_cast<std::size_t>(k)];
+      bool again = false;
+      for (int j = b; j < k && !again; ++j)
+        again = out.edge_of_corner[static_cast<std::size_t>(j)] == edge;
+      if (!again)
+        out.faces[static_cast<std::size_t>(__atomic_fetch_add(
+            &fill[static_cast<std::size_t>(edge)], 1, __ATOMIC_RELAXED))] = static_cast<int>(f);
+    }
+  });
+  tbb::parallel_for(0, ne, [&](int edge) {
+    std::sort(out.faces.begin() + out.face_offsets[static_cast<std::size_t>(edge)],
+              out.faces.begin() + out.face_offsets[static_cast<std::size_t>(edge) + 1]);
   });
   return out;
 }

@@ -28,4 +28,11 @@ struct ComplexEdges {
 // Edges numbered in order of (smaller vertex, larger vertex). O(corners), parallel.
 ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vector<int>& ring);
 
+// The same, given a sorted, duplicate-free list of edges (smaller vertex first) that holds
+// every ring edge, such as the inner Voronoi diagram's: each corner's edge is then looked up,
+// not sorted for, and every step runs in parallel. Throws std::logic_error when a ring edge is
+// missing from the list.
+ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vector<int>& ring,
+                           const std::vector<std::array<int, 2>>& all_edges);
+
 }  // namespace rvmedial::detail

@@ -60,7 +60,7 @@ MedialComplex medial(const InnerVoronoi& v, const TriangleMesh& surface,
   // choice.
   std::vector<char> chosen(static_cast<std::size_t>(nf), 0);
   detail::ComplexEdges face_edges;
-  tbb::parallel_invoke([&] { face_edges = detail::complex_edges(v.ring_offsets, v.ring); },
+  tbb::parallel_invoke([&] { face_edges = detail::complex_edges(v.ring_offsets, v.ring, v.edges); },
                        [&] { select(v, surface, params, chosen); });
   stats.chosen_angle = static_cast<int>(std::count(chosen.begin(), chosen.end(), 1));
   stats.chosen_ratio = static_cast<int>(std::count(chosen.begin(), chosen.end(), 2));

@@ -1,3 +1,4 @@
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -81,7 +82,7 @@ std::vector<Tri> internal_triangles(const Triangulation& t, const TriangleMesh& 
 
 // Per triangle, a cell having it as a facet and that facet's local index, or (-1, -1).
 // Batched by the triangle's first sample: one pass over that sample's cells serves all of
-// its triangles.
+// its triangles, and stops once they are all found.
 std::vector<std::pair<int, int>> locate_facets(const Triangulation& t,
                                                const std::vector<Tri>& tris) {
   const int ns = t.sample_count();
@@ -98,23 +99,27 @@ std::vector<std::pair<int, int>> locate_facets(const Triangulation& t,
   tbb::parallel_for(0, ns, [&](int a) {
     const int tb = offsets[static_cast<std::size_t>(a)],
               te = offsets[static_cast<std::size_t>(a) + 1];
-    if (tb == te) return;
+    int left = te - tb;
     for (int k = t.vertex_cell_offsets[static_cast<std::size_t>(a)];
-         k < t.vertex_cell_offsets[static_cast<std::size_t>(a) + 1]; ++k) {
+         left > 0 && k < t.vertex_cell_offsets[static_cast<std::size_t>(a) + 1]; ++k) {
       const int cell = t.vertex_cells[static_cast<std::size_t>(k)];
       const auto& v = t.cell_vertex[static_cast<std::size_t>(cell)];
+      auto at = [&](int s) {  // local index of sample s in the cell, or -1
+        for (int l = 0; l < 4; ++l)
+          if (v[static_cast<std::size_t>(l)] == s) return l;
+        return -1;
+      };
       for (int i = tb; i < te; ++i) {
         const auto tri = static_cast<std::size_t>(owned[static_cast<std::size_t>(i)]);
         if (where[tri].first >= 0) continue;
-        int hits = 0, other = -1;
-        for (int l = 0; l < 4; ++l) {
-          const int s = v[static_cast<std::size_t>(l)];
-          if (s == tris[tri][0] || s == tris[tri][1] || s == tris[tri][2])
-            ++hits;
-          else
-            other = l;
-        }
-        if (hits == 3) where[tri] = {cell, other};
+        const int ib = at(tris[tri][1]);
+        if (ib < 0) continue;
+        const int ic = at(tris[tri][2]);
+        if (ic < 0) continue;
+        // The cell holds a (it is one of a's cells), b and c: the facet is opposite the
+        // fourth vertex, whose local index completes 0 + 1 + 2 + 3.
+        where[tri] = {cell, 6 - ib - ic - at(a)};
+        --left;
       }
     }
   });
@@ -135,37 +140,37 @@ char side_of_wall(const Triangulation& t, int c, int f, const Tri& tri) {
   return tri[static_cast<std::size_t>((r + 1) % 3)] == out_ccw[1] ? kIn : kOut;
 }
 
-// The walls' labels, given where the triangles are (locate_facets).
+// The walls' labels, given where the triangles are (locate_facets). In parallel: each wall
+// ORs into its two cells' flags (facet bit, and what it says), so the result does not depend on
+// the order of the walls.
 WallScan scan_walls(const Triangulation& t, const std::vector<Tri>& tris,
                     std::vector<std::pair<int, int>> where) {
   const auto nc = static_cast<std::size_t>(t.cell_count());
   WallScan out;
   out.where = std::move(where);
-  out.wall.assign(nc, 0);
-  out.label.assign(nc, kUnknown);
-  out.contradictory.assign(nc, 0);
-  // Per wall (in parallel): its cell's side, and the other cell's local facet; then the
-  // labels in wall order.
-  std::vector<std::pair<char, int>> side(tris.size(), {kUnknown, -1});
+  constexpr unsigned char kSaysIn = 1u << 4, kSaysOut = 1u << 5;
+  std::vector<unsigned char> flags(nc, 0);
+  auto mark = [&](int c, int f, char lab) {
+    const auto bits = static_cast<unsigned char>((1u << f) | (lab == kIn ? kSaysIn : kSaysOut));
+    __atomic_fetch_or(&flags[static_cast<std::size_t>(c)], bits, __ATOMIC_RELAXED);
+  };
   tbb::parallel_for(std::size_t{0}, tris.size(), [&](std::size_t w) {
     const auto [cell, l] = out.where[w];
     if (cell < 0) return;
+    const char side = side_of_wall(t, cell, l, tris[w]);
+    mark(cell, l, side);
     const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
-    side[w] = {side_of_wall(t, cell, l, tris[w]), other < 0 ? -1 : t.mirror(other, cell)};
+    if (other >= 0) mark(other, t.mirror(other, cell), side == kIn ? kOut : kIn);
   });
-  auto mark = [&](int c, int f, char lab) {
-    const auto i = static_cast<std::size_t>(c);
-    out.wall[i] |= static_cast<unsigned char>(1u << f);
-    if (out.label[i] != kUnknown && out.label[i] != lab) out.contradictory[i] = 1;
-    out.label[i] = lab;
-  };
-  for (std::size_t w = 0; w < tris.size(); ++w) {
-    const auto [cell, l] = out.where[w];
-    if (cell < 0) continue;
-    mark(cell, l, side[w].first);
-    const int other = t.cell_neighbor[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)];
-    if (other >= 0) mark(other, side[w].second, side[w].first == kIn ? kOut : kIn);
-  }
+  out.wall.resize(nc);
+  out.label.resize(nc);
+  out.contradictory.resize(nc);
+  tbb::parallel_for(std::size_t{0}, nc, [&](std::size_t c) {
+    const unsigned char f = flags[c];
+    out.wall[c] = f & 15u;
+    out.contradictory[c] = (f & kSaysIn) && (f & kSaysOut);
+    out.label[c] = (f & kSaysIn) ? kIn : (f & kSaysOut) ? kOut : kUnknown;
+  });
   return out;
 }
 
@@ -288,6 +293,65 @@ std::vector<int> exact_cells(const Triangulation& t, const std::vector<Tri>& mis
   return exact;
 }
 
+// Breadth first from every labelled cell in index order, across non-wall facets.
+void sequential_fill(const Triangulation& t, const std::vector<unsigned char>& wall,
+                     std::vector<char>& label) {
+  std::vector<int> queue;
+  queue.reserve(label.size());
+  for (std::size_t i = 0; i < label.size(); ++i)
+    if (label[i] != kUnknown) queue.push_back(static_cast<int>(i));
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const auto i = static_cast<std::size_t>(queue[head]);
+    for (int f = 0; f < 4; ++f) {
+      if (wall[i] & (1u << f)) continue;
+      const int j = t.cell_neighbor[i][static_cast<std::size_t>(f)];
+      if (j < 0 || label[static_cast<std::size_t>(j)] != kUnknown) continue;
+      label[static_cast<std::size_t>(j)] = label[i];
+      queue.push_back(j);
+    }
+  }
+}
+
+// The same fill level by level, each level in parallel (a cell is claimed by an atomic
+// exchange from unknown). False, with `label` partly filled, when a non-wall facet joins two
+// labels: every such facet is seen from a side processed after the other side was labelled.
+bool parallel_fill(const Triangulation& t, const std::vector<unsigned char>& wall,
+                   std::vector<char>& label) {
+  std::vector<int> frontier;
+  for (std::size_t i = 0; i < label.size(); ++i)
+    if (label[i] != kUnknown) frontier.push_back(static_cast<int>(i));
+  bool conflict = false;
+  tbb::enumerable_thread_specific<std::vector<int>> next_by;
+  while (!frontier.empty() && !conflict) {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, frontier.size()),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          std::vector<int>& next = next_by.local();
+          for (std::size_t q = r.begin(); q != r.end(); ++q) {
+            const auto i = static_cast<std::size_t>(frontier[q]);
+            const char mine = label[i];
+            for (int f = 0; f < 4; ++f) {
+              if (wall[i] & (1u << f)) continue;
+              const int j = t.cell_neighbor[i][static_cast<std::size_t>(f)];
+              if (j < 0) continue;
+              char seen = kUnknown;
+              if (__atomic_compare_exchange_n(&label[static_cast<std::size_t>(j)], &seen, mine,
+                                              false, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
+                next.push_back(j);
+              else if (seen != mine)
+                __atomic_store_n(&conflict, true, __ATOMIC_RELAXED);
+            }
+          }
+        });
+    frontier.clear();
+    for (std::vector<int>& next : next_by) {
+      frontier.insert(frontier.end(), next.begin(), next.end());
+      next.clear();
+    }
+  }
+  return !conflict;
+}
+
 }  // namespace
 
 std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface,
@@ -317,31 +381,28 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
   }
   stats.relabelled_cells = static_cast<int>(exact.size());
 
-  // Flood fill across non-wall facets, breadth first from every labelled cell in index
-  // order; exactly labelled cells keep their label. The labels do not depend on the order:
-  // every cell a fill reaches is connected without crossing a wall to its seeds, which all
-  // carry the same label on a consistent surface.
-  std::vector<int> queue;
-  queue.reserve(nc);
-  for (std::size_t i = 0; i < nc; ++i)
-    if (label[i] != kUnknown) queue.push_back(static_cast<int>(i));
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const auto i = static_cast<std::size_t>(queue[head]);
-    for (int f = 0; f < 4; ++f) {
-      if (wall[i] & (1u << f)) continue;
-      const int j = t.cell_neighbor[i][static_cast<std::size_t>(f)];
-      if (j < 0 || label[static_cast<std::size_t>(j)] != kUnknown) continue;
-      label[static_cast<std::size_t>(j)] = label[i];
-      queue.push_back(j);
-    }
+  // Flood fill across non-wall facets from every labelled cell; exactly labelled cells keep
+  // their label. On a consistent surface every cell a fill reaches is connected without
+  // crossing a wall only to seeds of one label, so the order does not matter and the fill
+  // runs in parallel. Where two labels meet across a non-wall facet the order does matter:
+  // then the fill is redone sequentially, breadth first from the seeds in index order.
+  const std::vector<char> seeds = label;
+  stats.labels_met = !parallel_fill(t, wall, label);
+  if (stats.labels_met) {
+    label = seeds;
+    sequential_fill(t, wall, label);
   }
   // Cells no flood reached lie in pockets between walls; hull cells without a wall touch
   // the infinite (outside) cells.
   for (std::size_t i = 0; i < nc; ++i)
     if (label[i] == kUnknown) label[i] = kOut;
+  return label;
+}
+
+void inside_figures(const Triangulation& t, const std::vector<char>& label, VoronoiStats& stats) {
   topology_figures(t, label, stats);
   stats.inside_volume_mm3 = 0;
-  for (std::size_t i = 0; i < nc; ++i) {
+  for (std::size_t i = 0; i < label.size(); ++i) {
     if (label[i] != kIn) continue;
     const auto& v = t.cell_vertex[i];
     const Eigen::Vector3d p0 = vec(t, v[0]);
@@ -350,7 +411,6 @@ std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surfac
       m.row(k - 1) = (vec(t, v[static_cast<std::size_t>(k)]) - p0).transpose();
     stats.inside_volume_mm3 += std::abs(m.determinant()) / 6.0;
   }
-  return label;
 }
 
 }  // namespace rvmedial::detail

@@ -35,6 +35,9 @@ struct Triangulation {
   // below 1e-12 of the cube of the longest edge), not finite, or a radius above half the
   // samples' bounding-box diagonal, which no inner ball can have.
   std::vector<char> unsound;
+  // Per cell (circumcentres()): a bound on the distance between the computed and the exact
+  // circumcentre, mm; infinite when unsound.
+  std::vector<double> centre_error;
   // Cells at each sample: vertex_cells[vertex_cell_offsets[s] .. vertex_cell_offsets[s+1]).
   std::vector<int> vertex_cell_offsets;
   std::vector<int> vertex_cells;
@@ -57,7 +60,7 @@ constexpr int kMaxSamples = 1 << 21;
 // everything but the centres and radii.
 Triangulation build_triangulation(const TriangleMesh& surface);
 
-// Fills t.centre and t.radius.
+// Fills t.centre, t.radius, t.unsound and t.centre_error.
 void circumcentres(Triangulation& t);
 
 // A cell having triangle (a, b, c) as a facet, and that facet's local index; (-1, -1) when
@@ -68,9 +71,15 @@ std::pair<int, int> find_facet(const Triangulation& t, int a, int b, int c);
 // Surface triangles that are Delaunay facets are walls: a flood fill from their two sides
 // labels all cells, so the inside cells triangulate exactly the polyhedron whose boundary
 // is the surface. Around surface triangles that are not Delaunay facets the cells are
-// labelled by an exact test of their centroid instead. Fills the label figures of `stats`.
+// labelled by an exact test of their centroid instead. Fills the missing-triangle and
+// relabelled-cell counts of `stats`.
 std::vector<char> label_cells(const Triangulation& t, const TriangleMesh& surface,
                               const VoronoiParams& params, VoronoiStats& stats);
+
+// The inside region's figures in `stats`: cell count, volume, boundary manifold and Euler
+// characteristics (a check of the labels, which nothing downstream needs, so it runs beside
+// the later passes).
+void inside_figures(const Triangulation& t, const std::vector<char>& label, VoronoiStats& stats);
 
 // Inner poles, umbrellas and umbrella radii of every sample (umbrellas.cpp).
 void poles_and_umbrellas(const Triangulation& t, const std::vector<char>& inside,

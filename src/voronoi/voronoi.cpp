@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include <Eigen/Geometry>
@@ -106,6 +107,20 @@ int reposition_slivers(Triangulation& t, const std::vector<char>& inside) {
   return static_cast<int>(fix.size());
 }
 
+// False when sample q is certainly off cell c's circumsphere: its distance from the computed
+// centre differs from the radius by more than the centre's error bound allows (distances
+// are 1-Lipschitz in the centre, and their own rounding is a few ulps). Saves the exact test
+// for almost every pair.
+bool maybe_on_sphere(const Triangulation& t, int c, int q) {
+  const Vec3& m = t.centre[static_cast<std::size_t>(c)];
+  const Vec3& p = t.point[static_cast<std::size_t>(q)];
+  const double d = std::sqrt((m[0] - p[0]) * (m[0] - p[0]) + (m[1] - p[1]) * (m[1] - p[1]) +
+                             (m[2] - p[2]) * (m[2] - p[2]));
+  const double r = t.radius[static_cast<std::size_t>(c)];
+  constexpr double kUlp = std::numeric_limits<double>::epsilon();
+  return !(std::abs(d - r) > 2 * t.centre_error[static_cast<std::size_t>(c)] + 16 * kUlp * (d + r));
+}
+
 // Voronoi vertex id per inside cell (-1 for outside cells): cells that share one
 // circumsphere (an exact predicate decides) become one vertex, so that grid-like, massively
 // cospherical samples give no zero-length Voronoi edges and no spurious facets.
@@ -123,6 +138,7 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
       if (j <= i || !inside[static_cast<std::size_t>(j)]) continue;
       const int q =
           t.cell_vertex[static_cast<std::size_t>(j)][static_cast<std::size_t>(t.mirror(j, i))];
+      if (!maybe_on_sphere(t, i, q)) continue;
       if (CGAL::side_of_oriented_sphere(pt(t, v[0]), pt(t, v[1]), pt(t, v[2]), pt(t, v[3]),
                                         pt(t, q)) == CGAL::ON_ORIENTED_BOUNDARY)
         cospherical[static_cast<std::size_t>(i)] |= static_cast<unsigned char>(1u << f);
@@ -261,8 +277,9 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
   };
   // One walk per inner edge, from the smallest cell around it (the walk then never meets a
   // smaller one): a sample's cells are listed in increasing order, so for sample a the first
-  // of its cells having b > a as a vertex is the smallest cell around edge ab. The rings go
-  // into per-thread buffers.
+  // of its cells having b > a as a vertex is the smallest cell around edge ab. Every cell
+  // around ab is one of a's, so edges with an outside cell are known before any walk (they
+  // are over 40 % of the edges). The rings go into per-thread buffers.
   const int ns = t.sample_count();
   tbb::enumerable_thread_specific<Part> parts;
   tbb::enumerable_thread_specific<std::vector<int>> seen_by(
@@ -270,8 +287,15 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
   tbb::parallel_for(tbb::blocked_range<int>(0, ns), [&](const tbb::blocked_range<int>& r) {
     std::vector<int> ring;
     Part& part = parts.local();
-    std::vector<int>& seen = seen_by.local();  // seen[b] == a: edge ab is taken
+    std::vector<int>& seen = seen_by.local();  // seen[b] == a: edge ab is taken or not inner
     for (int a = r.begin(); a != r.end(); ++a) {
+      for (int k = t.vertex_cell_offsets[static_cast<std::size_t>(a)];
+           k < t.vertex_cell_offsets[static_cast<std::size_t>(a) + 1]; ++k) {
+        const int c = t.vertex_cells[static_cast<std::size_t>(k)];
+        if (vertex[static_cast<std::size_t>(c)] < 0)
+          for (int b : t.cell_vertex[static_cast<std::size_t>(c)])
+            seen[static_cast<std::size_t>(b)] = a;
+      }
       for (int k = t.vertex_cell_offsets[static_cast<std::size_t>(a)];
            k < t.vertex_cell_offsets[static_cast<std::size_t>(a) + 1]; ++k) {
         const int c = t.vertex_cells[static_cast<std::size_t>(k)];
@@ -282,7 +306,6 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
           const int b = cv[static_cast<std::size_t>(j)];
           if (b <= a || seen[static_cast<std::size_t>(b)] == a) continue;
           seen[static_cast<std::size_t>(b)] = a;
-          if (vertex[static_cast<std::size_t>(c)] < 0) continue;  // an outside cell on ab
           if (!facet_ring(t, vertex, c, kEdgeOf[ia][j], ring)) continue;
           const int oa = t.original[static_cast<std::size_t>(a)],
                     ob = t.original[static_cast<std::size_t>(b)];
@@ -325,27 +348,30 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
 }
 
 // Every Voronoi edge between two inside vertices, smaller id first, sorted, unique: bucketed
-// by the smaller id, each small bucket sorted.
+// by the smaller id (counted and filled in parallel, in cell order), each small bucket sorted.
 std::vector<std::array<int, 2>> voronoi_edges(const Triangulation& t,
                                               const std::vector<int>& vertex, int vertex_count) {
   std::vector<int> offsets(static_cast<std::size_t>(vertex_count) + 1, 0);
   auto for_each_pair = [&](auto&& visit) {
-    for (int c = 0; c < t.cell_count(); ++c) {
+    tbb::parallel_for(0, t.cell_count(), [&](int c) {
       const int a = vertex[static_cast<std::size_t>(c)];
-      if (a < 0) continue;
+      if (a < 0) return;
       for (int j : t.cell_neighbor[static_cast<std::size_t>(c)]) {
         const int b = j < 0 ? -1 : vertex[static_cast<std::size_t>(j)];
         if (b > a) visit(a, b);
       }
-    }
+    });
   };
-  for_each_pair([&](int a, int) { ++offsets[static_cast<std::size_t>(a) + 1]; });
+  for_each_pair([&](int a, int) {
+    __atomic_fetch_add(&offsets[static_cast<std::size_t>(a) + 1], 1, __ATOMIC_RELAXED);
+  });
   std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
   std::vector<int> other(static_cast<std::size_t>(offsets.back()));
   {
     std::vector<int> fill(offsets.begin(), offsets.end() - 1);
     for_each_pair([&](int a, int b) {
-      other[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = b;
+      other[static_cast<std::size_t>(
+          __atomic_fetch_add(&fill[static_cast<std::size_t>(a)], 1, __ATOMIC_RELAXED))] = b;
     });
   }
   std::vector<int> distinct(static_cast<std::size_t>(vertex_count) + 1, 0);
@@ -381,8 +407,8 @@ InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
   out.stats.delaunay_cells = t.cell_count();
   out.stats.delaunay_seconds = seconds_since(start);
   // Independent passes run side by side, so that one's sequential steps leave no core idle:
-  // the labels with the circumcentres, then the Voronoi vertices and facets with the poles
-  // and umbrellas. Each stage's time is its own wall time.
+  // the labels with the circumcentres, then the Voronoi vertices and facets with the poles,
+  // umbrellas and the inside region's figures. Each stage's time is its own wall time.
   std::vector<char> inside;
   const auto labels_start = Clock::now();
   tbb::parallel_invoke(
@@ -420,7 +446,8 @@ InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
     poles_and_umbrellas(t, inside, out);
     out.stats.umbrella_seconds = seconds_since(umbrella_start);
   };
-  tbb::parallel_invoke(vertices_and_facets, umbrellas);
+  tbb::parallel_invoke(vertices_and_facets, umbrellas,
+                       [&] { inside_figures(t, inside, out.stats); });
   return out;
 }
 

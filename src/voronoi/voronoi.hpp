@@ -21,8 +21,11 @@ struct VoronoiStats {
   int delaunay_cells = 0;        // finite tetrahedra
   int inside_cells = 0;          // tetrahedra labelled inside the solid
   double inside_volume_mm3 = 0;  // their total volume (equals the surface's when labels are right)
-  int missing_surface_triangles = 0;   // surface triangles that are not Delaunay facets
-  int relabelled_cells = 0;            // cells labelled by the exact centroid test instead
+  int missing_surface_triangles = 0;  // surface triangles that are not Delaunay facets
+  int relabelled_cells = 0;           // cells labelled by the exact centroid test instead
+  // The flood fill met both labels across a non-wall facet (walls that contradict each other,
+  // e.g. wrongly oriented triangles); then the fill order decides and it runs sequentially.
+  bool labels_met = false;
   int merged_cells = 0;                // cells merged into a cospherical neighbour's vertex
   int repositioned_cells = 0;          // inside slivers whose far circumcentre was replaced
   int inner_facets = 0;                // Voronoi facets whose every vertex is inside
@@ -32,9 +35,9 @@ struct VoronoiStats {
   int boundary_euler_characteristic = 0;
   bool boundary_manifold = false;  // the inside region's boundary is a closed 2-manifold
   // Wall time of each step; the labels run beside the circumcentres, merging and facets
-  // beside the poles and umbrellas, so these overlap.
+  // beside the poles and umbrellas (and the inside figures above), so these overlap.
   double delaunay_seconds = 0;  // Delaunay triangulation and its copy into flat arrays
-  double labels_seconds = 0;    // inside/outside labels and their topology check
+  double labels_seconds = 0;    // inside/outside labels
   double merge_seconds = 0;     // cospherical merging
   double facets_seconds = 0;    // inner facets and edges
   double umbrella_seconds = 0;  // poles and umbrellas

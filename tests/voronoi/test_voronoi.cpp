@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <array>
@@ -59,6 +60,30 @@ TEST(Voronoi, InsideCellsTriangulateTheSolid) {
     EXPECT_LT(v.generators[f][0], v.generators[f][1]);
     EXPECT_LT(key(f), key(f + 1));
   }
+}
+
+// Two overlapping closed surfaces given as one make walls that contradict each other (the
+// part of one solid inside the other is bounded by an inside-facing and an outside-facing
+// wall): the fill meets both labels and then runs in a fixed order, so the labels stay the
+// same whatever the thread count.
+TEST(Voronoi, ContradictoryWallsGiveTheSameLabelsOnAnyThreadCount) {
+  const TriangleMesh one = ellipsoid_surface();
+  TriangleMesh s;
+  s.vertices.resize(2 * one.vertices.rows(), 3);
+  s.triangles.resize(2 * one.triangles.rows(), 3);
+  s.vertices << one.vertices, one.vertices.rowwise() + Eigen::RowVector3d(7.3, 2.1, 1.7);
+  s.triangles << one.triangles, one.triangles.array() + static_cast<int>(one.vertices.rows());
+  const InnerVoronoi a = voronoi(s);
+  InnerVoronoi b;
+  {
+    tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+    b = voronoi(s);
+  }
+  EXPECT_TRUE(a.stats.labels_met);
+  EXPECT_EQ(a.stats.inside_cells, b.stats.inside_cells);
+  EXPECT_EQ(a.ring, b.ring);
+  EXPECT_EQ(a.generators, b.generators);
+  EXPECT_FALSE(voronoi(one).stats.labels_met);
 }
 
 TEST(Voronoi, PolesPointInwardAndUmbrellasAreSurfaceLike) {

@@ -25,8 +25,8 @@ void expect_same(const detail::ComplexEdges& a, const detail::ComplexEdges& b) {
 TEST(ComplexEdges, LookupInEdgeListMatchesSorting) {
   const std::vector<int> offsets{0, 4, 8, 12};
   const std::vector<int> ring{0, 1, 2, 3, 1, 4, 5, 2, 4, 5, 4, 6};
-  const std::vector<std::array<int, 2>> listed{{0, 1}, {0, 3}, {0, 5}, {1, 2}, {1, 4}, {2, 3},
-                                               {2, 5}, {3, 6}, {4, 5}, {4, 6}};
+  const std::vector<std::array<int, 2>> listed{{0, 1}, {0, 3}, {0, 5}, {1, 2}, {1, 4},
+                                               {2, 3}, {2, 5}, {3, 6}, {4, 5}, {4, 6}};
   const detail::ComplexEdges sorted = detail::complex_edges(offsets, ring),
                              looked_up = detail::complex_edges(offsets, ring, listed);
   expect_same(sorted, looked_up);

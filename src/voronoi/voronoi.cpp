@@ -6,7 +6,6 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <chrono>
@@ -331,8 +330,21 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
       std::stable_partition(all.begin(), all.end(), [](const Found& f) { return f.size > 0; });
   out.stats.degenerate_facets = static_cast<int>(all.end() - degenerate);
   all.erase(degenerate, all.end());
-  tbb::parallel_sort(all.begin(), all.end(),
-                     [](const Found& a, const Found& b) { return a.key < b.key; });
+  // Sorted by key: bucketed by its smaller rank (a counting sort), each small bucket sorted.
+  {
+    std::vector<int> bucket(static_cast<std::size_t>(ns) + 1, 0);
+    for (const Found& f : all) ++bucket[static_cast<std::size_t>(f.key >> 32) + 1];
+    std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+    std::vector<Found> sorted(all.size());
+    std::vector<int> fill(bucket.begin(), bucket.end() - 1);
+    for (const Found& f : all) sorted[static_cast<std::size_t>(fill[f.key >> 32]++)] = f;
+    tbb::parallel_for(0, ns, [&](int r) {
+      std::sort(sorted.begin() + bucket[static_cast<std::size_t>(r)],
+                sorted.begin() + bucket[static_cast<std::size_t>(r) + 1],
+                [](const Found& a, const Found& b) { return a.key < b.key; });
+    });
+    all.swap(sorted);
+  }
   const std::size_t nf = all.size();
   out.generators.resize(nf);
   out.ring_offsets.assign(nf + 1, 0);

@@ -54,6 +54,7 @@ nlohmann::json medial_report(const MedialComplex& c, const ComplexTopology& t,
         {"boundary_manifold", v.boundary_manifold},
         {"surface_triangles_not_delaunay", v.missing_surface_triangles},
         {"cells_labelled_exactly", v.relabelled_cells},
+        {"walls_contradict", v.labels_met},
         {"cospherical_cells_merged", v.merged_cells},
         {"flat_cells_repositioned", v.repositioned_cells}}},
   };

@@ -24,6 +24,7 @@ void expect_ball_topology(const testing::MedialRun& r, const char* what, int pha
   const ComplexTopology t = topology(r.complex);
   EXPECT_EQ(r.voronoi.stats.solid_euler_characteristic, 1);
   EXPECT_TRUE(r.voronoi.stats.boundary_manifold);
+  EXPECT_FALSE(r.voronoi.stats.labels_met);  // the walls agree: the fill ran in parallel
   EXPECT_EQ(t.components, 1);
   EXPECT_EQ(t.euler_characteristic, 1);
   const ReconstructionError e = reconstruction_error(r.complex, r.surface, r.voronoi.inner_pole);

@@ -43,29 +43,6 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-void BM_BareDelaunay(benchmark::State& state) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  const TriangleMesh& s = ellipsoid(static_cast<int>(state.range(0)));
-  std::vector<K::Point_3> pts;
-  for (Eigen::Index i = 0; i < s.vertices.rows(); ++i)
-    pts.emplace_back(s.vertices(i, 0), s.vertices(i, 1), s.vertices(i, 2));
-  for (auto _ : state) {
-    CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
-    benchmark::DoNotOptimize(dt.number_of_cells());
-  }
-  state.counters["samples"] = static_cast<double>(pts.size());
-}
-
-void BM_MedialStage(benchmark::State& state) {
-  const TriangleMesh& s = ellipsoid(static_cast<int>(state.range(0)));
-  for (auto _ : state) {
-    const InnerVoronoi v = voronoi(s);
-    benchmark::DoNotOptimize(medial(v, s).face_count());
-  }
-  state.counters["samples"] = static_cast<double>(s.vertices.rows());
-  state.counters["peak_rss_MiB"] = peak_rss_mib();
-}
-
 // The two side by side: each iteration runs the bare Delaunay and then the medial stage on
 // the same samples, so that the ratio is not skewed by the machine's speed drifting between
 // two separately timed benchmarks (on a shared VM it drifts by 15-25 %). Reports both
@@ -101,7 +78,7 @@ void BM_MedialOverDelaunay(benchmark::State& state) {
 }
 
 // The scaffold stage (pruning, classes, junctions, curves, sheets) on the medial stage's
-// output; its time against BM_MedialStage's, and per medial-axis face.
+// output; its time against the medial stage's, and per medial-axis face.
 void BM_Scaffold(benchmark::State& state) {
   const TriangleMesh& s = ellipsoid(static_cast<int>(state.range(0)));
   const InnerVoronoi v = voronoi(s);
@@ -113,18 +90,6 @@ void BM_Scaffold(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_BareDelaunay)
-    ->Arg(20000)
-    ->Arg(50000)
-    ->Arg(100000)
-    ->Arg(200000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MedialStage)
-    ->Arg(20000)
-    ->Arg(50000)
-    ->Arg(100000)
-    ->Arg(200000)
-    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MedialOverDelaunay)
     ->Arg(20000)
     ->Arg(50000)

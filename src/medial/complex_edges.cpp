@@ -116,6 +116,7 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
   // Per corner, its listed edge; per listed edge, the faces on it (a face that uses an edge
   // twice counts once).
   std::vector<int> listed(nk, -1), count(na, 0);
+  std::vector<char> first_in_face(nk, 0);  // the corner's edge is not on an earlier corner
   bool missing = false;
   tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
     const int b = ring_offsets[f], e = ring_offsets[f + 1];
@@ -135,7 +136,9 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
       listed[static_cast<std::size_t>(k)] = id;
       bool again = false;
       for (int j = b; j < k && !again; ++j) again = listed[static_cast<std::size_t>(j)] == id;
-      if (!again) __atomic_fetch_add(&count[static_cast<std::size_t>(id)], 1, __ATOMIC_RELAXED);
+      if (again) continue;
+      first_in_face[static_cast<std::size_t>(k)] = 1;
+      __atomic_fetch_add(&count[static_cast<std::size_t>(id)], 1, __ATOMIC_RELAXED);
     }
   });
   if (missing) throw std::logic_error("complex_edges: a ring edge is not in the edge list");
@@ -162,15 +165,11 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
   std::vector<int> fill(out.face_offsets.begin(), out.face_offsets.end() - 1);
   tbb::parallel_for(std::size_t{0}, nf, [&](std::size_t f) {
     const int b = ring_offsets[f], e = ring_offsets[f + 1];
-    for (int k = b; k < e; ++k) {
-      const int edge = out.edge_of_corner[static_cast<std::size_t>(k)];
-      bool again = false;
-      for (int j = b; j < k && !again; ++j)
-        again = out.edge_of_corner[static_cast<std::size_t>(j)] == edge;
-      if (!again)
+    for (int k = b; k < e; ++k)
+      if (first_in_face[static_cast<std::size_t>(k)])
         out.faces[static_cast<std::size_t>(__atomic_fetch_add(
-            &fill[static_cast<std::size_t>(edge)], 1, __ATOMIC_RELAXED))] = static_cast<int>(f);
-    }
+            &fill[static_cast<std::size_t>(out.edge_of_corner[static_cast<std::size_t>(k)])], 1,
+            __ATOMIC_RELAXED))] = static_cast<int>(f);
   });
   tbb::parallel_for(0, ne, [&](int edge) {
     std::sort(out.faces.begin() + out.face_offsets[static_cast<std::size_t>(edge)],

@@ -293,13 +293,19 @@ std::vector<int> exact_cells(const Triangulation& t, const std::vector<Tri>& mis
   return exact;
 }
 
+// The labelled cells, in index order: the fills' seeds.
+std::vector<int> labelled_cells(const std::vector<char>& label) {
+  std::vector<int> cells;
+  cells.reserve(label.size());
+  for (std::size_t i = 0; i < label.size(); ++i)
+    if (label[i] != kUnknown) cells.push_back(static_cast<int>(i));
+  return cells;
+}
+
 // Breadth first from every labelled cell in index order, across non-wall facets.
 void sequential_fill(const Triangulation& t, const std::vector<unsigned char>& wall,
                      std::vector<char>& label) {
-  std::vector<int> queue;
-  queue.reserve(label.size());
-  for (std::size_t i = 0; i < label.size(); ++i)
-    if (label[i] != kUnknown) queue.push_back(static_cast<int>(i));
+  std::vector<int> queue = labelled_cells(label);
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const auto i = static_cast<std::size_t>(queue[head]);
     for (int f = 0; f < 4; ++f) {
@@ -317,9 +323,7 @@ void sequential_fill(const Triangulation& t, const std::vector<unsigned char>& w
 // labels: every such facet is seen from a side processed after the other side was labelled.
 bool parallel_fill(const Triangulation& t, const std::vector<unsigned char>& wall,
                    std::vector<char>& label) {
-  std::vector<int> frontier;
-  for (std::size_t i = 0; i < label.size(); ++i)
-    if (label[i] != kUnknown) frontier.push_back(static_cast<int>(i));
+  std::vector<int> frontier = labelled_cells(label);
   bool conflict = false;
   tbb::enumerable_thread_specific<std::vector<int>> next_by;
   while (!frontier.empty() && !conflict) {

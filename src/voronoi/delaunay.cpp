@@ -183,7 +183,6 @@ void circumcentres(Triangulation& t) {
   const std::size_t nc = t.cell_vertex.size();
   t.centre.resize(nc);
   t.radius.resize(nc);
-  t.unsound.resize(nc);
   t.centre_error.resize(nc);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
   for (const Vec3& p : t.point)
@@ -215,16 +214,16 @@ void circumcentres(Triangulation& t) {
         std::sqrt(std::max({(a - b).squaredNorm(), (a - d).squaredNorm(), (a - e).squaredNorm(),
                             (b - d).squaredNorm(), (b - e).squaredNorm(), (d - e).squaredNorm()}));
     const double volume6 = std::abs((b - a).cross(d - a).dot(e - a));
-    t.unsound[i] = volume6 < 1e-12 * longest * longest * longest || !std::isfinite(c.x()) ||
-                   !std::isfinite(c.y()) || !std::isfinite(c.z()) || !(t.radius[i] <= limit);
+    const bool unsound = volume6 < 1e-12 * longest * longest * longest || !std::isfinite(c.x()) ||
+                         !std::isfinite(c.y()) || !std::isfinite(c.z()) || !(t.radius[i] <= limit);
     // CGAL's construction divides 3x3 determinants of translated coordinates (entries up to
     // the longest edge L and its square): each has a rounding error of about 12 ulps of L^4
     // or L^3, so the centre's is about 12 ulps x L^3 / (6 volume) x (L + R). Taken 1000
     // times larger, to be safe.
     constexpr double kUlp = std::numeric_limits<double>::epsilon();
-    t.centre_error[i] = t.unsound[i] ? std::numeric_limits<double>::infinity()
-                                     : 12e3 * kUlp * longest * longest * longest / volume6 *
-                                           (longest + t.radius[i]);
+    t.centre_error[i] =
+        unsound ? std::numeric_limits<double>::infinity()
+                : 12e3 * kUlp * longest * longest * longest / volume6 * (longest + t.radius[i]);
   });
 }
 

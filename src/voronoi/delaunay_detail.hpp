@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/types.hpp"
@@ -31,18 +32,20 @@ struct Triangulation {
   std::vector<std::array<int, 4>> cell_neighbor;
   std::vector<Vec3> centre;    // circumcentre per cell, mm (circumcentres())
   std::vector<double> radius;  // circumradius per cell, mm (circumcentres())
-  // Per cell (circumcentres()): its circumcentre cannot be trusted: numerically flat (volume
-  // below 1e-12 of the cube of the longest edge), not finite, or a radius above half the
-  // samples' bounding-box diagonal, which no inner ball can have.
-  std::vector<char> unsound;
   // Per cell (circumcentres()): a bound on the distance between the computed and the exact
-  // circumcentre, mm; infinite when unsound.
+  // circumcentre, mm; infinite when the centre cannot be trusted at all (unsound()).
   std::vector<double> centre_error;
   // Cells at each sample: vertex_cells[vertex_cell_offsets[s] .. vertex_cell_offsets[s+1]).
   std::vector<int> vertex_cell_offsets;
   std::vector<int> vertex_cells;
 
   int cell_count() const { return static_cast<int>(cell_vertex.size()); }
+  // Cell c's circumcentre cannot be trusted: the cell is numerically flat (volume below 1e-12
+  // of the cube of the longest edge), or the centre is not finite, or its radius is above half
+  // the samples' bounding-box diagonal, which no inner ball can have.
+  bool unsound(int c) const {
+    return !(centre_error[static_cast<std::size_t>(c)] < std::numeric_limits<double>::infinity());
+  }
   int sample_count() const { return static_cast<int>(point.size()); }
   // Local index in cell n of its neighbour c (n and c adjacent finite cells).
   int mirror(int n, int c) const {
@@ -57,10 +60,10 @@ struct Triangulation {
 constexpr int kMaxSamples = 1 << 21;
 
 // Delaunay triangulation of the mesh vertices (CGAL, exact predicates), as flat arrays:
-// everything but the centres and radii.
+// everything but what circumcentres() fills.
 Triangulation build_triangulation(const TriangleMesh& surface);
 
-// Fills t.centre, t.radius, t.unsound and t.centre_error.
+// Fills t.centre, t.radius and t.centre_error.
 void circumcentres(Triangulation& t);
 
 // A cell having triangle (a, b, c) as a facet, and that facet's local index; (-1, -1) when

@@ -43,12 +43,29 @@ u128 cell_key(const Triangulation& t, int c) {
   return key;
 }
 
+// `items` sorted by `less`, where bucket(x) in [0, buckets) orders them first: a counting
+// sort by bucket, then each (small) bucket sorted, in parallel.
+template <typename T, typename Bucket, typename Less>
+std::vector<T> bucket_sort(const std::vector<T>& items, int buckets, Bucket bucket, Less less) {
+  std::vector<int> offsets(static_cast<std::size_t>(buckets) + 1, 0);
+  for (const T& x : items) ++offsets[bucket(x) + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<T> sorted(items.size());
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (const T& x : items) sorted[static_cast<std::size_t>(fill[bucket(x)]++)] = x;
+  tbb::parallel_for(0, buckets, [&](int b) {
+    std::sort(sorted.begin() + offsets[static_cast<std::size_t>(b)],
+              sorted.begin() + offsets[static_cast<std::size_t>(b) + 1], less);
+  });
+  return sorted;
+}
+
 // An inside cell whose four points are numerically coplanar (grid-aligned samples on two
 // faces of a box: a rectangle, which is also concyclic) has an ill-defined circumcentre that
-// rounding throws anywhere, though its neighbours' are sound. Such cells (t.unsound, see
-// circumcentres()) get the mean of their sound inside neighbours' centres (sorted, so that the
-// rounding is canonical), in rounds so that runs of them are filled from their ends; a cell with no
-// sound inside cell near it keeps its centroid. The topology is unchanged; the radius is the mean
+// rounding throws anywhere, though its neighbours' are sound. Such cells (t.unsound()) get
+// the mean of their sound inside neighbours' centres (sorted, so that the rounding is
+// canonical), in rounds so that runs of them are filled from their ends; a cell with no sound
+// inside cell near it keeps its centroid. The topology is unchanged; the radius is the mean
 // distance to the four points.
 int reposition_slivers(Triangulation& t, const std::vector<char>& inside) {
   auto vec = [&](int s) {
@@ -58,8 +75,7 @@ int reposition_slivers(Triangulation& t, const std::vector<char>& inside) {
   std::vector<char> bad(static_cast<std::size_t>(t.cell_count()));
   std::vector<int> fix;
   for (int c = 0; c < t.cell_count(); ++c) {
-    bad[static_cast<std::size_t>(c)] =
-        inside[static_cast<std::size_t>(c)] && t.unsound[static_cast<std::size_t>(c)];
+    bad[static_cast<std::size_t>(c)] = inside[static_cast<std::size_t>(c)] && t.unsound(c);
     if (bad[static_cast<std::size_t>(c)]) fix.push_back(c);
   }
   for (std::vector<int> left = fix; !left.empty();) {
@@ -177,33 +193,18 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
         key[static_cast<std::size_t>(best[static_cast<std::size_t>(r)])])
       best[static_cast<std::size_t>(r)] = i;
   }
-  // Classes sorted by their representative's key (unique: no two cells share four points):
-  // bucketed by the key's top 21 bits, the smallest point rank (a counting sort), then each
-  // small bucket sorted.
-  const int ns = t.sample_count();
-  std::vector<int> bucket(static_cast<std::size_t>(ns) + 1, 0);
-  auto top = [&](int c) {
-    return static_cast<std::size_t>(key[static_cast<std::size_t>(c)] >> 63);
-  };
+  // Classes sorted by their representative's key (unique: no two cells share four points),
+  // bucketed by the key's top 21 bits, the smallest point rank.
+  std::vector<int> best_of_class;
   for (int i = 0; i < nc; ++i)
     if (inside[static_cast<std::size_t>(i)] && root[static_cast<std::size_t>(i)] == i)
-      ++bucket[top(best[static_cast<std::size_t>(i)]) + 1];
-  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
-  representative.resize(static_cast<std::size_t>(bucket.back()));
-  {
-    std::vector<int> fill(bucket.begin(), bucket.end() - 1);
-    for (int i = 0; i < nc; ++i)
-      if (inside[static_cast<std::size_t>(i)] && root[static_cast<std::size_t>(i)] == i) {
-        const int b = best[static_cast<std::size_t>(i)];
-        representative[static_cast<std::size_t>(fill[top(b)]++)] = b;
-      }
-  }
-  tbb::parallel_for(0, ns, [&](int r) {
-    std::sort(representative.begin() + bucket[static_cast<std::size_t>(r)],
-              representative.begin() + bucket[static_cast<std::size_t>(r) + 1], [&](int a, int b) {
-                return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
-              });
-  });
+      best_of_class.push_back(best[static_cast<std::size_t>(i)]);
+  representative = bucket_sort(
+      best_of_class, t.sample_count(),
+      [&](int c) { return static_cast<std::size_t>(key[static_cast<std::size_t>(c)] >> 63); },
+      [&](int a, int b) {
+        return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+      });
   std::vector<int> class_id(static_cast<std::size_t>(nc), -1);
   tbb::parallel_for(std::size_t{0}, representative.size(), [&](std::size_t k) {
     class_id[static_cast<std::size_t>(root[static_cast<std::size_t>(representative[k])])] =
@@ -277,8 +278,8 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
   // One walk per inner edge, from the smallest cell around it (the walk then never meets a
   // smaller one): a sample's cells are listed in increasing order, so for sample a the first
   // of its cells having b > a as a vertex is the smallest cell around edge ab. Every cell
-  // around ab is one of a's, so edges with an outside cell are known before any walk (they
-  // are over 40 % of the edges). The rings go into per-thread buffers.
+  // around ab is one of a's, so edges with an outside cell are known before any walk (over
+  // 40 % of the walks otherwise). The rings go into per-thread buffers.
   const int ns = t.sample_count();
   tbb::enumerable_thread_specific<Part> parts;
   tbb::enumerable_thread_specific<std::vector<int>> seen_by(
@@ -330,21 +331,10 @@ void inner_facets(const Triangulation& t, const std::vector<int>& vertex, InnerV
       std::stable_partition(all.begin(), all.end(), [](const Found& f) { return f.size > 0; });
   out.stats.degenerate_facets = static_cast<int>(all.end() - degenerate);
   all.erase(degenerate, all.end());
-  // Sorted by key: bucketed by its smaller rank (a counting sort), each small bucket sorted.
-  {
-    std::vector<int> bucket(static_cast<std::size_t>(ns) + 1, 0);
-    for (const Found& f : all) ++bucket[static_cast<std::size_t>(f.key >> 32) + 1];
-    std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
-    std::vector<Found> sorted(all.size());
-    std::vector<int> fill(bucket.begin(), bucket.end() - 1);
-    for (const Found& f : all) sorted[static_cast<std::size_t>(fill[f.key >> 32]++)] = f;
-    tbb::parallel_for(0, ns, [&](int r) {
-      std::sort(sorted.begin() + bucket[static_cast<std::size_t>(r)],
-                sorted.begin() + bucket[static_cast<std::size_t>(r) + 1],
-                [](const Found& a, const Found& b) { return a.key < b.key; });
-    });
-    all.swap(sorted);
-  }
+  // Sorted by key, bucketed by its smaller rank.
+  all = bucket_sort(
+      all, ns, [](const Found& f) { return static_cast<std::size_t>(f.key >> 32); },
+      [](const Found& a, const Found& b) { return a.key < b.key; });
   const std::size_t nf = all.size();
   out.generators.resize(nf);
   out.ring_offsets.assign(nf + 1, 0);

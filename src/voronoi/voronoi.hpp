@@ -24,7 +24,8 @@ struct VoronoiStats {
   int missing_surface_triangles = 0;  // surface triangles that are not Delaunay facets
   int relabelled_cells = 0;           // cells labelled by the exact centroid test instead
   // The flood fill met both labels across a non-wall facet (walls that contradict each other,
-  // e.g. wrongly oriented triangles); then the fill order decides and it runs sequentially.
+  // e.g. two overlapping surfaces given as one); then the fill order decides and it runs
+  // sequentially.
   bool labels_met = false;
   int merged_cells = 0;                // cells merged into a cospherical neighbour's vertex
   int repositioned_cells = 0;          // inside slivers whose far circumcentre was replaced

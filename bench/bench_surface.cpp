@@ -64,9 +64,8 @@ void BM_Step3_Contour(benchmark::State& state) {
 BENCHMARK(BM_Step3_Contour)->Unit(benchmark::kMillisecond);
 
 void BM_Step4_Remesh(benchmark::State& state) {
-  // Stride 2: what the stage contours with its defaults (docs/surface.md, step 8).
-  const TriangleMesh raw =
-      contour(smooth_signed_distance(select_label(heart_labels()).mask), 0.0, 2);
+  // On the 1 mm grid the stage contours with its defaults (docs/surface.md, steps 6-7).
+  const TriangleMesh raw = contour(smooth_signed_distance(select_label(heart_labels()).mask));
   state.counters["input_triangles"] = static_cast<double>(raw.triangles.rows());
   for (auto _ : state) benchmark::DoNotOptimize(remesh_evenly(raw));
 }

@@ -13,6 +13,8 @@ add_library(rvmedial_lib STATIC
   io/vtp_edit.cpp
   surface/labels.cpp
   surface/distance.cpp
+  surface/relax.cpp
+  surface/gaussian_resample.cpp
   surface/contour.cpp
   surface/remesh.cpp
   surface/mesh_repair.cpp

@@ -11,7 +11,8 @@ void add_surface_options(CLI::App& cmd, SurfaceParams& p) {
   cmd.add_option("--label", p.label, "Label value of the RV (0: the only non-zero label)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd.add_option("--grid-spacing", p.grid_spacing_mm, "Isotropic grid for the signed distance, mm")
+  cmd.add_option("--grid-spacing", p.grid_spacing_mm,
+                 "Isotropic grid on which mesh input is voxelised, mm")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd.add_option("--sigma", p.smoothing_sigma_mm,
@@ -30,10 +31,16 @@ void add_surface_options(CLI::App& cmd, SurfaceParams& p) {
          "An axis whose spacing exceeds this times the finest is interpolated slice by slice")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1e9));
-  cmd.add_option("--edge", p.target_edge_mm, "Target edge length of the even resampling, mm")
+  cmd.add_option("--edge", p.target_edge_mm,
+                 "Sample spacing aimed for (the contour grid, at most 2 sigma), mm")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd.add_option("--remesh-iterations", p.remesh_iterations, "Isotropic remeshing rounds (0: none)")
+  cmd.add_option("--relax-iterations", p.relax_iterations,
+                 "Tangential relaxation rounds on the level set (0: flying-edges vertices)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--remesh-iterations", p.remesh_iterations,
+                 "CGAL isotropic remeshing rounds instead of the relaxation (0: none; slower)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--margin", p.margin_mm, "Background margin around the object, mm")

@@ -183,6 +183,8 @@ nlohmann::json to_json(const SurfaceParams& p) {
           {"shape_based_slices", p.shape_based_slices},
           {"slice_anisotropy", p.slice_anisotropy},
           {"target_edge_mm", p.target_edge_mm},
+          {"relax_iterations", p.relax_iterations},
+          {"snap_gap", p.snap_gap},
           {"remesh_iterations", p.remesh_iterations},
           {"margin_mm", p.margin_mm},
           {"preserve_volume", p.preserve_volume}};

@@ -9,38 +9,21 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
-#include <vector>
-
-#include "core/error.hpp"
-
 namespace rvmedial {
 
-TriangleMesh contour(const ScalarGrid& grid, double level, int stride) {
-  if (stride < 1) throw ParameterError("contour stride must be >= 1");
+TriangleMesh contour(const ScalarGrid& grid, double level) {
   // Contour in grid-index space (scaled by spacing) and map to physical space ourselves:
   // VTK 9.1's flying edges ignores an image's direction matrix.
-  int dims[3];
-  for (int a = 0; a < 3; ++a) dims[a] = (grid.size[a] - 1) / stride + 1;
-  std::vector<float> sub;
-  const float* values = grid.values.data();
-  if (stride > 1) {
-    sub.resize(static_cast<std::size_t>(dims[0]) * dims[1] * dims[2]);
-    std::size_t n = 0;
-    for (int k = 0; k < dims[2]; ++k)
-      for (int j = 0; j < dims[1]; ++j)
-        for (int i = 0; i < dims[0]; ++i)
-          sub[n++] = grid.values[grid.index(i * stride, j * stride, k * stride)];
-    values = sub.data();
-  }
+  const int dims[3] = {grid.size[0], grid.size[1], grid.size[2]};
   vtkNew<vtkImageData> image;
   image->SetDimensions(dims);
-  image->SetSpacing(grid.spacing[0] * stride, grid.spacing[1] * stride, grid.spacing[2] * stride);
+  image->SetSpacing(grid.spacing[0], grid.spacing[1], grid.spacing[2]);
   image->SetOrigin(0, 0, 0);
   vtkNew<vtkFloatArray> scalars;
   scalars->SetName("phi");
   // VTK reads the buffer in place and does not free it (save = 1).
-  scalars->SetArray(const_cast<float*>(values), static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2],
-                    1);
+  scalars->SetArray(const_cast<float*>(grid.values.data()),
+                    static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2], 1);
   image->GetPointData()->SetScalars(scalars);
 
   vtkNew<vtkFlyingEdges3D> fe;

@@ -4,9 +4,9 @@
 
 namespace rvmedial {
 
-// Triangles of the iso-surface `level` of `grid`, in mm, LPS, using every `stride`-th grid
-// point along each axis. Points on one grid edge are shared, so a level set away from the
-// grid border gives a closed mesh. Orientation is not guaranteed (remeshing orients).
-TriangleMesh contour(const ScalarGrid& grid, double level = 0.0, int stride = 1);
+// Triangles of the iso-surface `level` of `grid`, in mm, LPS. Points on one grid edge are
+// shared, so a level set away from the grid border gives a closed mesh. Orientation is not
+// guaranteed (remeshing orients).
+TriangleMesh contour(const ScalarGrid& grid, double level = 0.0);
 
 }  // namespace rvmedial

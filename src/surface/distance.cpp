@@ -1,17 +1,15 @@
 #include "surface/distance.hpp"
 
-#include <itkIdentityTransform.h>
-#include <itkLinearInterpolateImageFunction.h>
-#include <itkResampleImageFilter.h>
 #include <itkSignedMaurerDistanceMapImageFilter.h>
-#include <itkSmoothingRecursiveGaussianImageFilter.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
 #include "core/error.hpp"
 #include "core/itk_bridge.hpp"
+#include "surface/gaussian_resample.hpp"
 
 namespace rvmedial {
 
@@ -85,23 +83,6 @@ void close_caps(const GridGeometry& g, int axis, float* phi) {
       }
 }
 
-// Linear resampling onto an isotropic grid with the same origin and orientation.
-Field::Pointer resample_linear(Field::Pointer phi, double h, const Field::SizeType& size) {
-  auto resample = itk::ResampleImageFilter<Field, Field>::New();
-  resample->SetInput(phi);
-  resample->SetTransform(itk::IdentityTransform<double, 3>::New());
-  resample->SetInterpolator(itk::LinearInterpolateImageFunction<Field, double>::New());
-  resample->SetOutputOrigin(phi->GetOrigin());
-  resample->SetOutputDirection(phi->GetDirection());
-  Field::SpacingType sp;
-  sp.Fill(h);
-  resample->SetOutputSpacing(sp);
-  resample->SetSize(size);
-  resample->SetDefaultPixelValue(1e6f);  // beyond the mask: outside
-  resample->Update();
-  return resample->GetOutput();
-}
-
 }  // namespace
 
 ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistanceParams& params) {
@@ -112,9 +93,6 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
   // than any in-slice distance along that axis makes Maurer's map two-dimensional.
   GridGeometry metric = mask;
   if (axis >= 0) metric.spacing[static_cast<std::size_t>(axis)] = kSeparate;
-  LabelImage in_mask, out_mask;
-  static_cast<GridGeometry&>(in_mask) = metric;
-  static_cast<GridGeometry&>(out_mask) = metric;
   auto in = detail::make_itk_image<unsigned char>(metric),
        out = detail::make_itk_image<unsigned char>(metric);
   {
@@ -127,50 +105,28 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
   }
   const auto d_in = distance_outside(in);    // at outside voxels: distance to inside centres
   const auto d_out = distance_outside(out);  // at inside voxels: distance to outside centres
-  auto phi = detail::make_itk_image<float>(mask);
+  ScalarGrid phi;
+  static_cast<GridGeometry&>(phi) = mask;
+  phi.values.resize(mask.voxel_count());
   {
     const float* a = d_in->GetBufferPointer();
     const float* b = d_out->GetBufferPointer();
-    float* p = phi->GetBufferPointer();
-    for (std::size_t i = 0; i < mask.voxels.size(); ++i) p[i] = mask.voxels[i] ? -b[i] : a[i];
+    for (std::size_t i = 0; i < mask.voxels.size(); ++i)
+      phi.values[i] = mask.voxels[i] ? -b[i] : a[i];
   }
-  if (axis >= 0) close_caps(mask, axis, phi->GetBufferPointer());
+  if (axis >= 0) close_caps(mask, axis, phi.values.data());
 
   const double h = params.grid_spacing_mm;
-  Field::SizeType size;
-  Size3 out_size;
-  for (int a = 0; a < 3; ++a) {
-    out_size[a] = static_cast<int>(std::floor((mask.size[a] - 1) * mask.spacing[a] / h)) + 1;
-    size[a] = static_cast<itk::SizeValueType>(out_size[a]);
-  }
-  if (static_cast<double>(out_size[0]) * out_size[1] * out_size[2] > 4e8)
+  double voxels = 1;
+  for (int a = 0; a < 3; ++a) voxels *= std::floor((mask.size[a] - 1) * mask.spacing[a] / h) + 1;
+  if (voxels > 4e8)
     throw ParameterError(
         "the isotropic grid would need over 400 million voxels; use a coarser --grid-spacing");
-  Field::Pointer field = phi;
-  const bool already_isotropic = std::abs(mask.spacing[0] - h) < 1e-9 * h &&
-                                 std::abs(mask.spacing[1] - h) < 1e-9 * h &&
-                                 std::abs(mask.spacing[2] - h) < 1e-9 * h;
-  if (!already_isotropic) field = resample_linear(phi, h, size);
-
-  itk::FixedArray<double, 3> sigma;
-  for (int a = 0; a < 3; ++a)
-    sigma[static_cast<unsigned>(a)] =
-        params.smoothing_sigma_mm > 0
-            ? std::max(params.smoothing_sigma_mm, params.slice_sigma_ratio * mask.spacing[a])
-            : 0.0;
-  if (params.smoothing_sigma_mm > 0) {
-    auto smooth = itk::SmoothingRecursiveGaussianImageFilter<Field, Field>::New();
-    smooth->SetInput(field);
-    smooth->SetSigmaArray(sigma);
-    smooth->Update();
-    field = smooth->GetOutput();
-  }
-
-  ScalarGrid grid;
-  static_cast<GridGeometry&>(grid) = detail::geometry_of(*field);
-  const float* v = field->GetBufferPointer();
-  grid.values.assign(v, v + grid.voxel_count());
-  return grid;
+  std::array<double, 3> sigma{};
+  if (params.smoothing_sigma_mm > 0)
+    for (std::size_t a = 0; a < 3; ++a)
+      sigma[a] = std::max(params.smoothing_sigma_mm, params.slice_sigma_ratio * mask.spacing[a]);
+  return gaussian_resample(phi, h, sigma);
 }
 
 }  // namespace rvmedial

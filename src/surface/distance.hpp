@@ -6,8 +6,8 @@
 namespace rvmedial {
 
 struct SignedDistanceParams {
-  double grid_spacing_mm = 0.5;     // spacing of the isotropic output grid, mm
-  double smoothing_sigma_mm = 1.0;  // Gaussian sigma applied on that grid, mm; 0 = none
+  double grid_spacing_mm = 1.0;     // spacing of the isotropic output grid, mm
+  double smoothing_sigma_mm = 1.0;  // Gaussian sigma, mm; 0 = none (linear interpolation)
   bool shape_based_slices = true;   // for a stack of slices (see slice_anisotropy), distances
                                     // within each slice, linearly interpolated between slices:
                                     // oblique walls without terraces, domed caps
@@ -24,8 +24,9 @@ struct SignedDistanceParams {
 // centre of the other class (inside or outside), with the sign of its own class; linear
 // interpolation between two neighbours of opposite class then crosses zero on the face
 // between them, so the zero level bounds exactly the voxelised volume, whatever the
-// (anisotropic) spacing. The field is resampled linearly onto the isotropic grid, in the
-// mask's own orientation, and smoothed there.
+// (anisotropic) spacing. The output grid has the mask's origin and orientation; its values
+// are those of the Gaussian-smoothed linear interpolant of the distances
+// (gaussian_resample), as if resampled onto a fine grid and smoothed there.
 ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistanceParams& params = {});
 
 }  // namespace rvmedial

@@ -10,6 +10,7 @@
 #include "surface/distance.hpp"
 #include "surface/labels.hpp"
 #include "surface/mesh_repair.hpp"
+#include "surface/relax.hpp"
 #include "surface/remesh.hpp"
 #include "surface/voxelize.hpp"
 
@@ -25,6 +26,8 @@ void check(const SurfaceParams& p) {
   if (!(p.target_edge_mm > 0) || !std::isfinite(p.target_edge_mm))
     throw ParameterError("target edge length must be a positive number of mm");
   if (p.remesh_iterations < 0) throw ParameterError("remeshing iterations must be >= 0");
+  if (p.relax_iterations < 0) throw ParameterError("relaxation rounds must be >= 0");
+  if (!(p.snap_gap >= 0 && p.snap_gap < 0.5)) throw ParameterError("snap gap must be in [0, 0.5)");
   if (!(p.margin_mm >= 0)) throw ParameterError("margin must be >= 0 mm");
   if (p.label < 0) throw ParameterError("label must be >= 0");
   if (!(p.slice_anisotropy >= 1)) throw ParameterError("slice anisotropy must be >= 1");
@@ -38,22 +41,21 @@ std::string fmt(double v) {
   return s.str();
 }
 
-// Flying edges on a grid finer than the target edge only makes vertices for the remesher
-// to collapse (the costliest part of the stage). The smoothed field has no detail below
-// sigma, so contouring every k-th grid point with k * spacing <= min(edge, 2 sigma) loses
-// nothing: at the Nyquist limit of spacing 2 sigma the Gaussian leaves under 1 % amplitude.
-int contour_stride(const SurfaceParams& p) {
-  const double limit = std::min(p.target_edge_mm, 2.0 * p.smoothing_sigma_mm);
-  return std::max(1, static_cast<int>(std::floor(limit / p.grid_spacing_mm + 1e-9)));
+// The grid the field is computed on and contoured. Relaxed flying-edges vertices on a grid
+// of spacing h have edges of about 0.9 h (measured on the example heart), so the grid
+// spacing is the target edge; but at most 2 sigma, where a Gaussian leaves under 1 % of the
+// field's amplitude at the grid's Nyquist limit (coarser grids would alias the field).
+double contour_spacing_mm(const SurfaceParams& p) {
+  return p.smoothing_sigma_mm > 0 ? std::min(p.target_edge_mm, 2.0 * p.smoothing_sigma_mm)
+                                  : p.target_edge_mm;
 }
 
 // The part common to both inputs: a clean binary mask to the final surface.
 void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surface& out) {
   const ScalarGrid phi = smooth_signed_distance(
-      mask, {params.grid_spacing_mm, params.smoothing_sigma_mm, params.shape_based_slices,
+      mask, {contour_spacing_mm(params), params.smoothing_sigma_mm, params.shape_based_slices,
              params.slice_anisotropy, params.slice_sigma_ratio});
-  const int stride = contour_stride(params);
-  TriangleMesh raw = contour(phi, 0.0, stride);
+  TriangleMesh raw = contour(phi, 0.0);
   if (raw.triangles.rows() == 0)
     throw InputError(
         "the object is too small to give a surface at this grid spacing and smoothing");
@@ -68,7 +70,7 @@ void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surfac
     double c_prev = 0, v_prev = std::abs(m0.volume_mm3);
     double c = (target - v_prev) / m0.area_mm2;
     for (int step = 0; step < 4 && std::abs(c) < 2 * params.grid_spacing_mm; ++step) {
-      TriangleMesh candidate = contour(phi, c, stride);
+      TriangleMesh candidate = contour(phi, c);
       const double v = std::abs(mesh_volume_mm3(candidate));
       raw = std::move(candidate);
       out.contour_level_mm = c;
@@ -79,7 +81,18 @@ void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surfac
       c = next;
     }
   }
-  out.mesh = remesh_evenly(raw, {params.target_edge_mm, params.remesh_iterations});
+  if (params.remesh_iterations > 0) {
+    out.mesh = remesh_evenly(raw, {params.target_edge_mm, params.remesh_iterations});
+  } else {
+    // Flying-edges vertices, kept off the grid points, made locally Delaunay, slid along
+    // the level set, and made locally Delaunay again (docs/surface.md, step 9).
+    const double level = out.contour_level_mm;
+    TriangleMesh m = largest_component(
+        contour(keep_off_level(phi, level, params.snap_gap * phi.spacing[0]), level));
+    if (mesh_volume_mm3(m) < 0) m.triangles.col(1).swap(m.triangles.col(2));
+    m = relax_on_level(delaunay_flips(m), phi, level, {params.relax_iterations});
+    out.mesh = delaunay_flips(m);
+  }
   out.measures = measure_mesh(out.mesh);
   const MeshMeasures& m = out.measures;
   if (!m.closed() || !m.manifold() || m.components != 1)

@@ -11,8 +11,8 @@ namespace rvmedial {
 
 struct SurfaceParams {
   int label = 0;                    // label value of the RV; 0 = the only non-zero label
-  double grid_spacing_mm = 0.5;     // isotropic grid for the signed distance (and for
-                                    // voxelising mesh input), mm
+  double grid_spacing_mm = 0.5;     // isotropic grid on which mesh input is voxelised, mm
+                                    // (label input is contoured on a grid of target_edge_mm)
   double smoothing_sigma_mm = 1.0;  // Gaussian sigma on the signed distance, mm; 0 = none
   double slice_sigma_ratio = 0.5;   // per image axis, sigma >= this x the voxel spacing
                                     // there (smooths the creases between coarse slices)
@@ -22,8 +22,15 @@ struct SurfaceParams {
   double slice_anisotropy = 3.0;    // spacing ratio that makes an axis the slice axis; below
                                     // it the 3D distance is used (measured: better for mild
                                     // anisotropy such as 1 x 0.39 x 0.39 mm)
-  double target_edge_mm = 1.0;      // edge length of the even resampling, mm
-  int remesh_iterations = 3;        // isotropic remeshing rounds; 0 keeps flying-edges vertices
+  double target_edge_mm = 1.0;      // sample spacing aimed for, mm: the contour grid's spacing
+                                    // (at most 2 sigma); relaxed edges come out ~0.9 of it
+  int relax_iterations = 5;         // tangential relaxation rounds on the level set; 0 keeps
+                                    // the flying-edges vertices
+  double snap_gap = 0.1;            // before contouring, field values within this fraction of
+                                    // the grid spacing (mm of phi) of the level are moved off
+                                    // it: no vertex clusters at grid points; 0 = off
+  int remesh_iterations = 0;        // > 0: CGAL isotropic remeshing rounds instead of the
+                                    // relaxation (slower: ~0.2 s per round on a heart phase)
   double margin_mm = 5.0;           // background kept around the object, mm (must exceed
                                     // about 3 sigma so smoothing is not clipped)
   bool preserve_volume = true;      // contour at the level whose surface encloses the
@@ -46,7 +53,7 @@ struct Surface {
 };
 
 // Label volume -> surface: label choice, largest component, cavities filled, signed
-// distance resampled to an isotropic grid, smoothed, contoured (flying edges), remeshed.
+// distance smoothed onto an isotropic grid, contoured (flying edges), relaxed on the level.
 Surface surface(const LabelImage& labels, const SurfaceParams& params = {});
 
 // Mesh -> surface: checked (manifold, finite), holes capped, voxelised on the isotropic

@@ -94,15 +94,16 @@ TEST(MedialProperties, EveryChosenFacetSurvivesAndTopologyIsKept) {
                   r.complex.radius[static_cast<std::size_t>(i)], 1e-6);
 }
 
-// Marching-cubes vertices of a solid voxelised on a grid symmetric about its centre, with no
-// remeshing: massively cospherical. Merging coincident circumcentres must leave one
-// component with the solid's Euler characteristic, and no spurious seam structure.
+// Marching-cubes vertices of a solid voxelised on a grid symmetric about its centre, neither
+// kept off grid points nor relaxed: massively cospherical. Merging coincident circumcentres must
+// leave one component with the solid's Euler characteristic, and no spurious seam structure.
 TEST(MedialProperties, CosphericalGridSamplesKeepTopology) {
   PhantomParams p;
   p.semi_axes = {15, 10, 6};
   p.spacing = {0.5, 0.5, 0.5};
   SurfaceParams sp;
-  sp.remesh_iterations = 0;
+  sp.relax_iterations = 0;
+  sp.snap_gap = 0;
   sp.smoothing_sigma_mm = 0;
   const testing::MedialRun r = testing::run_medial(make_phantom(p), sp);
   const ComplexTopology t = topology(r.complex);

@@ -120,6 +120,23 @@ TEST(SurfacePhantoms, TargetEdgeLengthControlsSampling) {
   EXPECT_NEAR(static_cast<double>(mf.vertices) / mc.vertices, 4.0, 1.0);
 }
 
+// The slower path on request: CGAL isotropic remeshing instead of the relaxation, to the same
+// volume and an even more even sampling.
+TEST(SurfacePhantoms, CgalRemeshingOnRequest) {
+  const PhantomParams p = issue_ellipsoid();
+  SurfaceParams remeshed;
+  remeshed.remesh_iterations = 3;
+  const MeshMeasures r = measure_mesh(surface(make_phantom(p), remeshed).mesh);
+  const MeshMeasures d = measure_mesh(surface(make_phantom(p)).mesh);
+  EXPECT_TRUE(r.closed() && r.manifold());
+  EXPECT_EQ(r.euler_characteristic, 2);
+  EXPECT_NEAR(r.volume_mm3, d.volume_mm3, 0.002 * d.volume_mm3);
+  EXPECT_LT(r.edge_length_cv, 0.2);
+  EXPECT_LT(d.edge_length_cv, 0.25);
+  std::printf("ellipsoid: edge CV %.3f relaxed, %.3f remeshed\n", d.edge_length_cv,
+              r.edge_length_cv);
+}
+
 TEST(SurfacePhantoms, RejectsBadParameters) {
   const LabelImage img = make_phantom(issue_ellipsoid());
   SurfaceParams bad;
@@ -130,6 +147,12 @@ TEST(SurfacePhantoms, RejectsBadParameters) {
   EXPECT_THROW(surface(img, bad), ParameterError);
   bad = {};
   bad.smoothing_sigma_mm = std::nan("");
+  EXPECT_THROW(surface(img, bad), ParameterError);
+  bad = {};
+  bad.relax_iterations = -1;
+  EXPECT_THROW(surface(img, bad), ParameterError);
+  bad = {};
+  bad.snap_gap = 0.5;
   EXPECT_THROW(surface(img, bad), ParameterError);
 }
 

@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <numeric>
+#include <vector>
 
 namespace rvmedial {
 
@@ -32,6 +34,20 @@ void vertex_neighbours(const TriangleMesh& m, const std::vector<int>& group,
     list.insert(list.end(), adj[v].begin(), adj[v].end());
     offsets[v + 1] = static_cast<int>(list.size());
   }
+}
+
+void vertex_triangles(const RowMatrix3i& triangles, Eigen::Index vertex_count,
+                      std::vector<int>& offsets, std::vector<int>& list) {
+  offsets.assign(static_cast<std::size_t>(vertex_count) + 1, 0);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k) ++offsets[static_cast<std::size_t>(triangles(t, k)) + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  list.resize(static_cast<std::size_t>(offsets.back()));
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+    for (int k = 0; k < 3; ++k)
+      list[static_cast<std::size_t>(fill[static_cast<std::size_t>(triangles(t, k))]++)] =
+          static_cast<int>(t);
 }
 
 std::vector<double> vertex_areas(const TriangleMesh& mesh) {

@@ -54,18 +54,8 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
   vertex_neighbours(m, triangle_group, offsets, list);
   const auto nv = static_cast<std::size_t>(m.vertices.rows());
   // Triangles at each vertex, for the area of its star.
-  std::vector<int> star_offsets(nv + 1, 0), star;
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c) ++star_offsets[static_cast<std::size_t>(m.triangles(t, c)) + 1];
-  std::partial_sum(star_offsets.begin(), star_offsets.end(), star_offsets.begin());
-  star.resize(static_cast<std::size_t>(star_offsets.back()));
-  {
-    std::vector<int> fill(star_offsets.begin(), star_offsets.end() - 1);
-    for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-      for (int c = 0; c < 3; ++c)
-        star[static_cast<std::size_t>(fill[static_cast<std::size_t>(m.triangles(t, c))]++)] =
-            static_cast<int>(t);
-  }
+  std::vector<int> star_offsets, star;
+  vertex_triangles(m.triangles, m.vertices.rows(), star_offsets, star);
   auto star_area = [&](std::size_t v) {
     double a = 0;
     for (int k = star_offsets[v]; k < star_offsets[v + 1]; ++k) {

@@ -94,8 +94,9 @@ void write_polydata(vtkPolyData* poly, const fs::path& path) {
     writer->SetFileName(tmp.string().c_str());
     writer->SetInputData(poly);
     writer->SetDataModeToAppended();
-    writer->SetCompressorTypeToZLib();
-    writer->SetCompressionLevel(1);  // fastest zlib: 10 % of a phase went into level 5
+    // LZ4 (VTK's, read by ParaView and Slicer alike): zlib even at its fastest level took
+    // 8 % of a heart phase's CPU time, for files about 30 % smaller.
+    writer->SetCompressorTypeToLZ4();
     if (writer->Write() != 1 || trap.failed)
       throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
   });

@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/kd_tree.hpp"
 #include "core/mesh_measures.hpp"
+#include "core/mesh_vertices.hpp"
 
 namespace rvmedial {
 
@@ -122,14 +123,17 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
 
   // Balls to surface: a sphere leaves the surface, if at all, between the samples on it, so
   // the nearest surface point lies on the triangles at those four samples.
-  std::vector<std::vector<int>> vertex_triangles(static_cast<std::size_t>(surface.vertices.rows()));
-  for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
-    for (int k = 0; k < 3; ++k)
-      vertex_triangles[static_cast<std::size_t>(surface.triangles(t, k))].push_back(
-          static_cast<int>(t));
-  auto point = [&](int i) {
-    return Point3(surface.vertices(i, 0), surface.vertices(i, 1), surface.vertices(i, 2));
-  };
+  std::vector<int> first, around;
+  vertex_triangles(surface.triangles, surface.vertices.rows(), first, around);
+  std::vector<Kernel::Triangle_3> triangles;
+  triangles.reserve(static_cast<std::size_t>(surface.triangles.rows()));
+  for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t) {
+    auto corner = [&](int k) {
+      const Eigen::Index i = surface.triangles(t, k);
+      return Point3(surface.vertices(i, 0), surface.vertices(i, 1), surface.vertices(i, 2));
+    };
+    triangles.emplace_back(corner(0), corner(1), corner(2));
+  }
   out.balls_to_surface_mm = tbb::parallel_reduce(
       tbb::blocked_range<int>(0, nv), 0.0,
       [&](const tbb::blocked_range<int>& range, double worst) {
@@ -138,17 +142,15 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
           // The four samples' triangles, each once (neighbouring samples share most).
           tris.clear();
           for (int s : c.vertex_samples[static_cast<std::size_t>(i)])
-            tris.insert(tris.end(), vertex_triangles[static_cast<std::size_t>(s)].begin(),
-                        vertex_triangles[static_cast<std::size_t>(s)].end());
-          std::sort(tris.begin(), tris.end());
-          tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+            for (int b = first[static_cast<std::size_t>(s)];
+                 b < first[static_cast<std::size_t>(s) + 1]; ++b) {
+              const int t = around[static_cast<std::size_t>(b)];
+              if (std::find(tris.begin(), tris.end(), t) == tris.end()) tris.push_back(t);
+            }
           double d2 = 1e300;
           for (int t : tris)
-            d2 = std::min(
-                d2, CGAL::squared_distance(centres[static_cast<std::size_t>(i)],
-                                           Kernel::Triangle_3(point(surface.triangles(t, 0)),
-                                                              point(surface.triangles(t, 1)),
-                                                              point(surface.triangles(t, 2)))));
+            d2 = std::min(d2, CGAL::squared_distance(centres[static_cast<std::size_t>(i)],
+                                                     triangles[static_cast<std::size_t>(t)]));
           worst = std::max(worst, std::abs(std::sqrt(d2) - c.radius[static_cast<std::size_t>(i)]));
         }
         return worst;

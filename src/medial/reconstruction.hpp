@@ -6,7 +6,9 @@
 namespace rvmedial {
 
 struct ReconstructionParams {
-  int neighbours = 32;  // centres near the inner pole that seed each exact search
+  // Centres near the inner pole that seed each exact search (the result is the same for
+  // any count; 8 measured fastest on the heart among 1, 4, 8, 16 and 32).
+  int neighbours = 8;
 };
 
 struct ReconstructionError {

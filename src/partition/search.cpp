@@ -57,7 +57,9 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
                 b = s.face_sheet[static_cast<std::size_t>(*(faces.begin() + 1))];
       if (a != b) continue;
       x.edge_sheet[i] = a;
-      x.sheet_edges[static_cast<std::size_t>(a)].push_back(static_cast<int>(i));
+      x.sheet_edges[static_cast<std::size_t>(a)].push_back(
+          {static_cast<int>(i), x.face_local[static_cast<std::size_t>(*faces.begin())],
+           x.face_local[static_cast<std::size_t>(*(faces.begin() + 1))]});
       adj[static_cast<std::size_t>(x.e.ends[i][0])].emplace_back(x.e.ends[i][1],
                                                                  static_cast<int>(i));
       adj[static_cast<std::size_t>(x.e.ends[i][1])].emplace_back(x.e.ends[i][0],
@@ -100,18 +102,15 @@ std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& ex
   const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
   std::vector<int> parent(faces.size());
   std::iota(parent.begin(), parent.end(), 0);
-  auto local = [&](int f) { return x.face_local[static_cast<std::size_t>(f)]; };
   std::vector<int> marked;
   for (int i : extra)
     if (!x.is_cut[static_cast<std::size_t>(i)]) {
       x.is_cut[static_cast<std::size_t>(i)] = 1;
       marked.push_back(i);
     }
-  for (int i : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
+  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
     if (x.is_cut[static_cast<std::size_t>(i)]) continue;
-    const auto fs = x.e.faces_of(i);
-    parent[static_cast<std::size_t>(find_root(parent, local(*fs.begin())))] =
-        find_root(parent, local(*(fs.begin() + 1)));
+    parent[static_cast<std::size_t>(find_root(parent, a))] = find_root(parent, b);
   }
   for (int i : marked) x.is_cut[static_cast<std::size_t>(i)] = 0;
   std::vector<double> area(faces.size(), -1);

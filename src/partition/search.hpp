@@ -1,6 +1,7 @@
 // Internal to the partition stage: the search context and the path search shared by the
 // first cuts (partition.cpp) and recursive subdivision (recursive.cpp).
 #pragma once
+#include <array>
 #include <vector>
 
 #include "curvature/curvature.hpp"
@@ -20,13 +21,15 @@ struct Context {
   // Interior edges inside one sheet, per vertex: (neighbour, edge).
   std::vector<int> offsets;
   std::vector<std::pair<int, int>> adjacent;
-  std::vector<char> is_cut;           // per edge
-  std::vector<char> on_cut;           // per vertex
-  std::vector<int> edge_sheet;        // sheet of an interior edge's faces, -1 otherwise
-  std::vector<std::vector<int>> rim;  // per sheet: its rim vertices
-  std::vector<std::vector<int>> sheet_faces, sheet_edges;  // per sheet: faces, interior edges
-  std::vector<std::vector<int>> sheet_touch_edges;         // per sheet: every edge on its faces
-  std::vector<int> face_local;                             // a face's index in its sheet's list
+  std::vector<char> is_cut;                   // per edge
+  std::vector<char> on_cut;                   // per vertex
+  std::vector<int> edge_sheet;                // sheet of an interior edge's faces, -1 otherwise
+  std::vector<std::vector<int>> rim;          // per sheet: its rim vertices
+  std::vector<std::vector<int>> sheet_faces;  // per sheet: its faces
+  // Per sheet: its interior edges with their two faces' indices in sheet_faces.
+  std::vector<std::vector<std::array<int, 3>>> sheet_edges;
+  std::vector<std::vector<int>> sheet_touch_edges;  // per sheet: every edge on its faces
+  std::vector<int> face_local;                      // a face's index in its sheet's list
   std::vector<double> edge_cost;  // per interior edge: its Dijkstra cost (PartitionParams)
 };
 

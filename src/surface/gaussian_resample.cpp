@@ -68,8 +68,7 @@ AxisWeights axis_weights(int n, double s, int m, double h, double sigma) {
 
 // One separable pass along `axis`: dims[axis] becomes `m`. Every output value is one fixed
 // sum, so the result does not depend on how the work is split.
-std::vector<float> pass(const float* in, Size3& dims, int axis, int m,
-                        const AxisWeights& w) {
+std::vector<float> pass(const float* in, Size3& dims, int axis, int m, const AxisWeights& w) {
   const auto d0 = static_cast<std::size_t>(dims[0]), d1 = static_cast<std::size_t>(dims[1]),
              d2 = static_cast<std::size_t>(dims[2]);
   Size3 out_dims = dims;
@@ -98,8 +97,7 @@ std::vector<float> pass(const float* in, Size3& dims, int axis, int m,
         std::fill(dst, dst + run, 0.0f);
         for (int t = 0; t < w.count[o]; ++t) {
           const float wt = w.weight[w.offset[o] + static_cast<std::size_t>(t)];
-          const float* src =
-              &in[(slab * n_in + static_cast<std::size_t>(w.first[o] + t)) * run];
+          const float* src = &in[(slab * n_in + static_cast<std::size_t>(w.first[o] + t)) * run];
           for (std::size_t x = 0; x < run; ++x) dst[x] += wt * src[x];
         }
       }
@@ -125,19 +123,23 @@ ScalarGrid gaussian_resample(const ScalarGrid& in, double spacing_mm,
   std::array<AxisWeights, 3> w;
   for (int a = 0; a < 3; ++a) {
     const auto ua = static_cast<std::size_t>(a);
-    out.size[ua] = static_cast<int>(std::floor((in.size[ua] - 1) * in.spacing[ua] / spacing_mm)) + 1;
+    out.size[ua] =
+        static_cast<int>(std::floor((in.size[ua] - 1) * in.spacing[ua] / spacing_mm)) + 1;
     w[ua] = axis_weights(in.size[ua], in.spacing[ua], out.size[ua], spacing_mm, sigma_mm[ua]);
   }
   // The axes that shrink the data most go first, so the later passes have less to read.
   std::array<int, 3> order{0, 1, 2};
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return static_cast<double>(out.size[static_cast<std::size_t>(a)]) / in.size[static_cast<std::size_t>(a)] <
-           static_cast<double>(out.size[static_cast<std::size_t>(b)]) / in.size[static_cast<std::size_t>(b)];
+    return static_cast<double>(out.size[static_cast<std::size_t>(a)]) /
+               in.size[static_cast<std::size_t>(a)] <
+           static_cast<double>(out.size[static_cast<std::size_t>(b)]) /
+               in.size[static_cast<std::size_t>(b)];
   });
   Size3 dims = in.size;
   const float* src = in.values.data();
   for (int a : order) {
-    out.values = pass(src, dims, a, out.size[static_cast<std::size_t>(a)], w[static_cast<std::size_t>(a)]);
+    out.values =
+        pass(src, dims, a, out.size[static_cast<std::size_t>(a)], w[static_cast<std::size_t>(a)]);
     src = out.values.data();
   }
   return out;

@@ -13,6 +13,7 @@
 
 #include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
+#include "core/mesh_vertices.hpp"
 #include "core/union_find.hpp"
 
 namespace rvmedial {
@@ -24,7 +25,8 @@ class Trilinear {
  public:
   explicit Trilinear(const ScalarGrid& g) : g_(g) {
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) to_index_(c, r) = g.dir(r, c) / g.spacing[static_cast<std::size_t>(c)];
+      for (int c = 0; c < 3; ++c)
+        to_index_(c, r) = g.dir(r, c) / g.spacing[static_cast<std::size_t>(c)];
     origin_ = Eigen::Vector3d(g.origin[0], g.origin[1], g.origin[2]);
   }
 
@@ -73,20 +75,11 @@ Eigen::Vector3d face_normal(const RowMatrix3d& v, const RowMatrix3i& t, Eigen::I
 TriangleMesh relax_on_level(const TriangleMesh& mesh, const ScalarGrid& phi, double level,
                             const RelaxParams& params) {
   if (params.iterations < 0) throw ParameterError("relaxation rounds must be >= 0");
-  if (!(params.step > 0 && params.step <= 1)) throw ParameterError("relaxation step must be in (0, 1]");
+  if (!(params.step > 0 && params.step <= 1))
+    throw ParameterError("relaxation step must be in (0, 1]");
   const Eigen::Index nv = mesh.vertices.rows(), nt = mesh.triangles.rows();
-  // Triangles at each vertex, in triangle order.
-  std::vector<int> offsets(static_cast<std::size_t>(nv) + 1, 0), around(static_cast<std::size_t>(3 * nt));
-  for (Eigen::Index t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) ++offsets[static_cast<std::size_t>(mesh.triangles(t, k)) + 1];
-  for (std::size_t v = 0; v < static_cast<std::size_t>(nv); ++v) offsets[v + 1] += offsets[v];
-  {
-    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-    for (Eigen::Index t = 0; t < nt; ++t)
-      for (int k = 0; k < 3; ++k)
-        around[static_cast<std::size_t>(fill[static_cast<std::size_t>(mesh.triangles(t, k))]++)] =
-            static_cast<int>(t);
-  }
+  std::vector<int> offsets, around;
+  vertex_triangles(mesh.triangles, nv, offsets, around);
   const Trilinear field(phi);
   TriangleMesh out = mesh;
   RowMatrix3d next(nv, 3);
@@ -98,10 +91,12 @@ TriangleMesh relax_on_level(const TriangleMesh& mesh, const ScalarGrid& phi, dou
         const Eigen::Vector3d p = cur.row(v).transpose();
         Eigen::Vector3d centre = Eigen::Vector3d::Zero();
         double weight = 0;
-        for (int b = offsets[static_cast<std::size_t>(v)]; b < offsets[static_cast<std::size_t>(v) + 1]; ++b) {
+        for (int b = offsets[static_cast<std::size_t>(v)];
+             b < offsets[static_cast<std::size_t>(v) + 1]; ++b) {
           const int t = around[static_cast<std::size_t>(b)];
           const double area = face_normal(cur, mesh.triangles, t).norm();
-          for (int k = 0; k < 3; ++k) centre += (area / 3) * cur.row(mesh.triangles(t, k)).transpose();
+          for (int k = 0; k < 3; ++k)
+            centre += (area / 3) * cur.row(mesh.triangles(t, k)).transpose();
           weight += area;
         }
         Eigen::Vector3d q = p;
@@ -160,7 +155,8 @@ TriangleMesh largest_component(const TriangleMesh& mesh) {
     }
   }
   std::vector<int> size(static_cast<std::size_t>(nv), 0);
-  for (Eigen::Index t = 0; t < nt; ++t) ++size[static_cast<std::size_t>(find_root(parent, mesh.triangles(t, 0)))];
+  for (Eigen::Index t = 0; t < nt; ++t)
+    ++size[static_cast<std::size_t>(find_root(parent, mesh.triangles(t, 0)))];
   const int keep = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
   std::vector<int> id(static_cast<std::size_t>(nv), -1);
   int kept = 0;
@@ -169,12 +165,14 @@ TriangleMesh largest_component(const TriangleMesh& mesh) {
   TriangleMesh out;
   out.vertices.resize(kept, 3);
   for (Eigen::Index v = 0; v < nv; ++v)
-    if (id[static_cast<std::size_t>(v)] >= 0) out.vertices.row(id[static_cast<std::size_t>(v)]) = mesh.vertices.row(v);
+    if (id[static_cast<std::size_t>(v)] >= 0)
+      out.vertices.row(id[static_cast<std::size_t>(v)]) = mesh.vertices.row(v);
   out.triangles.resize(size[static_cast<std::size_t>(keep)], 3);
   Eigen::Index n = 0;
   for (Eigen::Index t = 0; t < nt; ++t)
     if (find_root(parent, mesh.triangles(t, 0)) == keep) {
-      for (int k = 0; k < 3; ++k) out.triangles(n, k) = id[static_cast<std::size_t>(mesh.triangles(t, k))];
+      for (int k = 0; k < 3; ++k)
+        out.triangles(n, k) = id[static_cast<std::size_t>(mesh.triangles(t, k))];
       ++n;
     }
   return out;

@@ -8,9 +8,9 @@
 namespace rvmedial {
 
 struct RelaxParams {
-  int iterations = 5;        // Jacobi rounds of tangential smoothing + projection
-  int newton_steps = 2;      // projection steps onto the level set per round
-  double step = 1.0;         // fraction of the way to the centre moved per round, (0, 1]
+  int iterations = 5;    // Jacobi rounds of tangential smoothing + projection
+  int newton_steps = 2;  // projection steps onto the level set per round
+  double step = 1.0;     // fraction of the way to the centre moved per round, (0, 1]
 };
 
 // `mesh`: a closed contour of `phi` at `level` (vertices on the level set, triangles

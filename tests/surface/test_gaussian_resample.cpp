@@ -26,7 +26,9 @@ ScalarGrid sampled(const Size3& size, const Vec3& spacing, double (*f)(double, d
   return g;
 }
 
-double quadratic(double x, double y, double z) { return 0.05 * (x - 10) * (x - 10) + 0.1 * (z - 20) * (z - 20) + y; }
+double quadratic(double x, double y, double z) {
+  return 0.05 * (x - 10) * (x - 10) + 0.1 * (z - 20) * (z - 20) + y;
+}
 
 TEST(GaussianResample, QuadraticGainsTheKernelsVariance) {
   const Vec3 s{0.4, 0.4, 2.0};
@@ -37,7 +39,8 @@ TEST(GaussianResample, QuadraticGainsTheKernelsVariance) {
   EXPECT_EQ(out.origin, in.origin);
   EXPECT_EQ(out.spacing, (Vec3{1, 1, 1}));
   // Second derivatives 0.1 along x, 0.2 along z: add half of each times the variance.
-  const double vx = sigma[0] * sigma[0] + s[0] * s[0] / 6, vz = sigma[2] * sigma[2] + s[2] * s[2] / 6;
+  const double vx = sigma[0] * sigma[0] + s[0] * s[0] / 6,
+               vz = sigma[2] * sigma[2] + s[2] * s[2] / 6;
   double worst = 0;
   int checked = 0;
   for (int k = 0; k < out.size[2]; ++k)
@@ -55,7 +58,8 @@ TEST(GaussianResample, QuadraticGainsTheKernelsVariance) {
 }
 
 TEST(GaussianResample, ConstantStaysConstantUpToTheBorder) {
-  const ScalarGrid in = sampled({30, 20, 9}, {0.5, 0.5, 3.0}, [](double, double, double) { return 7.0; });
+  const ScalarGrid in =
+      sampled({30, 20, 9}, {0.5, 0.5, 3.0}, [](double, double, double) { return 7.0; });
   const ScalarGrid out = gaussian_resample(in, 0.7, {1.5, 1.5, 2.5});
   for (float v : out.values) EXPECT_NEAR(v, 7.0, 1e-5);
 }

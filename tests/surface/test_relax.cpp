@@ -29,8 +29,7 @@ ScalarGrid sphere_field() {
     for (int j = 0; j < 27; ++j)
       for (int i = 0; i < 27; ++i) {
         const Vec3 p = g.point(i, j, k);
-        g.values[g.index(i, j, k)] =
-            static_cast<float>((to_eigen(p) - kCentre).norm() - kRadius);
+        g.values[g.index(i, j, k)] = static_cast<float>((to_eigen(p) - kCentre).norm() - kRadius);
       }
   return g;
 }
@@ -52,7 +51,9 @@ double min_edge(const TriangleMesh& m) {
   double e = 1e9;
   for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
     for (int k = 0; k < 3; ++k)
-      e = std::min(e, (m.vertices.row(m.triangles(t, k)) - m.vertices.row(m.triangles(t, (k + 1) % 3))).norm());
+      e = std::min(
+          e,
+          (m.vertices.row(m.triangles(t, k)) - m.vertices.row(m.triangles(t, (k + 1) % 3))).norm());
   return e;
 }
 
@@ -61,8 +62,10 @@ std::vector<double> opposite_angle_sums(const TriangleMesh& m) {
   std::map<std::pair<int, int>, double> sum;
   for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
     for (int k = 0; k < 3; ++k) {
-      const int a = m.triangles(t, k), b = m.triangles(t, (k + 1) % 3), c = m.triangles(t, (k + 2) % 3);
-      const Eigen::Vector3d u = m.vertices.row(a) - m.vertices.row(c), w = m.vertices.row(b) - m.vertices.row(c);
+      const int a = m.triangles(t, k), b = m.triangles(t, (k + 1) % 3),
+                c = m.triangles(t, (k + 2) % 3);
+      const Eigen::Vector3d u = m.vertices.row(a) - m.vertices.row(c),
+                            w = m.vertices.row(b) - m.vertices.row(c);
       sum[{std::min(a, b), std::max(a, b)}] += std::atan2(u.cross(w).norm(), u.dot(w));
     }
   std::vector<double> out;
@@ -84,8 +87,8 @@ TEST(Relax, LargestComponentKeepsTheBiggestAndRenumbers) {
   for (int v = 0; v < 10; ++v) m.vertices.row(v) << v, v * v, 1;
   // A tetrahedron on 0-3 (4 triangles) and an octahedron's 8 triangles on 4-9.
   m.triangles.resize(12, 3);
-  m.triangles << 0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0, 4, 5, 6, 4, 6, 7, 4, 7, 8, 4, 8, 5, 9, 6, 5, 9, 7,
-      6, 9, 8, 7, 9, 5, 8;
+  m.triangles << 0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0, 4, 5, 6, 4, 6, 7, 4, 7, 8, 4, 8, 5, 9, 6, 5, 9,
+      7, 6, 9, 8, 7, 9, 5, 8;
   const TriangleMesh big = largest_component(m);
   ASSERT_EQ(big.triangles.rows(), 8);
   ASSERT_EQ(big.vertices.rows(), 6);
@@ -111,10 +114,11 @@ TEST(Relax, SphereSamplesStayOnItAndEvenOut) {
   EXPECT_LT(after.edge_length_cv, 0.7 * before.edge_length_cv);
   EXPECT_GT(min_edge(relaxed), 2 * min_edge(kept));
   for (double s : opposite_angle_sums(relaxed)) ASSERT_LE(s, M_PI + 1e-6);
-  std::printf("sphere r 10 on a 1 mm grid: edge CV %.3f -> %.3f, shortest edge %.3f -> %.3f mm, "
-              "farthest vertex %.4f mm off the sphere\n",
-              before.edge_length_cv, after.edge_length_cv, min_edge(raw), min_edge(relaxed),
-              worst_off_sphere(relaxed));
+  std::printf(
+      "sphere r 10 on a 1 mm grid: edge CV %.3f -> %.3f, shortest edge %.3f -> %.3f mm, "
+      "farthest vertex %.4f mm off the sphere\n",
+      before.edge_length_cv, after.edge_length_cv, min_edge(raw), min_edge(relaxed),
+      worst_off_sphere(relaxed));
 }
 
 TEST(Relax, SameVerticesOnAnyThreadCount) {

@@ -56,13 +56,16 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
     for (std::size_t v = 0; v < is_target.size(); ++v)
       if (x.on_cut[v]) is_target[v] = 1;
     for (int v : point.members) is_target[static_cast<std::size_t>(v)] = 0;
-    const Search r = dijkstra(x, sheet, sources, is_target, members);
+    // Candidates: targets far enough from the point; only the cheapest max_candidates count.
+    std::vector<char> far(is_target.size(), 0);
+    for (std::size_t v = 0; v < is_target.size(); ++v)
+      far[v] = is_target[v] &&
+               (s.complex.vertices.row(static_cast<Eigen::Index>(v)).transpose() - point.position)
+                       .norm() >= x.p.min_target_distance * extent;
+    const Search r = dijkstra(x, sheet, sources, is_target, members, {}, x.p.max_candidates, &far);
     std::vector<std::pair<double, int>> candidates;
     for (std::size_t v = 0; v < is_target.size(); ++v)
-      if (is_target[v] && r.cost[v] < 1e300 &&
-          (s.complex.vertices.row(static_cast<Eigen::Index>(v)).transpose() - point.position)
-                  .norm() >= x.p.min_target_distance * extent)
-        candidates.emplace_back(r.cost[v], static_cast<int>(v));
+      if (far[v] && r.cost[v] < 1e300) candidates.emplace_back(r.cost[v], static_cast<int>(v));
     std::sort(candidates.begin(), candidates.end());
     if (candidates.size() > static_cast<std::size_t>(x.p.max_candidates))
       candidates.resize(static_cast<std::size_t>(x.p.max_candidates));
@@ -139,7 +142,7 @@ void disk_cuts(Context& x, Partition& out, int max_cuts) {
       else
         is_target[static_cast<std::size_t>(v)] = 1;
     }
-    const Search r = dijkstra(x, sheet, sources, is_target);
+    const Search r = dijkstra(x, sheet, sources, is_target, {}, {}, 1);  // the cheapest target
     int best = -1;
     for (const auto& [v, i] : index)
       if (is_target[static_cast<std::size_t>(v)] && r.cost[static_cast<std::size_t>(v)] < 1e300 &&

@@ -90,7 +90,8 @@ void recursive_cuts(Context& x, Partition& out, int level) {
     if (integrated < p.recursive_min_curvature || sources.empty()) continue;
     const double extent = (hi - lo).norm();
     const Search r = dijkstra(x, sheet, sources, is_target, through,
-                              {&before.face_piece, static_cast<int>(piece), &cut_distance, reach});
+                              {&before.face_piece, static_cast<int>(piece), &cut_distance, reach},
+                              p.max_candidates);
     std::vector<std::pair<double, int>> candidates;
     for (std::size_t v = 0; v < nv; ++v)
       if (is_target[v] && r.cost[v] < 1e300)

@@ -126,7 +126,7 @@ std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& ex
 
 Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
                 const std::vector<char>& is_target, const std::vector<int>& also_passable,
-                const PieceLimit& limit) {
+                const PieceLimit& limit, int stop_after, const std::vector<char>* counts) {
   const auto nv = static_cast<std::size_t>(x.s.complex.vertex_count());
   Search r{std::vector<double>(nv, 1e300), std::vector<int>(nv, -1), std::vector<int>(nv, -1)};
   using Item = std::pair<double, int>;
@@ -139,13 +139,20 @@ Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
   for (int v : sources) is_source[static_cast<std::size_t>(v)] = 1;
   for (int v : also_passable) extra[static_cast<std::size_t>(v)] = 1;
   auto can_pass = [&](int v) { return passable(x, v) || extra[static_cast<std::size_t>(v)]; };
+  int settled = 0;
+  double stop_cost = -1;  // the cost of the stop_after-th counted target, once settled
   while (!queue.empty()) {
     const auto [d, v] = queue.top();
+    if (stop_cost >= 0 && d > stop_cost) break;
     queue.pop();
     if (d > r.cost[static_cast<std::size_t>(v)]) continue;
-    if (!is_source[static_cast<std::size_t>(v)] &&
-        (is_target[static_cast<std::size_t>(v)] || !can_pass(v)))
+    if (!is_source[static_cast<std::size_t>(v)] && is_target[static_cast<std::size_t>(v)]) {
+      if (stop_after > 0 && stop_cost < 0 && (!counts || (*counts)[static_cast<std::size_t>(v)]) &&
+          ++settled == stop_after)
+        stop_cost = d;
       continue;
+    }
+    if (!is_source[static_cast<std::size_t>(v)] && !can_pass(v)) continue;
     for (int k = x.offsets[static_cast<std::size_t>(v)];
          k < x.offsets[static_cast<std::size_t>(v) + 1]; ++k) {
       const auto [w, edge] = x.adjacent[static_cast<std::size_t>(k)];

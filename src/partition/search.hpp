@@ -54,9 +54,14 @@ bool passable(const Context& x, int v);
 Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p);
 // Areas of the parts of `sheet` with the current cuts plus `extra` edges cut.
 std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& extra);
+// With stop_after > 0 the search ends once that many targets (those marked in `counts`, or
+// any with counts null) are settled and every target as cheap as the last of them is too:
+// the cheapest targets and their paths are then exactly those of the full search (others
+// keep tentative costs, all higher).
 Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
                 const std::vector<char>& is_target, const std::vector<int>& also_passable = {},
-                const PieceLimit& limit = {});
+                const PieceLimit& limit = {}, int stop_after = 0,
+                const std::vector<char>* counts = nullptr);
 // The path to `target` as a cut (its length and mean |K|); `edges` gets its edges.
 Cut trace(const Context& x, const Search& r, int target, int sheet, int point,
           std::vector<int>& edges);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "partition/partition.hpp"
+#include "partition/search.hpp"
 #include "phantom/phantom.hpp"
 #include "support/pipeline.hpp"
 
@@ -241,6 +242,63 @@ TEST(Partition, ManualTargetReplacesTheChoice) {
             2.0);
   EXPECT_EQ(manual.pieces.size(), automatic.pieces.size() + 1);
   expect_pieces_cover(r.scaffold, manual);
+}
+
+// The search that stops after the cheapest targets finds exactly what the full one finds for
+// them: same costs, same paths; every other target it reached keeps a higher cost.
+TEST(Partition, SearchStoppedEarlyAgreesOnTheCheapestTargets) {
+  PhantomParams p;
+  p.shape = PhantomShape::RoundedBox;
+  const StageRun r = run(p);
+  const PartitionParams params;
+  const partition_detail::Context x =
+      partition_detail::make_context(r.scaffold, r.curvature, params);
+  int sheet = 0;  // the sheet with the most rim vertices
+  for (std::size_t k = 0; k < x.rim.size(); ++k)
+    if (x.rim[k].size() > x.rim[static_cast<std::size_t>(sheet)].size())
+      sheet = static_cast<int>(k);
+  const auto nv = static_cast<std::size_t>(r.scaffold.complex.vertex_count());
+  std::vector<char> is_target(nv, 0);
+  for (int v : x.rim[static_cast<std::size_t>(sheet)]) is_target[static_cast<std::size_t>(v)] = 1;
+  // From one interior vertex of the sheet.
+  int source = -1;
+  for (const auto& [a, b, c] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
+    const int v = x.e.ends[static_cast<std::size_t>(a)][0];
+    if (partition_detail::passable(x, v)) {
+      source = v;
+      break;
+    }
+  }
+  ASSERT_GE(source, 0);
+  const partition_detail::Search full = partition_detail::dijkstra(x, sheet, {source}, is_target);
+  std::vector<std::pair<double, int>> reached;
+  for (std::size_t v = 0; v < nv; ++v)
+    if (is_target[v] && full.cost[v] < 1e300)
+      reached.emplace_back(full.cost[v], static_cast<int>(v));
+  std::sort(reached.begin(), reached.end());
+  const int k = 7;
+  ASSERT_GT(reached.size(), static_cast<std::size_t>(2 * k));
+  const partition_detail::Search early =
+      partition_detail::dijkstra(x, sheet, {source}, is_target, {}, {}, k);
+  const double kth = reached[static_cast<std::size_t>(k - 1)].first;
+  int settled = 0;
+  for (const auto& [cost, v] : reached) {
+    if (cost <= kth) {
+      ++settled;
+      EXPECT_EQ(early.cost[static_cast<std::size_t>(v)], cost);
+      for (int w = v; w >= 0; w = full.previous[static_cast<std::size_t>(w)])
+        ASSERT_EQ(early.previous[static_cast<std::size_t>(w)],
+                  full.previous[static_cast<std::size_t>(w)]);
+    } else {
+      EXPECT_GT(early.cost[static_cast<std::size_t>(v)], kth);
+    }
+  }
+  EXPECT_GE(settled, k);
+  // It did stop early: some target the full search reached, it did not.
+  int unreached = 0;
+  for (const auto& [cost, v] : reached)
+    unreached += early.cost[static_cast<std::size_t>(v)] >= 1e300;
+  EXPECT_GT(unreached, 0);
 }
 
 }  // namespace

@@ -136,7 +136,7 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   on_stage("reconstruction");
   Stopwatch rec_clock;
   // The report's medial axis is the pruned one, as written to medial.vtp.
-  const ReconstructionError rec = reconstruction_error(out.scaffold.complex, mesh, vor.inner_pole);
+  const ReconstructionError rec = reconstruction_error(out.scaffold.complex, mesh);
   const double t_reconstruction = rec_clock.seconds();
 
   int non_disk = 0;

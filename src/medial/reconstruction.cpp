@@ -6,7 +6,6 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
-#include <boost/iterator/counting_iterator.hpp>
 #include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
 #include <memory>
@@ -41,12 +40,7 @@ struct Improve {
 
 }  // namespace
 
-ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleMesh& surface,
-                                         const RowMatrix3d& inner_poles,
-                                         const ReconstructionParams& params) {
-  if (inner_poles.rows() != surface.vertices.rows())
-    throw ParameterError("one inner pole per surface sample is needed");
-  if (params.neighbours < 1) throw ParameterError("reconstruction neighbours must be >= 1");
+ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleMesh& surface) {
   ReconstructionError out;
   const int nv = c.vertex_count();
   if (nv == 0) {
@@ -56,10 +50,6 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   }
   std::vector<Point3> centres = detail::to_points(c.vertices);  // non-const: the kd-tree's map
   const auto pmap = CGAL::make_property_map(centres);
-  KnnSearch::Tree tree(boost::counting_iterator<std::size_t>(0),
-                       boost::counting_iterator<std::size_t>(centres.size()),
-                       KnnSearch::Tree::Splitter(), KdTraits(pmap));
-  const KnnSearch::Distance distance(pmap);
   // Radius bands, each with its own tree: a band of small balls is searched only within
   // its own largest radius, so the many small balls near rims cost little.
   constexpr int kBands = 32;
@@ -88,23 +78,52 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   std::vector<Eigen::Index> untouched;
   for (Eigen::Index s = 0; s < surface.vertices.rows(); ++s)
     if (!touched[static_cast<std::size_t>(s)]) untouched.push_back(s);
-  tree.build();  // the trees build lazily, which is not thread-safe
-  for (auto& b : band_tree) b->build();
+  // Seeds: the balls through a sample's nearest touched neighbours on the surface (a ball
+  // through a sample n is at most |s - n| from s).
+  std::vector<int> ball_offsets(static_cast<std::size_t>(surface.vertices.rows()) + 1, 0), balls;
+  for (const auto& on : c.vertex_samples)
+    for (int k : on) ++ball_offsets[static_cast<std::size_t>(k) + 1];
+  std::partial_sum(ball_offsets.begin(), ball_offsets.end(), ball_offsets.begin());
+  balls.resize(static_cast<std::size_t>(ball_offsets.back()));
+  {
+    std::vector<int> fill(ball_offsets.begin(), ball_offsets.end() - 1);
+    for (std::size_t i = 0; i < c.vertex_samples.size(); ++i)
+      for (int k : c.vertex_samples[i])
+        balls[static_cast<std::size_t>(fill[static_cast<std::size_t>(k)]++)] = static_cast<int>(i);
+  }
+  std::vector<int> ring_offsets, ring;
+  vertex_neighbours(surface, {}, ring_offsets, ring);
+  for (auto& b : band_tree) b->build();  // the trees build lazily, which is not thread-safe
   out.surface_to_balls_mm = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, untouched.size()), 0.0,
       [&](const tbb::blocked_range<std::size_t>& range, double worst) {
+        std::vector<int> seen, front, next;
         for (std::size_t u = range.begin(); u != range.end(); ++u) {
           const Eigen::Index s = untouched[u];
           const Point3 q(surface.vertices(s, 0), surface.vertices(s, 1), surface.vertices(s, 2));
-          // Exact: within a band no ball with d - band_max >= best can do better. Seeded with the
-          // balls near s's inner pole, where the best one usually is.
-          const Point3 pole(inner_poles(s, 0), inner_poles(s, 1), inner_poles(s, 2));
+          // Exact: within a band no ball with d - band_max >= best can do better. Seeded ring
+          // by ring from s until a ring has a touched sample.
           double best = 1e300;
-          const KnnSearch seeds(tree, pole, static_cast<unsigned>(params.neighbours), 0, true,
-                                distance);
-          for (const auto& [index, d2] : seeds)
-            best = std::min(best,
-                            std::sqrt(CGAL::squared_distance(q, centres[index])) - c.radius[index]);
+          seen.assign(1, static_cast<int>(s));
+          front.assign(1, static_cast<int>(s));
+          while (best >= 1e300 && !front.empty()) {
+            next.clear();
+            for (int v : front)
+              for (int k = ring_offsets[static_cast<std::size_t>(v)];
+                   k < ring_offsets[static_cast<std::size_t>(v) + 1]; ++k) {
+                const int w = ring[static_cast<std::size_t>(k)];
+                if (std::find(seen.begin(), seen.end(), w) != seen.end()) continue;
+                seen.push_back(w);
+                next.push_back(w);
+                for (int b = ball_offsets[static_cast<std::size_t>(w)];
+                     b < ball_offsets[static_cast<std::size_t>(w) + 1]; ++b) {
+                  const auto i = static_cast<std::size_t>(balls[static_cast<std::size_t>(b)]);
+                  best = std::min(best,
+                                  std::sqrt(CGAL::squared_distance(q, centres[i])) - c.radius[i]);
+                }
+              }
+            front.swap(next);
+          }
           // Per band, a range query of the centres that could do better (d < best + band_max):
           // a plain sphere search allocates nothing per visited node, unlike the incremental
           // nearest-neighbour search, which made this stage malloc-bound.

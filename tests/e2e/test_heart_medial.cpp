@@ -27,7 +27,7 @@ void expect_ball_topology(const testing::MedialRun& r, const char* what, int pha
   EXPECT_FALSE(r.voronoi.stats.labels_met);  // the walls agree: the fill ran in parallel
   EXPECT_EQ(t.components, 1);
   EXPECT_EQ(t.euler_characteristic, 1);
-  const ReconstructionError e = reconstruction_error(r.complex, r.surface, r.voronoi.inner_pole);
+  const ReconstructionError e = reconstruction_error(r.complex, r.surface);
   EXPECT_LT(e.relative, 0.01);
   // The scaffold: pruning keeps the topology; every edge one class, every face one sheet.
   const Scaffold s = scaffold(r.complex, r.surface);

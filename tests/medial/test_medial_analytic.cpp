@@ -72,7 +72,7 @@ void expect_ellipsoid_medial_axis(const Eigen::Vector3d& spacing) {
   const ComplexTopology t = topology(r.complex);
   EXPECT_EQ(t.euler_characteristic, 1);
   EXPECT_EQ(t.components, 1);
-  const ReconstructionError e = reconstruction_error(r.complex, r.surface, r.voronoi.inner_pole);
+  const ReconstructionError e = reconstruction_error(r.complex, r.surface);
   EXPECT_LT(e.relative, 0.01);
   std::printf(
       "ellipsoid %.2fx%.2fx%.2f: far area %.4f %%, worst vertex %.2f %%, coverage %.2f %%, radius "

@@ -3,11 +3,13 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include "core/mesh_measures.hpp"
 #include "io/image_io.hpp"
 #include "io/mesh_io.hpp"
 #include "surface/contour.hpp"
 #include "surface/distance.hpp"
 #include "surface/labels.hpp"
+#include "surface/relax.hpp"
 #include "surface/remesh.hpp"
 #include "surface/surface.hpp"
 
@@ -63,6 +65,18 @@ void BM_Step3_Contour(benchmark::State& state) {
 }
 BENCHMARK(BM_Step3_Contour)->Unit(benchmark::kMillisecond);
 
+// The default even sampling: grid values kept off the level, flips, relaxation, flips.
+void BM_Step4_Relax(benchmark::State& state) {
+  const ScalarGrid phi = smooth_signed_distance(select_label(heart_labels()).mask);
+  for (auto _ : state) {
+    TriangleMesh m = largest_component(contour(keep_off_level(phi, 0, 0.1), 0));
+    if (mesh_volume_mm3(m) < 0) m.triangles.col(1).swap(m.triangles.col(2));
+    benchmark::DoNotOptimize(delaunay_flips(relax_on_level(delaunay_flips(m), phi, 0)));
+  }
+}
+BENCHMARK(BM_Step4_Relax)->Unit(benchmark::kMillisecond);
+
+// CGAL isotropic remeshing (3 rounds), the option the relaxation replaced as the default.
 void BM_Step4_Remesh(benchmark::State& state) {
   // On the 1 mm grid the stage contours with its defaults (docs/surface.md, steps 6-7).
   const TriangleMesh raw = contour(smooth_signed_distance(select_label(heart_labels()).mask));

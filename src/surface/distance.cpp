@@ -121,7 +121,7 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
   for (int a = 0; a < 3; ++a) voxels *= std::floor((mask.size[a] - 1) * mask.spacing[a] / h) + 1;
   if (voxels > 4e8)
     throw ParameterError(
-        "the isotropic grid would need over 400 million voxels; use a coarser --grid-spacing");
+        "the contour grid would need over 400 million points; use a larger --edge");
   std::array<double, 3> sigma{};
   if (params.smoothing_sigma_mm > 0)
     for (std::size_t a = 0; a < 3; ++a)

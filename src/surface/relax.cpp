@@ -81,6 +81,7 @@ TriangleMesh relax_on_level(const TriangleMesh& mesh, const ScalarGrid& phi, dou
   std::vector<int> offsets, around;
   vertex_triangles(mesh.triangles, nv, offsets, around);
   const Trilinear field(phi);
+  const double max_step = *std::min_element(phi.spacing.begin(), phi.spacing.end());
   TriangleMesh out = mesh;
   RowMatrix3d next(nv, 3);
   std::vector<char> undo(static_cast<std::size_t>(nv));
@@ -108,11 +109,15 @@ TriangleMesh relax_on_level(const TriangleMesh& mesh, const ScalarGrid& phi, dou
           const Eigen::Vector3d target = centre + (p - centre).dot(n) * n;
           q = p + params.step * (target - p);
         }
+        // Newton steps onto the level, each at most a grid spacing (where the field is
+        // nearly flat a full step would throw the vertex far off).
         for (int s = 0; s < params.newton_steps; ++s) {
           const double value = field(q, g) - level;
           const double g2 = g.squaredNorm();
           if (g2 < 1e-12) break;
-          q -= (value / g2) * g;
+          Eigen::Vector3d step = (value / g2) * g;
+          if (step.norm() > max_step) step *= max_step / step.norm();
+          q -= step;
         }
         next.row(v) = q.transpose();
       }

@@ -48,7 +48,7 @@ struct PolyDataContent {
   std::vector<NamedArray> cell_data;
 };
 
-// Writes VTK XML PolyData (appended binary, LZ4-compressed), atomically.
+// Writes VTK XML PolyData (raw appended binary, LZ4-compressed), atomically.
 void write_vtp(const PolyDataContent& content, const std::filesystem::path& path);
 
 // What a VTK XML PolyData file holds, read back with VTK's own reader (for checks).

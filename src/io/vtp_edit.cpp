@@ -95,8 +95,10 @@ void write_polydata(vtkPolyData* poly, const fs::path& path) {
     writer->SetInputData(poly);
     writer->SetDataModeToAppended();
     // LZ4 (VTK's, read by ParaView and Slicer alike): zlib even at its fastest level took
-    // 8 % of a heart phase's CPU time, for files about 30 % smaller.
+    // 8 % of a heart phase's CPU time. Raw (not base64) LZ4 files are as small as base64
+    // zlib ones were.
     writer->SetCompressorTypeToLZ4();
+    writer->EncodeAppendedDataOff();  // raw bytes: base64 would add a third, and its time
     if (writer->Write() != 1 || trap.failed)
       throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
   });

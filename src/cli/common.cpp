@@ -38,11 +38,11 @@ void add_surface_options(CLI::App& cmd, SurfaceParams& p) {
   cmd.add_option("--relax-iterations", p.relax_iterations,
                  "Tangential relaxation rounds on the level set (0: flying-edges vertices)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 100));
   cmd.add_option("--remesh-iterations", p.remesh_iterations,
                  "CGAL isotropic remeshing rounds instead of the relaxation (0: none; slower)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 100));
   cmd.add_option("--margin", p.margin_mm, "Background margin around the object, mm")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

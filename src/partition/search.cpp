@@ -110,7 +110,9 @@ std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& ex
     }
   for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
     if (x.is_cut[static_cast<std::size_t>(i)]) continue;
-    parent[static_cast<std::size_t>(find_root(parent, a))] = find_root(parent, b);
+    const int ra = find_root(parent, a), rb = find_root(parent, b);
+    // Towards the smaller index: the roots stay near the front, the trees shallow.
+    parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
   }
   for (int i : marked) x.is_cut[static_cast<std::size_t>(i)] = 0;
   std::vector<double> area(faces.size(), -1);

@@ -69,17 +69,7 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
                                           KnnSearch::Tree::Splitter(), KdTraits(pmap)));
     band_max.push_back(c.radius[by_radius[lo]]);
   }
-  // The samples on a ball's sphere (its Delaunay tetrahedron) touch the union exactly. Only
-  // the others need a search.
-  std::vector<char> touched(static_cast<std::size_t>(surface.vertices.rows()), 0);
-  for (const auto& s : c.vertex_samples)
-    for (int k : s) touched[static_cast<std::size_t>(k)] = 1;
-  out.untouched_samples = static_cast<int>(std::count(touched.begin(), touched.end(), 0));
-  std::vector<Eigen::Index> untouched;
-  for (Eigen::Index s = 0; s < surface.vertices.rows(); ++s)
-    if (!touched[static_cast<std::size_t>(s)]) untouched.push_back(s);
-  // Seeds: the balls through a sample's nearest touched neighbours on the surface (a ball
-  // through a sample n is at most |s - n| from s).
+  // The balls through each sample (on whose sphere it lies).
   std::vector<int> ball_offsets(static_cast<std::size_t>(surface.vertices.rows()) + 1, 0), balls;
   for (const auto& on : c.vertex_samples)
     for (int k : on) ++ball_offsets[static_cast<std::size_t>(k) + 1];
@@ -91,6 +81,14 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
       for (int k : c.vertex_samples[i])
         balls[static_cast<std::size_t>(fill[static_cast<std::size_t>(k)]++)] = static_cast<int>(i);
   }
+  // The samples on a ball's sphere (its Delaunay tetrahedron) touch the union exactly. Only
+  // the others need a search, seeded by the balls through their nearest touched neighbours
+  // on the surface (a ball through a sample n is at most |s - n| from s).
+  std::vector<Eigen::Index> untouched;
+  for (Eigen::Index s = 0; s < surface.vertices.rows(); ++s)
+    if (ball_offsets[static_cast<std::size_t>(s)] == ball_offsets[static_cast<std::size_t>(s) + 1])
+      untouched.push_back(s);
+  out.untouched_samples = static_cast<int>(untouched.size());
   std::vector<int> ring_offsets, ring;
   vertex_neighbours(surface, {}, ring_offsets, ring);
   for (auto& b : band_tree) b->build();  // the trees build lazily, which is not thread-safe

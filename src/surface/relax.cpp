@@ -85,8 +85,13 @@ TriangleMesh relax_on_level(const TriangleMesh& mesh, const ScalarGrid& phi, dou
   TriangleMesh out = mesh;
   RowMatrix3d next(nv, 3);
   std::vector<char> undo(static_cast<std::size_t>(nv));
+  std::vector<double> area(static_cast<std::size_t>(nt));
   for (int round = 0; round < params.iterations; ++round) {
     const RowMatrix3d& cur = out.vertices;
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nt), [&](const auto& r) {
+      for (Eigen::Index t = r.begin(); t < r.end(); ++t)
+        area[static_cast<std::size_t>(t)] = face_normal(cur, mesh.triangles, t).norm();
+    });
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nv), [&](const auto& r) {
       for (Eigen::Index v = r.begin(); v < r.end(); ++v) {
         const Eigen::Vector3d p = cur.row(v).transpose();
@@ -95,10 +100,9 @@ TriangleMesh relax_on_level(const TriangleMesh& mesh, const ScalarGrid& phi, dou
         for (int b = offsets[static_cast<std::size_t>(v)];
              b < offsets[static_cast<std::size_t>(v) + 1]; ++b) {
           const int t = around[static_cast<std::size_t>(b)];
-          const double area = face_normal(cur, mesh.triangles, t).norm();
-          for (int k = 0; k < 3; ++k)
-            centre += (area / 3) * cur.row(mesh.triangles(t, k)).transpose();
-          weight += area;
+          const double a = area[static_cast<std::size_t>(t)];
+          for (int k = 0; k < 3; ++k) centre += (a / 3) * cur.row(mesh.triangles(t, k)).transpose();
+          weight += a;
         }
         Eigen::Vector3d q = p;
         Eigen::Vector3d g;

@@ -11,6 +11,7 @@
 #include "cli/run_phase.hpp"
 #include "cli/run_series.hpp"
 #include "core/error.hpp"
+#include "io/image_io.hpp"
 #include "io/inputs.hpp"
 
 #include <algorithm>
@@ -112,6 +113,9 @@ void run(const RunOptions& o, int& exit_code) {
   std::vector<io::PhaseData> data;
   std::vector<double> read_seconds;
   std::vector<PhaseResult> results = read_inputs(o, data, read_seconds);
+  // Phases in parallel keep every thread busy; ITK's own pool on top of them would only
+  // oversubscribe the cores (measured: 3 % slower on 10 heart phases with 2 threads).
+  io::set_itk_threads(results.size() >= static_cast<std::size_t>(threads) ? 1 : threads);
   Progress progress(static_cast<int>(results.size()), o.quiet);
   // Phase folders of an earlier, longer run are not this run's: say so (they are left alone).
   std::vector<std::string> stale;
@@ -141,6 +145,9 @@ void run(const RunOptions& o, int& exit_code) {
   std::vector<char> done(results.size(), 0);
   std::atomic<std::size_t> next{0};
   double t_track = 0;
+  // Pieces and sheets label the same samples: one correspondence per pair of phases serves
+  // both trackers.
+  RowMatrix3d first_samples, last_samples;
   auto track_ready = [&](std::size_t i) {
     std::vector<std::size_t> ready;
     std::vector<std::pair<std::vector<int>, std::vector<int>>> ids;
@@ -153,8 +160,15 @@ void run(const RunOptions& o, int& exit_code) {
       for (; frontier < results.size() && done[frontier]; ++frontier) {
         PhaseResult& r = results[frontier];
         if (!r.error.empty()) continue;
+        const bool first = tracking.phase_of.empty();
         tracking.phase_of.push_back(r.index);
-        ids.emplace_back(piece_tracker.add(r.piece_labels), sheet_tracker.add(r.sheet_labels));
+        const SampleMatches m = first ? SampleMatches{}
+                                      : match_samples(last_samples, r.piece_labels.positions,
+                                                      params.tracking.max_distance_mm);
+        ids.emplace_back(piece_tracker.add(r.piece_labels, first ? nullptr : &m),
+                         sheet_tracker.add(r.sheet_labels, first ? nullptr : &m));
+        if (first) first_samples = r.piece_labels.positions;
+        last_samples = std::move(r.piece_labels.positions);
         r.piece_labels = {};
         r.sheet_labels = {};
         ready.push_back(frontier);
@@ -194,8 +208,13 @@ void run(const RunOptions& o, int& exit_code) {
   });
   {
     Stopwatch clock;
-    tbb::parallel_invoke([&] { tracking.pieces = piece_tracker.finish(); },
-                         [&] { tracking.sheets = sheet_tracker.finish(); });
+    SampleMatches closing;
+    const bool closes = params.tracking.closed_cycle && tracking.phase_of.size() >= 3;
+    if (closes)
+      closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
+    tbb::parallel_invoke(
+        [&] { tracking.pieces = piece_tracker.finish(closes ? &closing : nullptr); },
+        [&] { tracking.sheets = sheet_tracker.finish(closes ? &closing : nullptr); });
     t_track += clock.seconds();
   }
   int failed = 0;

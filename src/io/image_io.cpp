@@ -4,6 +4,7 @@
 #include <itkImageFileWriter.h>
 #include <itkImageIOFactory.h>
 #include <itkMetaDataObject.h>
+#include <itkMultiThreaderBase.h>
 #include <itkVectorImage.h>
 
 #include <zlib.h>
@@ -237,6 +238,10 @@ void write_label_image(const LabelImage& image, const fs::path& path) {
     else
       write(detail::to_itk<std::int32_t>(image, [](std::int32_t v) { return v; }));
   });
+}
+
+void set_itk_threads(int threads) {
+  itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(std::max(1, threads));
 }
 
 void silence_itk_output() {

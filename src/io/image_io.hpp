@@ -50,6 +50,9 @@ void write_label_image(const LabelImage& image, const std::filesystem::path& pat
 // Stops ITK printing warnings on stderr; failures still raise exceptions.
 void silence_itk_output();
 
+// Threads each ITK filter may use (ITK keeps its own pool, apart from oneTBB's). At least 1.
+void set_itk_threads(int threads);
+
 // Voxel count per label value, background (0) included.
 std::map<int, std::size_t> label_histogram(const LabelImage& image);
 

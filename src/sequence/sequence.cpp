@@ -31,10 +31,10 @@ using detail::KnnSearch;
 using detail::Point3;
 
 // Per sample of `from`: the nearest sample of `to` within max_distance, else -1.
-std::vector<int> nearest(const PhaseLabels& from, const PhaseLabels& to, double max_distance) {
-  std::vector<int> out(from.label.size(), -1);
-  if (to.label.empty()) return out;
-  std::vector<Point3> points = detail::to_points(to.positions);  // non-const: the kd-tree's map
+std::vector<int> nearest(const RowMatrix3d& from, const RowMatrix3d& to, double max_distance) {
+  std::vector<int> out(static_cast<std::size_t>(from.rows()), -1);
+  if (to.rows() == 0) return out;
+  std::vector<Point3> points = detail::to_points(to);  // non-const: the kd-tree's map
   const auto pmap = CGAL::make_property_map(points);
   KnnSearch::Tree tree(boost::counting_iterator<std::size_t>(0),
                        boost::counting_iterator<std::size_t>(points.size()),
@@ -43,9 +43,8 @@ std::vector<int> nearest(const PhaseLabels& from, const PhaseLabels& to, double 
   const KnnSearch::Distance distance(pmap);
   const double limit = max_distance * max_distance;
   tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
-    const Point3 q(from.positions(static_cast<Eigen::Index>(i), 0),
-                   from.positions(static_cast<Eigen::Index>(i), 1),
-                   from.positions(static_cast<Eigen::Index>(i), 2));
+    const auto r = static_cast<Eigen::Index>(i);
+    const Point3 q(from(r, 0), from(r, 1), from(r, 2));
     const KnnSearch search(tree, q, 1, 0, true, distance);
     const auto it = search.begin();
     if (it != search.end() && it->second <= limit) out[i] = static_cast<int>(it->first);
@@ -69,14 +68,16 @@ std::vector<double> label_areas(const PhaseLabels& p) {
   return area;
 }
 
-// `area_a`, `area_b`: the labels' region areas (label_areas).
+// `area_a`, `area_b`: the labels' region areas (label_areas); `m`: match_samples(a, b).
 Links link(const PhaseLabels& a, const PhaseLabels& b, const std::vector<double>& area_a,
-           const std::vector<double>& area_b, const TrackParams& params) {
+           const std::vector<double>& area_b, const SampleMatches& m, const TrackParams& params) {
   Links flow{a.labels, b.labels,
              std::vector<double>(static_cast<std::size_t>(a.labels * b.labels), 0.0)};
   Links ab = flow, ba = flow;  // ab: a's area mapped onto b; ba: b's onto a
-  const std::vector<int> to_b = nearest(a, b, params.max_distance_mm);
-  const std::vector<int> to_a = nearest(b, a, params.max_distance_mm);
+  if (m.forward.size() != a.label.size() || m.backward.size() != b.label.size())
+    throw ParameterError("tracking: the sample matches of phases " + std::to_string(a.phase) +
+                         " and " + std::to_string(b.phase) + " do not fit their samples");
+  const std::vector<int>&to_b = m.forward, &to_a = m.backward;
   for (std::size_t i = 0; i < to_b.size(); ++i)
     if (a.label[i] >= 0 && to_b[i] >= 0 && b.label[static_cast<std::size_t>(to_b[i])] >= 0)
       ab.at(a.label[i], b.label[static_cast<std::size_t>(to_b[i])]) += a.area[i];
@@ -186,13 +187,19 @@ void add_events(const Links& l, const std::vector<int>& id_a, const std::vector<
 
 }  // namespace
 
+SampleMatches match_samples(const RowMatrix3d& earlier, const RowMatrix3d& later,
+                            double max_distance_mm) {
+  if (!(max_distance_mm > 0)) throw ParameterError("tracking distance must be > 0 mm");
+  return {nearest(earlier, later, max_distance_mm), nearest(later, earlier, max_distance_mm)};
+}
+
 Tracker::Tracker(const TrackParams& params) : params_(params) {
   if (!(params.max_distance_mm > 0) || !(params.min_share > 0 && params.min_share <= 1) ||
       !(params.min_event_area >= 0 && params.min_event_area < 1))
     throw ParameterError("tracking parameters out of range");
 }
 
-const std::vector<int>& Tracker::add(const PhaseLabels& p) {
+const std::vector<int>& Tracker::add(const PhaseLabels& p, const SampleMatches* with_last) {
   if (p.positions.rows() != static_cast<Eigen::Index>(p.label.size()) ||
       p.area.size() != p.label.size() ||
       std::any_of(p.label.begin(), p.label.end(), [&](int l) { return l < -1 || l >= p.labels; }))
@@ -208,7 +215,11 @@ const std::vector<int>& Tracker::add(const PhaseLabels& p) {
     first_ = std::make_unique<Seen>(*seen);
   } else {
     const std::vector<int>& before = out_.id.back();
-    const Links l = link(last_->labels, p, last_->area, seen->area, params_);
+    const SampleMatches m =
+        with_last ? SampleMatches{}
+                  : match_samples(last_->labels.positions, p.positions, params_.max_distance_mm);
+    const Links l =
+        link(last_->labels, p, last_->area, seen->area, with_last ? *with_last : m, params_);
     for (int b = 0; b < l.nb; ++b) {
       const int a = best_parent(l, b);
       if (a >= 0 && best_child(l, a) == b && before[static_cast<std::size_t>(a)] >= 0)
@@ -223,9 +234,14 @@ const std::vector<int>& Tracker::add(const PhaseLabels& p) {
   return out_.id.back();
 }
 
-Tracking Tracker::finish() {
+Tracking Tracker::finish(const SampleMatches* last_to_first) {
   if (params_.closed_cycle && out_.id.size() >= 3) {
-    const Links l = link(last_->labels, first_->labels, last_->area, first_->area, params_);
+    const SampleMatches m = last_to_first
+                                ? SampleMatches{}
+                                : match_samples(last_->labels.positions, first_->labels.positions,
+                                                params_.max_distance_mm);
+    const Links l = link(last_->labels, first_->labels, last_->area, first_->area,
+                         last_to_first ? *last_to_first : m, params_);
     const std::vector<int>&last = out_.id.back(), &first = out_.id.front();
     add_events(l, last, first, last_->named, first_->named, first_->labels.phase, true,
                out_.events);

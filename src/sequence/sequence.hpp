@@ -39,6 +39,18 @@ struct PhaseLabels {
   int labels = 0;            // labels are 0 .. labels-1
 };
 
+// The sample-by-sample correspondence of two phases, both ways: what labels are linked by.
+// It depends on the samples only, so one serves every labelling of them (pieces and sheets).
+struct SampleMatches {
+  std::vector<int> forward;   // per sample of the earlier phase: the nearest sample of the
+                              // later one within max_distance_mm, else -1
+  std::vector<int> backward;  // per sample of the later phase: the nearest of the earlier one
+};
+
+// Nearest samples by a CGAL kd-tree on each side. Throws ParameterError for a distance <= 0.
+SampleMatches match_samples(const RowMatrix3d& earlier, const RowMatrix3d& later,
+                            double max_distance_mm);
+
 enum class TrackEventKind { Split, Merge, Appear, Vanish };
 const char* to_string(TrackEventKind kind);
 
@@ -71,10 +83,12 @@ Tracking track(const std::vector<PhaseLabels>& phases, const TrackParams& params
 class Tracker {
  public:
   explicit Tracker(const TrackParams& params = {});  // ParameterError when out of range
-  // Adds the next phase; returns its labels' tracked ids.
-  const std::vector<int>& add(const PhaseLabels& phase);
+  // Adds the next phase; returns its labels' tracked ids. `with_last`: match_samples() of the
+  // phase added before and this one, if the caller has it (else it is computed here).
+  const std::vector<int>& add(const PhaseLabels& phase, const SampleMatches* with_last = nullptr);
   // Closes the cycle (closing events are the last events) and returns everything.
-  Tracking finish();
+  // `last_to_first`: match_samples() of the last phase and the first, if the caller has it.
+  Tracking finish(const SampleMatches* last_to_first = nullptr);
 
  private:
   // A phase as kept between calls: its labels, their region areas and whether each is large

@@ -2,6 +2,7 @@
 // lobe that appears far from the rest and vanishes, a closed cycle, and noise-sized labels.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -116,6 +117,39 @@ TEST(Track, LabelWithoutAreaHasNoId) {
   p.labels = 3;  // label 2 has no sample
   const Tracking t = track({p, halves(1, 20)});
   EXPECT_EQ(t.id[0], (std::vector<int>{0, 1, -1}));
+}
+
+// One correspondence serves several labellings of the same samples: handed in, it gives
+// what the tracker finds by itself; matches of other samples are refused.
+TEST(Track, SharedSampleMatchesGiveTheSameIds) {
+  std::vector<PhaseLabels> phases{halves(0, 20), halves(1, 21)};
+  PhaseLabels lobe = halves(2, 20);
+  add_sphere(lobe, Eigen::Vector3d(60, 0, 0), 6, 300, [](const Eigen::Vector3d&) { return 2; });
+  phases.push_back(lobe);
+  const Tracking expected = track(phases);
+  Tracker tracker;
+  tracker.add(phases[0]);
+  for (std::size_t k = 1; k < phases.size(); ++k) {
+    const SampleMatches m = match_samples(phases[k - 1].positions, phases[k].positions, 5.0);
+    ASSERT_EQ(m.forward.size(), 3000u);
+    ASSERT_EQ(m.backward.size(), phases[k].label.size());
+    tracker.add(phases[k], &m);
+  }
+  const SampleMatches closing = match_samples(phases[2].positions, phases[0].positions, 5.0);
+  // The lobe's samples are 35 mm from any sample of phase 0: they match nothing.
+  EXPECT_EQ(std::count(closing.forward.begin(), closing.forward.end(), -1), 300);
+  const Tracking t = tracker.finish(&closing);
+  EXPECT_EQ(t.id, expected.id);
+  ASSERT_EQ(t.events.size(), expected.events.size());
+  for (std::size_t k = 0; k < t.events.size(); ++k) {
+    EXPECT_EQ(t.events[k].kind, expected.events[k].kind);
+    EXPECT_EQ(t.events[k].to, expected.events[k].to);
+  }
+  Tracker other;
+  other.add(phases[0]);
+  const SampleMatches wrong = match_samples(phases[2].positions, phases[1].positions, 5.0);
+  EXPECT_THROW(other.add(phases[1], &wrong), ParameterError);
+  EXPECT_THROW(match_samples(phases[0].positions, phases[1].positions, 0), ParameterError);
 }
 
 TEST(Track, RejectsInconsistentInput) {

@@ -22,7 +22,7 @@ rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp cli/test_run_ser
 add_dependencies(test_cli rvmedial)
 rvmedial_test(test_voronoi voronoi/test_voronoi.cpp)
 rvmedial_test(test_medial medial/test_medial_analytic.cpp medial/test_medial_properties.cpp
-              medial/test_complex_edges.cpp)
+              medial/test_complex_edges.cpp medial/test_reconstruction.cpp)
 rvmedial_test(test_scaffold scaffold/test_scaffold_shapes.cpp scaffold/test_scaffold_units.cpp)
 rvmedial_test(test_curvature curvature/test_curvature.cpp)
 rvmedial_test(test_partition partition/test_partition.cpp)

@@ -1,15 +1,16 @@
 #include "medial/reconstruction.hpp"
 
-#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/K_neighbor_search.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Search_traits.h>
+
+#include <Eigen/Geometry>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
-#include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
-#include <memory>
-#include <numeric>
 
 #include "core/error.hpp"
 #include "core/kd_tree.hpp"
@@ -20,23 +21,61 @@ namespace rvmedial {
 
 namespace {
 
-using detail::KdTraits;
 using detail::Kernel;
-using detail::KnnSearch;
 using detail::Point3;
-using Sphere = CGAL::Fuzzy_sphere<KdTraits>;
 
-// Lowers `best` to a found ball's signed distance d - r from q (an assignable functor, as
-// CGAL's search copies its output iterator).
-struct Improve {
-  const Point3* q;
-  const Point3* centres;
-  const double* radius;
-  double* best;
-  void operator()(std::size_t i) const {
-    *best = std::min(*best, std::sqrt(CGAL::squared_distance(*q, centres[i])) - radius[i]);
-  }
+// A ball as a point of R^4 (centre, radius), searched by its signed distance to a point,
+// |q - c| - r, so that one kd-tree over centres and radii finds the nearest ball boundary.
+using Ball = std::array<double, 4>;
+
+struct BallCoordinates {
+  using result_type = const double*;
+  const double* operator()(const Ball& b) const { return b.data(); }
+  const double* operator()(const Ball& b, int) const { return b.data() + 4; }
 };
+using BallTraits =
+    CGAL::Search_traits<double, Ball, const double*, BallCoordinates, CGAL::Dimension_tag<4>>;
+
+// Lower bounds over a kd-tree box: the nearest point of the box's centre range, less its
+// largest radius. Rounding is monotone, so the bound holds in floating point too.
+struct BallDistance {
+  using D = CGAL::Dimension_tag<4>;
+  using FT = double;
+  using Point_d = Ball;
+  using Query_item = Ball;  // the radius coordinate unused
+  double transformed_distance(const Ball& q, const Ball& b) const {
+    return std::sqrt(CGAL::squared_distance(Point3(q[0], q[1], q[2]), Point3(b[0], b[1], b[2]))) -
+           b[3];
+  }
+  double min_distance_to_rectangle(const Ball& q,
+                                   const CGAL::Kd_tree_rectangle<double, D>& r) const {
+    double s = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = q[static_cast<std::size_t>(a)] < r.min_coord(a)
+                           ? r.min_coord(a) - q[static_cast<std::size_t>(a)]
+                       : q[static_cast<std::size_t>(a)] > r.max_coord(a)
+                           ? q[static_cast<std::size_t>(a)] - r.max_coord(a)
+                           : 0.0;
+      s += d * d;
+    }
+    return std::sqrt(s) - r.max_coord(3);
+  }
+  double max_distance_to_rectangle(const Ball& q,
+                                   const CGAL::Kd_tree_rectangle<double, D>& r) const {
+    double s = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = std::max(std::abs(q[static_cast<std::size_t>(a)] - r.min_coord(a)),
+                                std::abs(q[static_cast<std::size_t>(a)] - r.max_coord(a)));
+      s += d * d;
+    }
+    return std::sqrt(s) - r.min_coord(3);
+  }
+  double transformed_distance(double d) const { return d; }
+  double inverse_of_transformed_distance(double d) const { return d; }
+};
+using BallSearch = CGAL::K_neighbor_search<BallTraits, BallDistance>;
+constexpr unsigned kBucket = 40;  // balls per kd-tree leaf: 10 (CGAL's default) to 160
+                                  // measured, 40 fastest to build and search together
 
 }  // namespace
 
@@ -48,126 +87,84 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
     out.relative = 1;
     return out;
   }
-  std::vector<Point3> centres = detail::to_points(c.vertices);  // non-const: the kd-tree's map
-  const auto pmap = CGAL::make_property_map(centres);
-  // Radius bands, each with its own tree: a band of small balls is searched only within
-  // its own largest radius, so the many small balls near rims cost little.
-  constexpr int kBands = 32;
-  std::vector<std::size_t> by_radius(centres.size());
-  std::iota(by_radius.begin(), by_radius.end(), std::size_t{0});
-  std::sort(by_radius.begin(), by_radius.end(),
-            [&](std::size_t a, std::size_t b) { return c.radius[a] > c.radius[b]; });
-  std::vector<std::unique_ptr<KnnSearch::Tree>> band_tree;
-  std::vector<double> band_max;
-  for (int b = 0; b < kBands; ++b) {
-    const std::size_t lo = by_radius.size() * static_cast<std::size_t>(b) / kBands;
-    const std::size_t hi = by_radius.size() * static_cast<std::size_t>(b + 1) / kBands;
-    if (lo == hi) continue;
-    band_tree.push_back(
-        std::make_unique<KnnSearch::Tree>(by_radius.begin() + static_cast<std::ptrdiff_t>(lo),
-                                          by_radius.begin() + static_cast<std::ptrdiff_t>(hi),
-                                          KnnSearch::Tree::Splitter(), KdTraits(pmap)));
-    band_max.push_back(c.radius[by_radius[lo]]);
-  }
-  // The balls through each sample (on whose sphere it lies).
-  std::vector<int> ball_offsets(static_cast<std::size_t>(surface.vertices.rows()) + 1, 0), balls;
+  std::vector<Point3> centres = detail::to_points(c.vertices);
+  // How many balls pass through each sample (on whose sphere it lies).
+  std::vector<int> balls_through(static_cast<std::size_t>(surface.vertices.rows()), 0);
   for (const auto& on : c.vertex_samples)
-    for (int k : on) ++ball_offsets[static_cast<std::size_t>(k) + 1];
-  std::partial_sum(ball_offsets.begin(), ball_offsets.end(), ball_offsets.begin());
-  balls.resize(static_cast<std::size_t>(ball_offsets.back()));
-  {
-    std::vector<int> fill(ball_offsets.begin(), ball_offsets.end() - 1);
-    for (std::size_t i = 0; i < c.vertex_samples.size(); ++i)
-      for (int k : c.vertex_samples[i])
-        balls[static_cast<std::size_t>(fill[static_cast<std::size_t>(k)]++)] = static_cast<int>(i);
-  }
+    for (int k : on) ++balls_through[static_cast<std::size_t>(k)];
   // The samples on a ball's sphere (its Delaunay tetrahedron) touch the union exactly. Only
-  // the others need a search, seeded by the balls through their nearest touched neighbours
-  // on the surface (a ball through a sample n is at most |s - n| from s).
+  // the others need a search.
   std::vector<Eigen::Index> untouched;
   for (Eigen::Index s = 0; s < surface.vertices.rows(); ++s)
-    if (ball_offsets[static_cast<std::size_t>(s)] == ball_offsets[static_cast<std::size_t>(s) + 1])
-      untouched.push_back(s);
+    if (balls_through[static_cast<std::size_t>(s)] == 0) untouched.push_back(s);
   out.untouched_samples = static_cast<int>(untouched.size());
-  std::vector<int> ring_offsets, ring;
-  vertex_neighbours(surface, {}, ring_offsets, ring);
-  for (auto& b : band_tree) b->build();  // the trees build lazily, which is not thread-safe
+  std::vector<Ball> ball(static_cast<std::size_t>(nv));
+  for (int i = 0; i < nv; ++i)
+    ball[static_cast<std::size_t>(i)] = {c.vertices(i, 0), c.vertices(i, 1), c.vertices(i, 2),
+                                         c.radius[static_cast<std::size_t>(i)]};
+  BallSearch::Tree tree(ball.begin(), ball.end(), BallSearch::Tree::Splitter(kBucket));
+  tree.build();  // lazily built otherwise, which is not thread-safe
   out.surface_to_balls_mm = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, untouched.size()), 0.0,
       [&](const tbb::blocked_range<std::size_t>& range, double worst) {
-        std::vector<int> seen, front, next;
         for (std::size_t u = range.begin(); u != range.end(); ++u) {
           const Eigen::Index s = untouched[u];
-          const Point3 q(surface.vertices(s, 0), surface.vertices(s, 1), surface.vertices(s, 2));
-          // Exact: within a band no ball with d - band_max >= best can do better. Seeded ring
-          // by ring from s until a ring has a touched sample.
-          double best = 1e300;
-          seen.assign(1, static_cast<int>(s));
-          front.assign(1, static_cast<int>(s));
-          while (best >= 1e300 && !front.empty()) {
-            next.clear();
-            for (int v : front)
-              for (int k = ring_offsets[static_cast<std::size_t>(v)];
-                   k < ring_offsets[static_cast<std::size_t>(v) + 1]; ++k) {
-                const int w = ring[static_cast<std::size_t>(k)];
-                if (std::find(seen.begin(), seen.end(), w) != seen.end()) continue;
-                seen.push_back(w);
-                next.push_back(w);
-                for (int b = ball_offsets[static_cast<std::size_t>(w)];
-                     b < ball_offsets[static_cast<std::size_t>(w) + 1]; ++b) {
-                  const auto i = static_cast<std::size_t>(balls[static_cast<std::size_t>(b)]);
-                  best = std::min(best,
-                                  std::sqrt(CGAL::squared_distance(q, centres[i])) - c.radius[i]);
-                }
-              }
-            front.swap(next);
-          }
-          // Per band, a range query of the centres that could do better (d < best + band_max):
-          // a plain sphere search allocates nothing per visited node, unlike the incremental
-          // nearest-neighbour search, which made this stage malloc-bound.
-          for (std::size_t b = 0; b < band_tree.size(); ++b) {
-            const double reach = best + band_max[b];
-            if (reach <= 0) continue;
-            band_tree[b]->search(boost::make_function_output_iterator(
-                                     Improve{&q, centres.data(), c.radius.data(), &best}),
-                                 Sphere(q, reach, 0, KdTraits(pmap)));
-          }
-          worst = std::max(worst, std::abs(best));
+          const Ball q{surface.vertices(s, 0), surface.vertices(s, 1), surface.vertices(s, 2), 0};
+          const BallSearch search(tree, q, 1);
+          worst = std::max(worst, std::abs(search.begin()->second));
         }
         return worst;
       },
       [](double a, double b) { return std::max(a, b); });
-
   // Balls to surface: a sphere leaves the surface, if at all, between the samples on it, so
   // the nearest surface point lies on the triangles at those four samples.
   std::vector<int> first, around;
   vertex_triangles(surface.triangles, surface.vertices.rows(), first, around);
-  std::vector<Kernel::Triangle_3> triangles;
-  triangles.reserve(static_cast<std::size_t>(surface.triangles.rows()));
+  // Each triangle's plane (unit normal, offset): a point's distance to the plane is a lower
+  // bound of its distance to the triangle (0 for a degenerate one).
+  std::vector<Eigen::Vector4d> planes;
+  planes.reserve(static_cast<std::size_t>(surface.triangles.rows()));
+  auto corner = [&](int t, int k) {
+    const Eigen::Index i = surface.triangles(t, k);
+    return Point3(surface.vertices(i, 0), surface.vertices(i, 1), surface.vertices(i, 2));
+  };
   for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t) {
-    auto corner = [&](int k) {
-      const Eigen::Index i = surface.triangles(t, k);
-      return Point3(surface.vertices(i, 0), surface.vertices(i, 1), surface.vertices(i, 2));
-    };
-    triangles.emplace_back(corner(0), corner(1), corner(2));
+    const Eigen::Vector3d p0 = surface.vertices.row(surface.triangles(t, 0)).transpose();
+    Eigen::Vector3d n = (surface.vertices.row(surface.triangles(t, 1)).transpose() - p0)
+                            .cross(surface.vertices.row(surface.triangles(t, 2)).transpose() - p0);
+    const double len = n.norm();
+    planes.emplace_back(
+        len > 0 ? Eigen::Vector4d(n.x() / len, n.y() / len, n.z() / len, n.dot(p0) / len)
+                : Eigen::Vector4d::Zero());
   }
   out.balls_to_surface_mm = tbb::parallel_reduce(
       tbb::blocked_range<int>(0, nv), 0.0,
       [&](const tbb::blocked_range<int>& range, double worst) {
-        std::vector<int> tris;
         for (int i = range.begin(); i != range.end(); ++i) {
-          // The four samples' triangles, each once (neighbouring samples share most).
-          tris.clear();
-          for (int s : c.vertex_samples[static_cast<std::size_t>(i)])
-            for (int b = first[static_cast<std::size_t>(s)];
-                 b < first[static_cast<std::size_t>(s) + 1]; ++b) {
-              const int t = around[static_cast<std::size_t>(b)];
-              if (std::find(tris.begin(), tris.end(), t) == tris.end()) tris.push_back(t);
-            }
+          // The four samples' triangles (neighbouring samples share most: repeats leave the
+          // minima alone).
+          auto each_triangle = [&](auto&& f) {
+            for (int s : c.vertex_samples[static_cast<std::size_t>(i)])
+              for (int b = first[static_cast<std::size_t>(s)];
+                   b < first[static_cast<std::size_t>(s) + 1]; ++b)
+                f(around[static_cast<std::size_t>(b)]);
+          };
+          // The samples lie on the sphere, so the nearest surface point is at most r away and
+          // the ball's figure is r - d <= r - (the least plane distance): a ball that cannot
+          // beat the worst so far needs no exact distances (the maximum stays exact).
+          const double r = c.radius[static_cast<std::size_t>(i)];
+          const Eigen::Vector4d x(c.vertices(i, 0), c.vertices(i, 1), c.vertices(i, 2), -1.0);
+          double bound = r;
+          each_triangle([&](int t) {
+            bound = std::min(bound, std::abs(planes[static_cast<std::size_t>(t)].dot(x)));
+          });
+          if (r - bound <= worst) continue;
           double d2 = 1e300;
-          for (int t : tris)
-            d2 = std::min(d2, CGAL::squared_distance(centres[static_cast<std::size_t>(i)],
-                                                     triangles[static_cast<std::size_t>(t)]));
+          each_triangle([&](int t) {
+            d2 = std::min(d2, CGAL::squared_distance(
+                                  centres[static_cast<std::size_t>(i)],
+                                  Kernel::Triangle_3(corner(t, 0), corner(t, 1), corner(t, 2))));
+          });
           worst = std::max(worst, std::abs(std::sqrt(d2) - c.radius[static_cast<std::size_t>(i)]));
         }
         return worst;

@@ -17,10 +17,10 @@ struct ReconstructionError {
 // the surface. Surface to balls: zero for a sample on a ball's sphere (one of the ball's
 // Delaunay tetrahedron's vertices); for any other sample outside every ball, its distance to the
 // union, and inside one, its depth (a lower bound of its distance to the union's boundary); found
-// exactly by range searches bounded by the largest radius per radius band, seeded by the balls
-// through the nearest surface neighbours that are on a sphere.
+// exactly by a nearest search among the balls as points (centre, radius) of R^4.
 // Balls to surface: how far each sphere reaches past, or stops short of, the surface at its
-// nearest point, searched on the triangles at the ball's four samples.
+// nearest point, searched on the triangles at the ball's four samples (exact distances only
+// for balls whose plane-distance bound could exceed the worst so far).
 ReconstructionError reconstruction_error(const MedialComplex& complex, const TriangleMesh& surface);
 
 }  // namespace rvmedial

@@ -74,9 +74,9 @@ TEST(Reconstruction, SearchesAgreeWithBruteForce) {
     double d = 1e300;
     for (int v : c.vertex_samples[static_cast<std::size_t>(b)])
       for (int t : at[static_cast<std::size_t>(v)]) {
-      const auto corner = [&](int k) {
-        return Eigen::Vector3d(s.vertices.row(s.triangles(t, k)).transpose());
-      };
+        const auto corner = [&](int k) {
+          return Eigen::Vector3d(s.vertices.row(s.triangles(t, k)).transpose());
+        };
         d = std::min(d, (x - closest_on_triangle(x, corner(0), corner(1), corner(2))).norm());
       }
     balls_to_surface =

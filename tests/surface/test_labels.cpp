@@ -114,6 +114,40 @@ TEST(Labels, InternalCavityIsFilled) {
   EXPECT_NEAR(sel.voxels / 1000.0, 4.0 / 3.0 * M_PI * 15 * 15 * 15 / 1000.0, 0.2);
 }
 
+// A solid cube with a closed cavity and a second one that reaches the outside through a
+// winding channel (its turns run against every sweep direction at least once): only the
+// closed one is filled. A voxel meeting the outside at a corner only is enclosed too (the
+// background is 6-connected).
+TEST(Labels, OnlyEnclosedCavitiesAreFilled) {
+  LabelImage img;
+  img.size = {30, 30, 30};
+  img.voxels.assign(img.voxel_count(), 0);
+  auto set = [&](int i0, int i1, int j0, int j1, int k0, int k1, int value) {
+    for (int k = k0; k <= k1; ++k)
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) img.voxels[img.index(i, j, k)] = value;
+  };
+  set(3, 26, 3, 26, 3, 26, 1);
+  set(6, 9, 6, 9, 6, 9, 0);        // closed: 64 voxels
+  set(15, 20, 15, 20, 15, 20, 0);  // open, through the channel:
+  set(3, 10, 12, 12, 17, 17, 0);   // in from the x = 3 face along +x,
+  set(10, 10, 12, 23, 17, 17, 0);  // +y,
+  set(10, 13, 23, 23, 17, 17, 0);  // +x,
+  set(13, 13, 18, 23, 17, 17, 0);  // -y,
+  set(13, 14, 18, 18, 17, 17, 0);  // +x into the cavity
+  set(24, 24, 24, 24, 26, 26, 0);  // a pit at the top face, open to the outside
+  set(25, 25, 25, 25, 25, 25, 0);  // diagonal to that pit and to the outside corner only
+  const LabelSelection sel = select_label(img);
+  EXPECT_NEAR(sel.filled_cavities_ml, 65 / 1000.0, 1e-12);
+  EXPECT_TRUE(sel.discarded_components_ml.empty());
+  std::size_t inside = 0;
+  for (auto v : sel.mask.voxels) inside += v;
+  EXPECT_EQ(inside, sel.voxels);
+  // The cube less the open cavity, its channel (8 + 11 + 3 + 5 + 1 voxels, corners shared)
+  // and the pit.
+  EXPECT_EQ(sel.voxels, 24u * 24 * 24 - 6 * 6 * 6 - 28 - 1);
+}
+
 TEST(Labels, ObjectTouchingTheBorderIsClosed) {
   PhantomParams p = small_sphere(12);
   p.margin_mm = 0;

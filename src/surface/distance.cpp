@@ -84,21 +84,24 @@ bool slice_distances(const LabelImage& mask, double exact_mm, float* phi) {
       }
     return img;
   };
-  const auto d_in = distance_outside<2, double>(make(true));    // at outside voxels
-  const auto d_out = distance_outside<2, double>(make(false));  // at inside voxels
-  const double* a = d_in->GetBufferPointer();
-  const double* b = d_out->GetBufferPointer();
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const std::size_t to = mask.index(0, j, k);
-      const std::size_t from = (static_cast<std::size_t>(k) * rows + j) * nx;
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t v = to + static_cast<std::size_t>(i);
-        phi[v] = static_cast<float>(empty[static_cast<std::size_t>(k)] ? kSeparate
-                                    : mask.voxels[v] ? -b[from + static_cast<std::size_t>(i)]
-                                                     : a[from + static_cast<std::size_t>(i)]);
+  // One map at a time (each ~11 MB for a heart phase), its class's voxels copied out.
+  for (const bool inside : {false, true}) {
+    const auto d = distance_outside<2, double>(make(!inside));
+    const double* src = d->GetBufferPointer();
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const std::size_t to = mask.index(0, j, k);
+        const std::size_t from = (static_cast<std::size_t>(k) * rows + j) * nx;
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t v = to + static_cast<std::size_t>(i);
+          if (empty[static_cast<std::size_t>(k)])
+            phi[v] = static_cast<float>(kSeparate);
+          else if ((mask.voxels[v] != 0) == inside)
+            phi[v] = static_cast<float>(inside ? -src[from + static_cast<std::size_t>(i)]
+                                               : src[from + static_cast<std::size_t>(i)]);
+        }
       }
-    }
+  }
   return true;
 }
 

@@ -20,7 +20,8 @@ LabelImage swap_first_and_last(const LabelImage& in) {
   out.spacing = {in.spacing[2], in.spacing[1], in.spacing[0]};
   for (int k = 0; k < in.size[2]; ++k)
     for (int j = 0; j < in.size[1]; ++j)
-      for (int i = 0; i < in.size[0]; ++i) out.voxels[out.index(k, j, i)] = in.voxels[in.index(i, j, k)];
+      for (int i = 0; i < in.size[0]; ++i)
+        out.voxels[out.index(k, j, i)] = in.voxels[in.index(i, j, k)];
   return out;
 }
 

@@ -4,7 +4,6 @@
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
-#include <tbb/parallel_sort.h>
 
 #include <Eigen/Geometry>
 
@@ -96,14 +95,24 @@ MeshMeasures measure_mesh(const TriangleMesh& mesh) {
   }
   m.centroid = m.volume_mm3 != 0 ? Eigen::Vector3d(o + moment / m.volume_mm3) : o;
 
-  std::vector<HalfEdge> edges;
-  edges.reserve(3 * T.rows());
+  // Sorted by (a, b, triangle): a counting sort by a, then each (short) run by the rest.
+  std::vector<int> first(static_cast<std::size_t>(V.rows()) + 1, 0);
   for (int t = 0; t < T.rows(); ++t)
-    for (int c = 0; c < 3; ++c) {
-      const int a = T(t, c), b = T(t, (c + 1) % 3);
-      edges.push_back({std::min(a, b), std::max(a, b), t});
-    }
-  tbb::parallel_sort(edges.begin(), edges.end());  // a total order: same result
+    for (int c = 0; c < 3; ++c)
+      ++first[static_cast<std::size_t>(std::min(T(t, c), T(t, (c + 1) % 3))) + 1];
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  std::vector<HalfEdge> edges(3 * static_cast<std::size_t>(T.rows()));
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (int t = 0; t < T.rows(); ++t)
+      for (int c = 0; c < 3; ++c) {
+        const int a = T(t, c), b = T(t, (c + 1) % 3);
+        edges[static_cast<std::size_t>(fill[static_cast<std::size_t>(std::min(a, b))]++)] = {
+            std::min(a, b), std::max(a, b), t};
+      }
+  }
+  for (std::size_t v = 0; v + 1 < first.size(); ++v)
+    std::sort(edges.begin() + first[v], edges.begin() + first[v + 1]);
 
   std::vector<int> parent(T.rows());
   std::iota(parent.begin(), parent.end(), 0);
@@ -186,19 +195,33 @@ ClosedManifold closed_manifold(const std::vector<std::array<int, 3>>& triangles,
   return {true, used - static_cast<int>(triangles.size()) / 2};
 }
 
-double mesh_volume_mm3(const TriangleMesh& mesh) {
-  // As measure_mesh sums it (relative to the bbox centre), so both give the same number.
+namespace {
+
+// As measure_mesh sums them (relative to the bbox centre), so both give the same numbers.
+template <bool WithArea>
+std::pair<double, double> volume_area(const TriangleMesh& mesh) {
   const RowMatrix3d& V = mesh.vertices;
-  if (V.rows() == 0) return 0;
+  if (V.rows() == 0) return {0, 0};
   const Eigen::Vector3d o = 0.5 * (V.colwise().minCoeff() + V.colwise().maxCoeff()).transpose();
-  double volume = 0;
+  double volume = 0, area = 0;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
     const Eigen::Vector3d a = V.row(mesh.triangles(t, 0)).transpose() - o,
                           b = V.row(mesh.triangles(t, 1)).transpose() - o,
                           c = V.row(mesh.triangles(t, 2)).transpose() - o;
     volume += a.dot(b.cross(c)) / 6.0;
+    if constexpr (WithArea) area += 0.5 * (b - a).cross(c - a).norm();
   }
-  return volume;
+  return {volume, area};
+}
+
+}  // namespace
+
+std::pair<double, double> mesh_volume_area(const TriangleMesh& mesh) {
+  return volume_area<true>(mesh);
+}
+
+double mesh_volume_mm3(const TriangleMesh& mesh) {
+  return volume_area<false>(mesh).first;
 }
 
 double bbox_diagonal_mm(const RowMatrix3d& points) {

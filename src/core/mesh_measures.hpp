@@ -1,6 +1,7 @@
 // Measures of a triangle mesh on plain arrays: volume, area, topology, sampling quality.
 #pragma once
 #include <array>
+#include <utility>
 #include <vector>
 #include "core/types.hpp"
 
@@ -34,6 +35,8 @@ MeshMeasures measure_mesh(const TriangleMesh& mesh);
 
 // The two figures hot loops need, without the edge analysis: O(F) and O(V).
 double mesh_volume_mm3(const TriangleMesh& mesh);  // signed, as in MeshMeasures
+// Signed volume and area, the same numbers as measure_mesh's.
+std::pair<double, double> mesh_volume_area(const TriangleMesh& mesh);
 double bbox_diagonal_mm(const RowMatrix3d& points);
 
 // Whether triangles (vertex indices below vertex_count) form a closed, consistently

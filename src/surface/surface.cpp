@@ -66,9 +66,9 @@ void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surfac
     std::size_t inside = 0;
     for (auto v : mask.voxels) inside += v != 0;
     const double target = static_cast<double>(inside) * mask.voxel_volume_mm3();
-    const MeshMeasures m0 = measure_mesh(raw);
-    double c_prev = 0, v_prev = std::abs(m0.volume_mm3);
-    double c = (target - v_prev) / m0.area_mm2;
+    const auto [volume0, area0] = mesh_volume_area(raw);
+    double c_prev = 0, v_prev = std::abs(volume0);
+    double c = (target - v_prev) / area0;
     for (int step = 0; step < 4 && std::abs(c) < 2 * params.grid_spacing_mm; ++step) {
       TriangleMesh candidate = contour(phi, c);
       const double v = std::abs(mesh_volume_mm3(candidate));

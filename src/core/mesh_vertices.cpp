@@ -16,22 +16,36 @@ void vertex_neighbours(const TriangleMesh& m, const std::vector<int>& group,
       int& g = own[static_cast<std::size_t>(m.triangles(t, c))];
       if (g == -2) g = group.empty() ? -1 : group[static_cast<std::size_t>(t)];
     }
-  std::vector<std::vector<int>> adj(nv);
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
-    const int g = group.empty() ? -1 : group[static_cast<std::size_t>(t)];
-    for (int c = 0; c < 3; ++c) {
-      const int v = m.triangles(t, c);
-      if (own[static_cast<std::size_t>(v)] != g) continue;
-      adj[static_cast<std::size_t>(v)].push_back(m.triangles(t, (c + 1) % 3));
-      adj[static_cast<std::size_t>(v)].push_back(m.triangles(t, (c + 2) % 3));
+  // Two corners per kept triangle corner, counted, placed (CSR), then each run sorted and
+  // deduplicated in place: no vector per vertex (which made this malloc-bound).
+  auto each_kept = [&](auto&& fn) {
+    for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
+      const int g = group.empty() ? -1 : group[static_cast<std::size_t>(t)];
+      for (int c = 0; c < 3; ++c) {
+        const int v = m.triangles(t, c);
+        if (own[static_cast<std::size_t>(v)] == g)
+          fn(static_cast<std::size_t>(v), m.triangles(t, (c + 1) % 3), m.triangles(t, (c + 2) % 3));
+      }
     }
+  };
+  std::vector<int> start(nv + 1, 0);
+  each_kept([&](std::size_t v, int, int) { start[v + 1] += 2; });
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> all(static_cast<std::size_t>(start[nv]));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    each_kept([&](std::size_t v, int a, int b) {
+      all[static_cast<std::size_t>(fill[v]++)] = a;
+      all[static_cast<std::size_t>(fill[v]++)] = b;
+    });
   }
   offsets.assign(nv + 1, 0);
   list.clear();
+  list.reserve(all.size() / 2);
   for (std::size_t v = 0; v < nv; ++v) {
-    std::sort(adj[v].begin(), adj[v].end());
-    adj[v].erase(std::unique(adj[v].begin(), adj[v].end()), adj[v].end());
-    list.insert(list.end(), adj[v].begin(), adj[v].end());
+    const auto b = all.begin() + start[v], e = all.begin() + start[v + 1];
+    std::sort(b, e);
+    list.insert(list.end(), b, std::unique(b, e));
     offsets[v + 1] = static_cast<int>(list.size());
   }
 }

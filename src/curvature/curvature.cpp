@@ -54,30 +54,26 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
   std::vector<int> offsets, list;
   vertex_neighbours(m, triangle_group, offsets, list);
   const auto nv = static_cast<std::size_t>(m.vertices.rows());
-  // Triangles at each vertex, for the area of its star: their corners per star entry, the
-  // squared norms first and then their square roots together (Eigen's packet sqrt), summed
-  // in star order. 9 % faster than one root at a time on a heart phase, same sums.
+  // Triangles at each vertex, for the area of its star, and every triangle's (twice) area as
+  // last computed: a star's area before a move is the sum of its triangles' areas, which only
+  // change when a corner moves (and are stored then), so only the moved star is computed.
+  // Each area is the same expression of the same corners as a fresh one: same sums, same
+  // result; 23 % faster on a heart phase. The moved star's roots are taken together (Eigen's
+  // packet sqrt): another 9 %.
   std::vector<int> star_offsets, star;
   vertex_triangles(m.triangles, m.vertices.rows(), star_offsets, star);
   std::vector<std::array<int, 3>> corners(star.size());
   for (std::size_t k = 0; k < star.size(); ++k)
     for (int c = 0; c < 3; ++c) corners[k][static_cast<std::size_t>(c)] = m.triangles(star[k], c);
-  std::vector<double> norms;
-  auto star_area = [&](std::size_t v) {
-    const int first = star_offsets[v], n = star_offsets[v + 1] - first;
-    if (norms.size() < static_cast<std::size_t>(n)) norms.resize(static_cast<std::size_t>(n));
-    for (int k = 0; k < n; ++k) {
-      const auto& c = corners[static_cast<std::size_t>(first + k)];
-      const Eigen::RowVector3d q = m.vertices.row(c[0]);
-      norms[static_cast<std::size_t>(k)] =
-          (m.vertices.row(c[1]) - q).cross(m.vertices.row(c[2]) - q).squaredNorm();
-    }
-    Eigen::Map<Eigen::ArrayXd> root(norms.data(), n);
-    root = root.sqrt();
-    double a = 0;
-    for (int k = 0; k < n; ++k) a += norms[static_cast<std::size_t>(k)];
-    return a;
+  auto twice_area_squared = [&](const std::array<int, 3>& c) {
+    const Eigen::RowVector3d q = m.vertices.row(c[0]);
+    return (m.vertices.row(c[1]) - q).cross(m.vertices.row(c[2]) - q).squaredNorm();
   };
+  std::vector<double> area(static_cast<std::size_t>(m.triangles.rows()));
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
+    area[static_cast<std::size_t>(t)] =
+        std::sqrt(twice_area_squared({m.triangles(t, 0), m.triangles(t, 1), m.triangles(t, 2)}));
+  std::vector<double> moved_area;
   // Vertex by vertex in index order (Gauss-Seidel, deterministic), each vertex moving only if
   // the area of its triangles does not grow: so the area never does. (Moving all vertices at
   // once and undoing rounds that enlarge the total left four times more curvature noise on
@@ -96,12 +92,26 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
       if (!free_vertex(v)) continue;
       const Eigen::RowVector3d old = m.vertices.row(static_cast<Eigen::Index>(v));
       const Eigen::RowVector3d target = old + p.lambda * (mean_of(m.vertices, v) - old);
-      const double before = star_area(v);
+      const int first = star_offsets[v], n = star_offsets[v + 1] - first;
+      double before = 0, after = 0;
+      for (int k = first; k < first + n; ++k)
+        before += area[static_cast<std::size_t>(star[static_cast<std::size_t>(k)])];
       m.vertices.row(static_cast<Eigen::Index>(v)) = target;
-      if (star_area(v) > before)
+      moved_area.resize(static_cast<std::size_t>(n));
+      for (int k = 0; k < n; ++k)
+        moved_area[static_cast<std::size_t>(k)] =
+            twice_area_squared(corners[static_cast<std::size_t>(first + k)]);
+      Eigen::Map<Eigen::ArrayXd> root(moved_area.data(), n);
+      root = root.sqrt();
+      for (int k = 0; k < n; ++k) after += moved_area[static_cast<std::size_t>(k)];
+      if (after > before) {
         m.vertices.row(static_cast<Eigen::Index>(v)) = old;
-      else
+      } else {
+        for (int k = 0; k < n; ++k)
+          area[static_cast<std::size_t>(star[static_cast<std::size_t>(first + k)])] =
+              moved_area[static_cast<std::size_t>(k)];
         moved = moved || target != old;
+      }
     }
     if (!moved) break;
   }

@@ -76,7 +76,7 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
       q.cuts = out.cuts;
       if (extra) q.cuts.push_back(*extra);
       detail::build_pieces_of(s, x.e, q, &x.sheet_faces[static_cast<std::size_t>(sheet)],
-                              &x.sheet_touch_edges[static_cast<std::size_t>(sheet)]);
+                              &x.sheet_touch_edges[static_cast<std::size_t>(sheet)], &x.face_area);
       return non_disks(q, sheet);
     };
     int non_disks_before = -1;              // computed when a candidate first gets that far

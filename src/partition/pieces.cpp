@@ -21,7 +21,8 @@ void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p
 namespace detail {
 
 void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition& p,
-                     const std::vector<int>* faces, const std::vector<int>* edges) {
+                     const std::vector<int>* faces, const std::vector<int>* edges,
+                     const std::vector<double>* face_area) {
   const int nf = s.complex.face_count();
   const auto nv = static_cast<std::size_t>(s.complex.vertex_count());
   std::vector<char> on_cut(nv, 0);
@@ -31,11 +32,12 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
       on_cut[static_cast<std::size_t>(c.vertices[i])] = 1;
       if (i > 0) cut_edges.insert(std::minmax(c.vertices[i - 1], c.vertices[i]));
     }
-  std::vector<char> is_cut(e.ends.size(), 0);
-  for (std::size_t i = 0; i < e.ends.size(); ++i)
-    is_cut[i] = on_cut[static_cast<std::size_t>(e.ends[i][0])] &&
-                on_cut[static_cast<std::size_t>(e.ends[i][1])] &&
-                cut_edges.count({e.ends[i][0], e.ends[i][1]}) > 0;
+  // Asked of the subset's edges only (each call is for one sheet among many).
+  auto is_cut = [&](std::size_t i) {
+    return on_cut[static_cast<std::size_t>(e.ends[i][0])] &&
+           on_cut[static_cast<std::size_t>(e.ends[i][1])] &&
+           cut_edges.count({e.ends[i][0], e.ends[i][1]}) > 0;
+  };
   // Iterates over the subset, or everything.
   auto each_face = [&](auto&& fn) {
     if (faces)
@@ -52,7 +54,7 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   std::vector<int> parent(static_cast<std::size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
   each_edge([&](std::size_t i) {
-    if (e.face_count[i] != 2 || is_cut[i]) return;
+    if (e.face_count[i] != 2 || is_cut(i)) return;
     const auto fs = e.faces_of(static_cast<int>(i));
     const int a = find_root(parent, *fs.begin()), b = find_root(parent, *(fs.begin() + 1));
     if (s.face_sheet[static_cast<std::size_t>(*fs.begin())] !=
@@ -63,7 +65,8 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   std::vector<int> id(static_cast<std::size_t>(nf), -1);
   p.face_piece.assign(static_cast<std::size_t>(nf), -1);
   p.pieces.clear();
-  const std::vector<double> area = face_areas(s.complex);
+  const std::vector<double> own_area = face_area ? std::vector<double>{} : face_areas(s.complex);
+  const std::vector<double>& area = face_area ? *face_area : own_area;
   each_face([&](int f) {
     int& r = id[static_cast<std::size_t>(find_root(parent, f))];
     if (r < 0) {
@@ -118,6 +121,7 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   std::map<std::uint64_t, std::vector<std::pair<int, int>>> joins;  // cut corner -> joined faces
   std::vector<std::pair<int, int>> in_piece;                        // per edge: (piece, face)
   each_edge([&](std::size_t i) {
+    const bool cut = is_cut(i);
     in_piece.clear();
     for (int f : e.faces_of(static_cast<int>(i)))
       if (p.face_piece[static_cast<std::size_t>(f)] >= 0)
@@ -127,8 +131,8 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
       std::size_t k = j;
       while (k < in_piece.size() && in_piece[k].first == in_piece[j].first) ++k;
       const int piece = in_piece[j].first;
-      const bool two = k - j == 2, joined = two && !is_cut[i];
-      E[static_cast<std::size_t>(piece)] += two && is_cut[i] ? 2 : 1;
+      const bool two = k - j == 2, joined = two && !cut;
+      E[static_cast<std::size_t>(piece)] += two && cut ? 2 : 1;
       if (joined) {
         for (int v : e.ends[i])
           if (on_cut[static_cast<std::size_t>(v)])

@@ -126,7 +126,7 @@ void recursive_cuts(Context& x, Partition& out, int level) {
       trial.cuts = out.cuts;
       trial.cuts.push_back(cut);
       detail::build_pieces_of(s, x.e, trial, &x.sheet_faces[static_cast<std::size_t>(sheet)],
-                              &x.sheet_touch_edges[static_cast<std::size_t>(sheet)]);
+                              &x.sheet_touch_edges[static_cast<std::size_t>(sheet)], &x.face_area);
       std::map<int, double> sides;
       for (int f : x.sheet_faces[static_cast<std::size_t>(sheet)])
         if (before.face_piece[static_cast<std::size_t>(f)] == static_cast<int>(piece))
@@ -140,7 +140,8 @@ void recursive_cuts(Context& x, Partition& out, int level) {
         Partition now;
         now.cuts = out.cuts;
         detail::build_pieces_of(s, x.e, now, &x.sheet_faces[static_cast<std::size_t>(sheet)],
-                                &x.sheet_touch_edges[static_cast<std::size_t>(sheet)]);
+                                &x.sheet_touch_edges[static_cast<std::size_t>(sheet)],
+                                &x.face_area);
         non_disks_before = non_disks(now, sheet);
       }
       if (non_disks(trial, sheet) > non_disks_before) continue;

@@ -194,9 +194,17 @@ TriangleMesh delaunay_flips(const TriangleMesh& mesh) {
     const detail::Point3& p = sm.point(v);
     return Eigen::Vector3d(p.x(), p.y(), p.z());
   };
-  auto angle = [](const Eigen::Vector3d& at, const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
-    const Eigen::Vector3d a = u - at, b = w - at;
-    return std::atan2(a.cross(b).norm(), a.dot(b));
+  // Whether the angles at c and d opposite edge ab sum to more than pi + 1e-9: with
+  // (cos, sin) of each angle up to a positive factor, the sum's are C and S, and the sum
+  // exceeds pi by more than e exactly when S < 0 and (C >= 0 or -S > tan(e) (-C)). Two
+  // square roots where two atan2 were (tan(1e-9) = 1e-9 in double).
+  auto obtuse_pair = [](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb,
+                        const Eigen::Vector3d& pc, const Eigen::Vector3d& pd) {
+    const Eigen::Vector3d u1 = pa - pc, w1 = pb - pc, u2 = pa - pd, w2 = pb - pd;
+    const double s1 = u1.cross(w1).norm(), c1 = u1.dot(w1);
+    const double s2 = u2.cross(w2).norm(), c2 = u2.dot(w2);
+    const double S = s1 * c2 + c1 * s2, C = c1 * c2 - s1 * s2;
+    return S < 0 && (C >= 0 || -S > 1e-9 * -C);
   };
   std::deque<SurfaceMesh::Edge_index> queue(sm.edges().begin(), sm.edges().end());
   std::vector<char> queued(sm.number_of_edges(), 1);
@@ -210,7 +218,7 @@ TriangleMesh delaunay_flips(const TriangleMesh& mesh) {
     const auto a = sm.source(h), b = sm.target(h), c = sm.target(sm.next(h)),
                d = sm.target(sm.next(o));
     const Eigen::Vector3d pa = vec(a), pb = vec(b), pc = vec(c), pd = vec(d);
-    if (angle(pc, pa, pb) + angle(pd, pa, pb) <= M_PI + 1e-9) continue;
+    if (!obtuse_pair(pa, pb, pc, pd)) continue;
     if (c == d || sm.halfedge(c, d).is_valid()) continue;
     // Triangles (a, b, c) and (b, a, d) become (a, d, c) and (b, c, d): both must keep
     // facing the way the pair did.

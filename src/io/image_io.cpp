@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "core/itk_bridge.hpp"
@@ -112,7 +113,13 @@ LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim
   for (std::size_t i = 0; i < n; ++i) {
     std::int32_t label = 0;
     for (unsigned c = 0; c < comps && label == 0; ++c) {
-      const double v = static_cast<double>(buf[i * comps + c]);
+      const Pixel raw = buf[i * comps + c];
+      // Integer pixels of up to 16 bits are labels as they stand; others are checked.
+      if constexpr (std::is_integral_v<Pixel> && sizeof(Pixel) <= 2) {
+        label = static_cast<std::int32_t>(raw);
+        continue;
+      }
+      const double v = static_cast<double>(raw);
       if (!std::isfinite(v) || v != std::round(v) || std::abs(v) > 2e9)
         throw InputError(path.string() + ": voxel values are not integer labels (found " +
                          std::to_string(v) + "); threshold the image into a label map first");

@@ -27,13 +27,8 @@ const char* to_string(TrackEventKind kind) {
 namespace {
 
 using detail::KdTraits;
+using detail::KnnSearch;
 using detail::Point3;
-// With the points' coordinates cached in the tree (leaves scan them contiguously).
-using CachedTree =
-    CGAL::Kd_tree<KdTraits, CGAL::Sliding_midpoint<KdTraits>, CGAL::Tag_true, CGAL::Tag_true>;
-using KnnSearch = CGAL::Orthogonal_k_neighbor_search<
-    KdTraits, typename CGAL::internal::Spatial_searching_default_distance<KdTraits>::type,
-    CGAL::Sliding_midpoint<KdTraits>, CachedTree>;
 
 // Per sample of `from`: the nearest sample of `to` within max_distance, else -1.
 std::vector<int> nearest(const RowMatrix3d& from, const RowMatrix3d& to, double max_distance) {

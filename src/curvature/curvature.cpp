@@ -1,7 +1,6 @@
 #include "curvature/curvature.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -62,17 +61,15 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
   // packet sqrt): another 9 %.
   std::vector<int> star_offsets, star;
   vertex_triangles(m.triangles, m.vertices.rows(), star_offsets, star);
-  std::vector<std::array<int, 3>> corners(star.size());
-  for (std::size_t k = 0; k < star.size(); ++k)
-    for (int c = 0; c < 3; ++c) corners[k][static_cast<std::size_t>(c)] = m.triangles(star[k], c);
-  auto twice_area_squared = [&](const std::array<int, 3>& c) {
-    const Eigen::RowVector3d q = m.vertices.row(c[0]);
-    return (m.vertices.row(c[1]) - q).cross(m.vertices.row(c[2]) - q).squaredNorm();
+  auto twice_area_squared = [&](int t) {
+    const Eigen::RowVector3d q = m.vertices.row(m.triangles(t, 0));
+    return (m.vertices.row(m.triangles(t, 1)) - q)
+        .cross(m.vertices.row(m.triangles(t, 2)) - q)
+        .squaredNorm();
   };
   std::vector<double> area(static_cast<std::size_t>(m.triangles.rows()));
   for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-    area[static_cast<std::size_t>(t)] =
-        std::sqrt(twice_area_squared({m.triangles(t, 0), m.triangles(t, 1), m.triangles(t, 2)}));
+    area[static_cast<std::size_t>(t)] = std::sqrt(twice_area_squared(static_cast<int>(t)));
   std::vector<double> moved_area;
   // Vertex by vertex in index order (Gauss-Seidel, deterministic), each vertex moving only if
   // the area of its triangles does not grow: so the area never does. (Moving all vertices at
@@ -100,7 +97,7 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
       moved_area.resize(static_cast<std::size_t>(n));
       for (int k = 0; k < n; ++k)
         moved_area[static_cast<std::size_t>(k)] =
-            twice_area_squared(corners[static_cast<std::size_t>(first + k)]);
+            twice_area_squared(star[static_cast<std::size_t>(first + k)]);
       Eigen::Map<Eigen::ArrayXd> root(moved_area.data(), n);
       root = root.sqrt();
       for (int k = 0; k < n; ++k) after += moved_area[static_cast<std::size_t>(k)];

@@ -117,13 +117,13 @@ LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim
       // Integer pixels of up to 16 bits are labels as they stand; others are checked.
       if constexpr (std::is_integral_v<Pixel> && sizeof(Pixel) <= 2) {
         label = static_cast<std::int32_t>(raw);
-        continue;
+      } else {
+        const double v = static_cast<double>(raw);
+        if (!std::isfinite(v) || v != std::round(v) || std::abs(v) > 2e9)
+          throw InputError(path.string() + ": voxel values are not integer labels (found " +
+                           std::to_string(v) + "); threshold the image into a label map first");
+        label = static_cast<std::int32_t>(v);
       }
-      const double v = static_cast<double>(raw);
-      if (!std::isfinite(v) || v != std::round(v) || std::abs(v) > 2e9)
-        throw InputError(path.string() + ": voxel values are not integer labels (found " +
-                         std::to_string(v) + "); threshold the image into a label map first");
-      label = static_cast<std::int32_t>(v);
     }
     out.voxels[i] = label;
   }

@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
-#include "core/kd_tree.hpp"
 #include "core/mesh_measures.hpp"
 #include "core/mesh_vertices.hpp"
 
@@ -87,7 +87,6 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
     out.relative = 1;
     return out;
   }
-  std::vector<Point3> centres = detail::to_points(c.vertices);
   // How many balls pass through each sample (on whose sphere it lies).
   std::vector<int> balls_through(static_cast<std::size_t>(surface.vertices.rows()), 0);
   for (const auto& on : c.vertex_samples)
@@ -162,7 +161,7 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
           double d2 = 1e300;
           each_triangle([&](int t) {
             d2 = std::min(d2, CGAL::squared_distance(
-                                  centres[static_cast<std::size_t>(i)],
+                                  Point3(c.vertices(i, 0), c.vertices(i, 1), c.vertices(i, 2)),
                                   Kernel::Triangle_3(corner(t, 0), corner(t, 1), corner(t, 2))));
           });
           worst = std::max(worst, std::abs(std::sqrt(d2) - c.radius[static_cast<std::size_t>(i)]));

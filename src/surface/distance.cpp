@@ -163,6 +163,12 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
   if (params.smoothing_sigma_mm < 0) throw ParameterError("smoothing sigma must be >= 0 mm");
   const int axis = params.shape_based_slices ? slice_axis(mask, params.slice_anisotropy) : -1;
   const double h = params.grid_spacing_mm;
+  // Before any distance is computed.
+  double voxels = 1;
+  for (int a = 0; a < 3; ++a) voxels *= std::floor((mask.size[a] - 1) * mask.spacing[a] / h) + 1;
+  if (voxels > 4e8)
+    throw ParameterError(
+        "the contour grid would need over 400 million points; use a larger --edge");
   std::array<double, 3> sigma{};
   if (params.smoothing_sigma_mm > 0)
     for (std::size_t a = 0; a < 3; ++a)
@@ -173,8 +179,9 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
   // Distances that can matter: those the smoothing gathers (within gaussian_resample's reach,
   // 4 sigma + a voxel per axis) around grid points that can be contoured (the volume search
   // keeps its level within 2 grid spacings, and a cell spans under 2 more).
-  const double exact_mm =
-      std::hypot(4 * sigma[0] + mask.spacing[0], 4 * sigma[1] + mask.spacing[1]) + 4 * h;
+  const double exact_mm = std::hypot(gaussian_reach_mm(sigma[0], mask.spacing[0]),
+                                     gaussian_reach_mm(sigma[1], mask.spacing[1])) +
+                          4 * h;
   if (axis != 2 || !slice_distances(mask, exact_mm, phi.values.data())) {
     // With a slice axis, distances are taken within each slice only: a spacing far larger
     // than any in-slice distance along that axis makes Maurer's map two-dimensional.
@@ -196,12 +203,6 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
       phi.values[i] = mask.voxels[i] ? -b[i] : a[i];
   }
   if (axis >= 0) close_caps(mask, axis, phi.values.data());
-
-  double voxels = 1;
-  for (int a = 0; a < 3; ++a) voxels *= std::floor((mask.size[a] - 1) * mask.spacing[a] / h) + 1;
-  if (voxels > 4e8)
-    throw ParameterError(
-        "the contour grid would need over 400 million points; use a larger --edge");
   return gaussian_resample(phi, h, sigma);
 }
 

@@ -7,7 +7,7 @@ packages=(
   cmake g++ make pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev   # CGAL 5.5 and its number types
   libeigen3-dev                                      # Eigen 3.4
-  libinsighttoolkit5-dev                             # ITK 5.2: image I/O, distance maps
+  libinsighttoolkit5-dev                             # ITK 5.2: image I/O, connected components
   libvtk9-dev                                        # VTK 9.1: flying edges, mesh I/O, XML writers
   libtbb-dev                                         # oneTBB
   libcli11-dev nlohmann-json3-dev                    # argument parsing, JSON

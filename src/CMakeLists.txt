@@ -13,6 +13,7 @@ add_library(rvmedial_lib STATIC
   io/vtp_edit.cpp
   surface/labels.cpp
   surface/distance.cpp
+  surface/edt.cpp
   surface/relax.cpp
   surface/gaussian_resample.cpp
   surface/contour.cpp

@@ -147,7 +147,9 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
                                {"integrated", out.field.sheet_total[k]},
                                {"mean_abs_per_mm2", out.field.sheet_mean_abs[k]}});
   nlohmann::json medial_json =
-      io::medial_report(out.scaffold.complex, topology(out.scaffold.complex), rec, vor.stats);
+      io::medial_report(out.scaffold.complex,
+                        topology(out.scaffold.complex, &out.scaffold.face_edges), rec, vor.stats);
+  out.scaffold.face_edges = {};  // its last use: free it while the phase waits to be tracked
   medial_json["before_pruning"] = {{"vertices", ma.vertex_count()}, {"faces", ma.face_count()}};
   out.report = {
       {"version", RVMEDIAL_VERSION},

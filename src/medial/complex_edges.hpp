@@ -25,6 +25,11 @@ struct ComplexEdges {
   }
 };
 
+// Whether `e` can be the edges of the rings `ring` (a cheap check of a cached result).
+inline bool fits(const ComplexEdges& e, const std::vector<int>& ring) {
+  return e.edge_of_corner.size() == ring.size() && e.face_count.size() == e.ends.size();
+}
+
 // Edges numbered in order of (smaller vertex, larger vertex). O(corners), parallel.
 ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vector<int>& ring);
 

@@ -108,9 +108,12 @@ TriangleMesh triangulate(const MedialComplex& c, std::vector<int>* triangle_face
   return m;
 }
 
-ComplexTopology topology(const MedialComplex& c) {
+ComplexTopology topology(const MedialComplex& c, const detail::ComplexEdges* given) {
   ComplexTopology t;
-  const detail::ComplexEdges edges = detail::complex_edges(c.face_offsets, c.face_vertices);
+  const bool use_given = given && detail::fits(*given, c.face_vertices);
+  detail::ComplexEdges own;
+  if (!use_given) own = detail::complex_edges(c.face_offsets, c.face_vertices);
+  const detail::ComplexEdges& edges = use_given ? *given : own;
   t.faces = c.face_count();
   t.edges = static_cast<int>(edges.face_count.size() + c.bare_edges.size());
   t.bare_edges = static_cast<int>(c.bare_edges.size());

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "medial/complex_edges.hpp"
 #include "voronoi/voronoi.hpp"
 
 namespace rvmedial {
@@ -60,6 +61,7 @@ struct ComplexTopology {
   int bare_edges = 0;                         // edges with no face (counted in `edges`)
 };
 
-ComplexTopology topology(const MedialComplex& complex);
+// `edges`: complex_edges of its faces when the caller has them (computed otherwise).
+ComplexTopology topology(const MedialComplex& complex, const detail::ComplexEdges* edges = nullptr);
 
 }  // namespace rvmedial

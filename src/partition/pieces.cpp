@@ -11,7 +11,10 @@
 namespace rvmedial {
 
 void build_pieces(const Scaffold& s, Partition& p) {
-  build_pieces(s, detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices), p);
+  if (detail::fits(s.face_edges, s.complex.face_vertices))
+    build_pieces(s, s.face_edges, p);
+  else
+    build_pieces(s, detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices), p);
 }
 
 void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p) {

@@ -16,22 +16,13 @@ bool passable(const Context& x, int v) {
 }
 
 Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p) {
-  Context x{s,
-            c,
-            p,
-            detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices),
-            face_areas(s.complex),
-            {},
-            {},
-            {},
-            {},
-            {},
-            {},
-            {},
-            {},
-            {},
-            {},
-            {}};
+  std::unique_ptr<const detail::ComplexEdges> own;
+  if (!detail::fits(s.face_edges, s.complex.face_vertices))
+    own = std::make_unique<const detail::ComplexEdges>(
+        detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices));
+  const detail::ComplexEdges& e = own ? *own : s.face_edges;
+  Context x{s,  c,  p, std::move(own), e, face_areas(s.complex), {}, {}, {}, {}, {}, {}, {}, {},
+            {}, {}, {}};
   x.sheet_faces.assign(s.sheets.size(), {});
   x.sheet_edges.assign(s.sheets.size(), {});
   x.face_local.resize(static_cast<std::size_t>(s.complex.face_count()));

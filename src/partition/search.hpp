@@ -2,6 +2,7 @@
 // first cuts (partition.cpp) and recursive subdivision (recursive.cpp).
 #pragma once
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "curvature/curvature.hpp"
@@ -16,7 +17,10 @@ struct Context {
   const Scaffold& s;
   const CurvatureField& c;
   const PartitionParams& p;
-  detail::ComplexEdges e;
+  // The scaffold's face edges, or (when it lacks them) our own, held on the heap so that the
+  // reference stays valid when the context moves.
+  std::unique_ptr<const detail::ComplexEdges> own_edges;
+  const detail::ComplexEdges& e;
   std::vector<double> face_area;
   // Interior edges inside one sheet, per vertex: (neighbour, edge).
   std::vector<int> offsets;

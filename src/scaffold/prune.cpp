@@ -68,14 +68,16 @@ double sample_spacing(const TriangleMesh& surface) {
 namespace {
 
 // One collapse pass over `m` with the given removable faces and priority.
+// `edges`: complex_edges of m's faces when the caller has them.
 MedialComplex collapse_pass(const MedialComplex& m, const std::vector<char>& removable,
-                            const std::vector<double>& priority, ScaffoldStats* stats) {
+                            const std::vector<double>& priority, ScaffoldStats* stats,
+                            const detail::ComplexEdges* edges = nullptr) {
   std::vector<std::array<int, 2>> bare = m.bare_edges;
   for (auto& e : bare)
     if (e[0] > e[1]) std::swap(e[0], e[1]);
   std::sort(bare.begin(), bare.end());
   const detail::CollapseResult kept = detail::collapse(
-      {&m.face_offsets, &m.face_vertices, &bare, m.vertex_count()}, removable, &priority);
+      {&m.face_offsets, &m.face_vertices, &bare, m.vertex_count(), edges}, removable, &priority);
   if (stats) {
     stats->pruned_faces += kept.removed_faces;
     stats->pruned_edges += kept.removed_edges;
@@ -92,8 +94,8 @@ MedialComplex collapse_pass(const MedialComplex& m, const std::vector<char>& rem
 
 // Per face, the area of its sheet (faces joined across edges with exactly two faces), from
 // the faces' own areas.
-std::vector<double> sheet_areas(const MedialComplex& m, const std::vector<double>& area) {
-  const detail::ComplexEdges e = detail::complex_edges(m.face_offsets, m.face_vertices);
+std::vector<double> sheet_areas(const MedialComplex& m, const detail::ComplexEdges& e,
+                                const std::vector<double>& area) {
   std::vector<int> parent(static_cast<std::size_t>(m.face_count()));
   std::iota(parent.begin(), parent.end(), 0);
   auto root = [&](int x) { return find_root(parent, x); };
@@ -129,11 +131,13 @@ MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface,
   const std::vector<double> area = face_areas(pruned);
   if (std::none_of(area.begin(), area.end(), [&](double a) { return a < tiny_area; }))
     return pruned;
-  const std::vector<double> sheet_area = sheet_areas(pruned, area);
+  const detail::ComplexEdges edges =
+      detail::complex_edges(pruned.face_offsets, pruned.face_vertices);
+  const std::vector<double> sheet_area = sheet_areas(pruned, edges, area);
   std::vector<char> tiny(sheet_area.size());
   for (std::size_t f = 0; f < tiny.size(); ++f) tiny[f] = sheet_area[f] < tiny_area;
   if (std::none_of(tiny.begin(), tiny.end(), [](char t) { return t != 0; })) return pruned;
-  return collapse_pass(pruned, tiny, spoke_angles(pruned, surface), stats);
+  return collapse_pass(pruned, tiny, spoke_angles(pruned, surface), stats, &edges);
 }
 
 }  // namespace rvmedial

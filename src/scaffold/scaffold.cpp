@@ -201,9 +201,8 @@ Scaffold scaffold(const MedialComplex& medial_axis, const TriangleMesh& surface,
   Scaffold s;
   s.complex = prune(medial_axis, surface, params, &s.stats);
   if (!(params.junction_radius >= 0)) throw ParameterError("the junction radius must be >= 0");
-  const detail::ComplexEdges e =
-      detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices);
-  classify_edges(s, e);
+  s.face_edges = detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices);
+  classify_edges(s, s.face_edges);
   vertex_kinds(s);
   s.stats.junction_radius_mm = params.junction_radius * sample_spacing(surface);
   detail::find_junctions(s, s.stats.junction_radius_mm);
@@ -217,9 +216,9 @@ Scaffold scaffold(const MedialComplex& medial_axis, const TriangleMesh& surface,
     for (std::size_t p = 0; p < s.points.size(); ++p)
       s.stats.seam_ends_off_rim += s.points[p].kind == PointKind::A1A3 && !on_rim[p];
   }
-  build_sheets(s, e);
+  build_sheets(s, s.face_edges);
   detail::trace_curves(s);
-  sheet_figures(s, e);
+  sheet_figures(s, s.face_edges);
   s.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

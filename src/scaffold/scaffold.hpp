@@ -86,6 +86,9 @@ struct Scaffold {
   std::vector<ScaffoldCurve> curves;
   std::vector<ScaffoldSheet> sheets;
   ScaffoldStats stats;
+  // The complex's face edges with their faces (edges[i] == face_edges.ends[i] for the face
+  // edges), kept so that the partition and the topology report need not rebuild them.
+  detail::ComplexEdges face_edges;
 
   ScaffoldCounts counts() const;
   // One of the vertex's sheets (the first), -1 for vertices on no face.

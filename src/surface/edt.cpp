@@ -18,8 +18,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The lower envelope of the parabolas f[p] + (q - p)^2 over the samples p with a finite f,
 // in index units, evaluated at every q: out[q] = min_p f[p] + (q - p)^2.
 struct Envelope {
-  std::vector<int> apex;        // the envelope's parabolas, left to right
-  std::vector<double> starts;   // where each begins (the one after it ends)
+  std::vector<int> apex;       // the envelope's parabolas, left to right
+  std::vector<double> starts;  // where each begins (the one after it ends)
 
   void operator()(const double* f, int n, double* out) {
     apex.resize(static_cast<std::size_t>(n));
@@ -86,7 +86,8 @@ void rows(const GridGeometry& g, const unsigned char* seed, bool along, double* 
 // Along axis 1 or 2: every line of that axis through the envelope of its values so far.
 void columns(const GridGeometry& g, int axis, double* d2) {
   const int nx = g.size[0], n = g.size[static_cast<std::size_t>(axis)];
-  const double s2 = g.spacing[static_cast<std::size_t>(axis)] * g.spacing[static_cast<std::size_t>(axis)];
+  const double s2 =
+      g.spacing[static_cast<std::size_t>(axis)] * g.spacing[static_cast<std::size_t>(axis)];
   const std::size_t stride =
       axis == 1 ? static_cast<std::size_t>(nx) : static_cast<std::size_t>(nx) * g.size[1];
   const int planes = axis == 1 ? g.size[2] : g.size[1];

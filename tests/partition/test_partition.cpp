@@ -109,6 +109,30 @@ TEST(Partition, CutFollowsARidge) {
   expect_pieces_cover(r.scaffold, part);
 }
 
+// The scaffold carries its face edges for the partition and the topology report; a scaffold
+// without them (built by hand, or emptied) must give the same results from edges rebuilt.
+TEST(Partition, ScaffoldWithoutItsEdgesGivesTheSameResults) {
+  PhantomParams p;
+  p.shape = PhantomShape::RoundedBox;
+  const StageRun r = run(p);
+  ASSERT_TRUE(detail::fits(r.scaffold.face_edges, r.scaffold.complex.face_vertices));
+  Scaffold bare = r.scaffold;
+  bare.face_edges = {};
+  const Partition a = partition(r.scaffold, r.curvature), b = partition(bare, r.curvature);
+  EXPECT_EQ(a.face_piece, b.face_piece);
+  ASSERT_EQ(a.cuts.size(), b.cuts.size());
+  for (std::size_t k = 0; k < a.cuts.size(); ++k) EXPECT_EQ(a.cuts[k].vertices, b.cuts[k].vertices);
+  ASSERT_EQ(a.pieces.size(), b.pieces.size());
+  for (std::size_t k = 0; k < a.pieces.size(); ++k)
+    EXPECT_EQ(a.pieces[k].euler_characteristic, b.pieces[k].euler_characteristic);
+  const ComplexTopology t = topology(r.scaffold.complex, &r.scaffold.face_edges),
+                        u = topology(r.scaffold.complex);
+  EXPECT_EQ(t.edges, u.edges);
+  EXPECT_EQ(t.euler_characteristic, u.euler_characteristic);
+  for (int n = 0; n < 4; ++n) EXPECT_EQ(t.edges_by_face_count[n], u.edges_by_face_count[n]);
+  EXPECT_GT(t.edges_by_face_count[2], 0);  // seams: the box's edge sheets meet the centre
+}
+
 // Recursive subdivision. On the same edge sheet, a first cut along the ridge top - mid -
 // bottom (given as a manual target, so that nothing else competes), and a second ridge from
 // mid to the sheet's corner A = (-18, -8, 0), an A1^4 point where it meets the central sheet.

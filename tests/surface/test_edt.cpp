@@ -61,8 +61,8 @@ TEST(DistanceTransform, EqualsBruteForceOnRandomMasks) {
     for (const std::array<bool, 3> axes :
          {std::array<bool, 3>{true, true, true}, std::array<bool, 3>{false, true, true},
           std::array<bool, 3>{true, false, true}, std::array<bool, 3>{true, true, false}}) {
-      SCOPED_TRACE(testing::Message() << "density " << density << ", axes " << axes[0]
-                                      << axes[1] << axes[2]);
+      SCOPED_TRACE(testing::Message()
+                   << "density " << density << ", axes " << axes[0] << axes[1] << axes[2]);
       expect_same(squared_distances(g, seed, axes), brute_force(g, seed, axes));
     }
   }

@@ -69,7 +69,15 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
     std::sort(candidates.begin(), candidates.end());
     if (candidates.size() > static_cast<std::size_t>(x.p.max_candidates))
       candidates.resize(static_cast<std::size_t>(x.p.max_candidates));
-    const std::size_t parts_before = part_areas(x, sheet, {}).size();
+    if (candidates.empty()) continue;
+    // Every candidate's path is one of the search's: together they are the trials' pool.
+    std::vector<int> pool, path;
+    for (const auto& candidate : candidates) {
+      trace(x, r, candidate.second, sheet, static_cast<int>(pi), path);
+      pool.insert(pool.end(), path.begin(), path.end());
+    }
+    const TrialParts parts_with(x, sheet, std::move(pool));
+    const std::size_t parts_before = parts_with({}).size();
     // Non-disk pieces of this sheet, with the accepted cuts plus `extra` (a trial).
     auto sheet_non_disks = [&](const Cut* extra) {
       Partition q;
@@ -90,7 +98,7 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
       std::vector<int> edges;
       Cut cut = trace(x, r, target, sheet, static_cast<int>(pi), edges);
       if (cut.mean_abs_curvature < x.p.ridge_ratio * k_sheet) continue;
-      const std::vector<double> parts = part_areas(x, sheet, edges);
+      const std::vector<double> parts = parts_with(edges);
       if (parts.size() <= parts_before) continue;  // does not divide the sheet
       if (*std::min_element(parts.begin(), parts.end()) < x.p.min_piece_area * sh.area_mm2)
         continue;

@@ -117,6 +117,66 @@ std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& ex
   return out;
 }
 
+TrialParts::TrialParts(Context& x, int sheet, std::vector<int> pool) {
+  std::sort(pool.begin(), pool.end());
+  pool.erase(std::unique(pool.begin(), pool.end()), pool.end());
+  for (int i : pool)
+    if (x.edge_sheet[static_cast<std::size_t>(i)] == sheet &&
+        !x.is_cut[static_cast<std::size_t>(i)])
+      pool_.push_back(i);
+  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
+  std::vector<int> parent(faces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int i : pool_) x.is_cut[static_cast<std::size_t>(i)] = 1;
+  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
+    if (x.is_cut[static_cast<std::size_t>(i)]) continue;
+    const int ra = find_root(parent, a), rb = find_root(parent, b);
+    parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+  }
+  for (int i : pool_) x.is_cut[static_cast<std::size_t>(i)] = 0;
+  std::vector<int> part(faces.size(), -1);
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    int& p = part[static_cast<std::size_t>(find_root(parent, static_cast<int>(k)))];
+    if (p < 0) {
+      p = static_cast<int>(area_.size());
+      area_.push_back(0);
+    }
+    area_[static_cast<std::size_t>(p)] += x.face_area[static_cast<std::size_t>(faces[k])];
+  }
+  for (int i : pool_) {
+    const auto f = x.e.faces_of(i);
+    auto side = [&](int face) {
+      return part[static_cast<std::size_t>(
+          find_root(parent, x.face_local[static_cast<std::size_t>(face)]))];
+    };
+    sides_.push_back({side(*f.begin()), side(*(f.begin() + 1))});
+  }
+}
+
+std::vector<double> TrialParts::operator()(const std::vector<int>& cut) const {
+  std::vector<char> is_cut(pool_.size(), 0);
+  for (int i : cut) {
+    const auto at = std::lower_bound(pool_.begin(), pool_.end(), i);
+    if (at != pool_.end() && *at == i) is_cut[static_cast<std::size_t>(at - pool_.begin())] = 1;
+  }
+  std::vector<int> parent(area_.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t k = 0; k < pool_.size(); ++k) {
+    if (is_cut[k]) continue;
+    const int ra = find_root(parent, sides_[k][0]), rb = find_root(parent, sides_[k][1]);
+    parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+  }
+  std::vector<double> sum(area_.size(), -1);
+  for (std::size_t p = 0; p < area_.size(); ++p) {
+    double& s = sum[static_cast<std::size_t>(find_root(parent, static_cast<int>(p)))];
+    s = std::max(s, 0.0) + area_[p];
+  }
+  std::vector<double> out;
+  for (double s : sum)
+    if (s >= 0) out.push_back(s);
+  return out;
+}
+
 Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
                 const std::vector<char>& is_target, const std::vector<int>& also_passable,
                 const PieceLimit& limit, int stop_after, const std::vector<char>* counts) {

@@ -58,6 +58,24 @@ bool passable(const Context& x, int v);
 Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p);
 // Areas of the parts of `sheet` with the current cuts plus `extra` edges cut.
 std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& extra);
+
+// Part areas for many trial cuts drawn from one pool of edges (the paths of one search's
+// candidates): the sheet's parts with the current cuts and every pool edge cut are found
+// once, so that a trial only joins those parts across the pool edges it leaves uncut. Over
+// 20 trials on a heart's main sheet cost a full union-find of the sheet each before.
+class TrialParts {
+ public:
+  TrialParts(Context& x, int sheet, std::vector<int> pool);
+  // The parts with the trial's edges (all in the pool) cut as well: those of
+  // part_areas(x, sheet, cut), in another order and summed in another order.
+  std::vector<double> operator()(const std::vector<int>& cut) const;
+
+ private:
+  std::vector<int> pool_;                  // sorted: this sheet's uncut edges among the pool's
+  std::vector<std::array<int, 2>> sides_;  // per pool edge: the base parts of its two faces
+  std::vector<double> area_;               // per base part
+};
+
 // With stop_after > 0 the search ends once that many targets (those marked in `counts`, or
 // any with counts null) are settled and every target as cheap as the last of them is too:
 // the cheapest targets and their paths are then exactly those of the full search (others

@@ -268,6 +268,66 @@ TEST(Partition, ManualTargetReplacesTheChoice) {
   expect_pieces_cover(r.scaffold, manual);
 }
 
+// Trial cuts from one pool: the parts TrialParts finds for a trial are those of a full
+// union-find of the sheet (part_areas). Trials: paths from one interior vertex to rim
+// vertices, alone (no split) and in pairs (two paths to the rim divide the sheet).
+TEST(Partition, TrialPartsAgreeWithAFullCount) {
+  PhantomParams p;
+  p.shape = PhantomShape::RoundedBox;
+  const StageRun r = run(p);
+  const PartitionParams params;
+  partition_detail::Context x = partition_detail::make_context(r.scaffold, r.curvature, params);
+  int sheet = 0;  // the sheet with the most rim vertices
+  for (std::size_t k = 0; k < x.rim.size(); ++k)
+    if (x.rim[k].size() > x.rim[static_cast<std::size_t>(sheet)].size())
+      sheet = static_cast<int>(k);
+  const auto nv = static_cast<std::size_t>(r.scaffold.complex.vertex_count());
+  std::vector<char> is_target(nv, 0);
+  for (int v : x.rim[static_cast<std::size_t>(sheet)]) is_target[static_cast<std::size_t>(v)] = 1;
+  int source = -1;
+  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
+    const int v = x.e.ends[static_cast<std::size_t>(i)][0];
+    if (partition_detail::passable(x, v)) {
+      source = v;
+      break;
+    }
+  }
+  ASSERT_GE(source, 0);
+  const partition_detail::Search search = partition_detail::dijkstra(x, sheet, {source}, is_target);
+  std::vector<std::vector<int>> paths, pool_paths;
+  std::vector<int> pool, path;
+  for (int v : x.rim[static_cast<std::size_t>(sheet)]) {
+    if (search.cost[static_cast<std::size_t>(v)] >= 1e300 || paths.size() == 12) continue;
+    partition_detail::trace(x, search, v, sheet, 0, path);
+    paths.push_back(path);
+    pool.insert(pool.end(), path.begin(), path.end());
+  }
+  ASSERT_GE(paths.size(), 4u);
+  const partition_detail::TrialParts trial(x, sheet, pool);
+  auto sorted = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  auto expect_same = [&](const std::vector<int>& cut) {
+    const std::vector<double> fast = sorted(trial(cut)), full = sorted(part_areas(x, sheet, cut));
+    EXPECT_EQ(fast.size(), full.size());
+    for (std::size_t k = 0; k < std::min(fast.size(), full.size()); ++k)
+      EXPECT_NEAR(fast[k], full[k], 1e-9 * full[k]);
+    return full.size();
+  };
+  const std::size_t whole = expect_same({});
+  std::size_t most = whole;
+  for (std::size_t a = 0; a < paths.size(); ++a) {
+    expect_same(paths[a]);
+    for (std::size_t b = a + 1; b < paths.size(); ++b) {
+      std::vector<int> both = paths[a];
+      both.insert(both.end(), paths[b].begin(), paths[b].end());
+      most = std::max(most, expect_same(both));
+    }
+  }
+  EXPECT_GT(most, whole);  // some pair divides the sheet
+}
+
 // The search that stops after the cheapest targets finds exactly what the full one finds for
 // them: same costs, same paths; every other target it reached keeps a higher cost.
 TEST(Partition, SearchStoppedEarlyAgreesOnTheCheapestTargets) {

@@ -268,6 +268,32 @@ TEST(Partition, ManualTargetReplacesTheChoice) {
   expect_pieces_cover(r.scaffold, manual);
 }
 
+// A search set-up on the rounded box: the sheet with the most rim vertices, its rim as the
+// targets, and one interior vertex of it as the source.
+struct RimSearch {
+  int sheet = 0;
+  int source = -1;
+  std::vector<char> is_target;
+};
+
+RimSearch rim_search(const partition_detail::Context& x) {
+  RimSearch out;
+  for (std::size_t k = 0; k < x.rim.size(); ++k)
+    if (x.rim[k].size() > x.rim[static_cast<std::size_t>(out.sheet)].size())
+      out.sheet = static_cast<int>(k);
+  out.is_target.assign(static_cast<std::size_t>(x.s.complex.vertex_count()), 0);
+  for (int v : x.rim[static_cast<std::size_t>(out.sheet)])
+    out.is_target[static_cast<std::size_t>(v)] = 1;
+  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(out.sheet)]) {
+    const int v = x.e.ends[static_cast<std::size_t>(i)][0];
+    if (partition_detail::passable(x, v)) {
+      out.source = v;
+      break;
+    }
+  }
+  return out;
+}
+
 // Trial cuts from one pool: the parts TrialParts finds for a trial are those of a full
 // union-find of the sheet (part_areas). Trials: paths from one interior vertex to rim
 // vertices, alone (no split) and in pairs (two paths to the rim divide the sheet).
@@ -277,24 +303,12 @@ TEST(Partition, TrialPartsAgreeWithAFullCount) {
   const StageRun r = run(p);
   const PartitionParams params;
   partition_detail::Context x = partition_detail::make_context(r.scaffold, r.curvature, params);
-  int sheet = 0;  // the sheet with the most rim vertices
-  for (std::size_t k = 0; k < x.rim.size(); ++k)
-    if (x.rim[k].size() > x.rim[static_cast<std::size_t>(sheet)].size())
-      sheet = static_cast<int>(k);
-  const auto nv = static_cast<std::size_t>(r.scaffold.complex.vertex_count());
-  std::vector<char> is_target(nv, 0);
-  for (int v : x.rim[static_cast<std::size_t>(sheet)]) is_target[static_cast<std::size_t>(v)] = 1;
-  int source = -1;
-  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
-    const int v = x.e.ends[static_cast<std::size_t>(i)][0];
-    if (partition_detail::passable(x, v)) {
-      source = v;
-      break;
-    }
-  }
+  const RimSearch rs = rim_search(x);
+  const int sheet = rs.sheet, source = rs.source;
+  const std::vector<char>& is_target = rs.is_target;
   ASSERT_GE(source, 0);
   const partition_detail::Search search = partition_detail::dijkstra(x, sheet, {source}, is_target);
-  std::vector<std::vector<int>> paths, pool_paths;
+  std::vector<std::vector<int>> paths;
   std::vector<int> pool, path;
   for (int v : x.rim[static_cast<std::size_t>(sheet)]) {
     if (search.cost[static_cast<std::size_t>(v)] >= 1e300 || paths.size() == 12) continue;
@@ -337,22 +351,10 @@ TEST(Partition, SearchStoppedEarlyAgreesOnTheCheapestTargets) {
   const PartitionParams params;
   const partition_detail::Context x =
       partition_detail::make_context(r.scaffold, r.curvature, params);
-  int sheet = 0;  // the sheet with the most rim vertices
-  for (std::size_t k = 0; k < x.rim.size(); ++k)
-    if (x.rim[k].size() > x.rim[static_cast<std::size_t>(sheet)].size())
-      sheet = static_cast<int>(k);
-  const auto nv = static_cast<std::size_t>(r.scaffold.complex.vertex_count());
-  std::vector<char> is_target(nv, 0);
-  for (int v : x.rim[static_cast<std::size_t>(sheet)]) is_target[static_cast<std::size_t>(v)] = 1;
-  // From one interior vertex of the sheet.
-  int source = -1;
-  for (const auto& [a, b, c] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
-    const int v = x.e.ends[static_cast<std::size_t>(a)][0];
-    if (partition_detail::passable(x, v)) {
-      source = v;
-      break;
-    }
-  }
+  const RimSearch rs = rim_search(x);
+  const int sheet = rs.sheet, source = rs.source;
+  const std::vector<char>& is_target = rs.is_target;
+  const auto nv = is_target.size();
   ASSERT_GE(source, 0);
   const partition_detail::Search full = partition_detail::dijkstra(x, sheet, {source}, is_target);
   std::vector<std::pair<double, int>> reached;

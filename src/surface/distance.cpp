@@ -94,9 +94,10 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
   // voxels.
   const std::array<bool, 3> axes{axis != 0, axis != 1, axis != 2};
   std::vector<unsigned char> seed(mask.voxels.size());
+  std::vector<double> d2;  // one buffer for both maps
   for (const bool inside : {true, false}) {
     for (std::size_t v = 0; v < seed.size(); ++v) seed[v] = (mask.voxels[v] != 0) == inside;
-    const std::vector<double> d2 = squared_distances(mask, seed, axes);
+    squared_distances(mask, seed, axes, d2);
     for (std::size_t v = 0; v < seed.size(); ++v) {
       if (seed[v]) continue;  // this class's own voxels get the other transform
       const double d =

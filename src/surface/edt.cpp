@@ -106,17 +106,23 @@ void columns(const GridGeometry& g, int axis, double* d2) {
 
 }  // namespace
 
-std::vector<double> squared_distances(const GridGeometry& grid,
-                                      const std::vector<unsigned char>& seed,
-                                      const std::array<bool, 3>& axes) {
+void squared_distances(const GridGeometry& grid, const std::vector<unsigned char>& seed,
+                       const std::array<bool, 3>& axes, std::vector<double>& d2) {
   if (seed.size() != grid.voxel_count())
     throw Error("internal error: a distance transform's mask does not fit its grid");
-  std::vector<double> d2(seed.size());
-  if (d2.empty()) return d2;
+  d2.resize(seed.size());  // every value is written by the first pass
+  if (d2.empty()) return;
   rows(grid, seed.data(), axes[0], d2.data());
   for (int a = 1; a < 3; ++a)
     if (axes[static_cast<std::size_t>(a)] && grid.size[static_cast<std::size_t>(a)] > 1)
       columns(grid, a, d2.data());
+}
+
+std::vector<double> squared_distances(const GridGeometry& grid,
+                                      const std::vector<unsigned char>& seed,
+                                      const std::array<bool, 3>& axes) {
+  std::vector<double> d2;
+  squared_distances(grid, seed, axes, d2);
   return d2;
 }
 

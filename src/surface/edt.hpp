@@ -18,4 +18,9 @@ std::vector<double> squared_distances(const GridGeometry& grid,
                                       const std::vector<unsigned char>& seed,
                                       const std::array<bool, 3>& axes = {true, true, true});
 
+// The same into `d2`, whose memory is reused when it is large enough (a map of a heart phase
+// is about 10 MB: fresh pages cost more than the transform's first pass).
+void squared_distances(const GridGeometry& grid, const std::vector<unsigned char>& seed,
+                       const std::array<bool, 3>& axes, std::vector<double>& d2);
+
 }  // namespace rvmedial

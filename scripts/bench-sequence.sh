@@ -3,8 +3,9 @@
 # stage, with 1 and with 2 threads: wall time and peak memory; then CGAL's bare Delaunay of
 # each phase's samples, and the time per phase against it.
 # ROUNDS=N (default 3) repeats the three measurements back to back and also prints the median
-# ratios: this VM's speed drifts by 30 % within minutes, so one round's ratio can be off by as
-# much; within a round the pipeline and its Delaunay run seconds apart.
+# ratios, and the ratios of the fastest times of all rounds: this VM's speed drifts by 30 %
+# within minutes, so one round's ratio can be off by as much; within a round the pipeline and
+# its Delaunay run seconds apart.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cli=build/rvmedial
@@ -35,9 +36,13 @@ for r in $(seq 1 "$rounds"); do
           printf "round %d: bare Delaunay per phase: %.1f ms (mean of %d phases)\n", r, d, n;
           printf "round %d: per phase: %.0f ms with 1 thread (%.1fx Delaunay), %.0f ms with 2 threads (%.1fx)\n",
                  r, 1000 * w1 / n, 1000 * w1 / n / d, 1000 * w2 / n, 1000 * w2 / n / d;
-          printf "%.3f %.3f\n", 1000 * w1 / n / d, 1000 * w2 / n / d >> out }' "$work/dt"
+          printf "%.3f %.3f %.3f %.3f %.3f\n", 1000 * w1 / n / d, 1000 * w2 / n / d,
+                 1000 * w1 / n, 1000 * w2 / n, d >> out }' "$work/dt"
 done
 if ((rounds > 1)); then
   sort -n -k1 "$work/ratios" | awk '{ a[NR] = $1 } END { printf "median over %d rounds: %.1fx Delaunay with 1 thread, ", NR, a[int((NR + 1) / 2)] }'
   sort -n -k2 "$work/ratios" | awk '{ a[NR] = $2 } END { printf "%.1fx with 2 threads\n", a[int((NR + 1) / 2)] }'
+  # The fastest of each measurement over all rounds, as if the machine had kept its best speed.
+  awk 'NR == 1 || $3 < t1 { t1 = $3 } NR == 1 || $4 < t2 { t2 = $4 } NR == 1 || $5 < d { d = $5 }
+       END { printf "fastest of %d rounds: %.0f ms (1 thread), %.0f ms (2 threads), bare Delaunay %.1f ms: %.1fx and %.1fx\n", NR, t1, t2, d, t1 / d, t2 / d }' "$work/ratios"
 fi

@@ -67,10 +67,21 @@ double sample_spacing(const TriangleMesh& surface) {
 
 namespace {
 
-// One collapse pass over `m` with the given removable faces and priority.
-// `edges`: complex_edges of m's faces when the caller has them.
+// Per-face values of the faces a pass kept, in their order (extract keeps the survivors in
+// order, and a face's spoke angle and area are its own: the same values, not recomputed).
+std::vector<double> kept_only(const std::vector<double>& per_face, const std::vector<char>& alive) {
+  std::vector<double> out;
+  for (std::size_t f = 0; f < per_face.size(); ++f)
+    if (alive[f]) out.push_back(per_face[f]);
+  return out;
+}
+
+// One collapse pass over `m` with the given removable faces and priority; `area`: m's face
+// areas; `edges`: complex_edges of m's faces when the caller has them. `alive` receives the
+// faces kept.
 MedialComplex collapse_pass(const MedialComplex& m, const std::vector<char>& removable,
-                            const std::vector<double>& priority, ScaffoldStats* stats,
+                            const std::vector<double>& priority, const std::vector<double>& area,
+                            ScaffoldStats* stats, std::vector<char>& alive,
                             const detail::ComplexEdges* edges = nullptr) {
   std::vector<std::array<int, 2>> bare = m.bare_edges;
   for (auto& e : bare)
@@ -81,7 +92,6 @@ MedialComplex collapse_pass(const MedialComplex& m, const std::vector<char>& rem
   if (stats) {
     stats->pruned_faces += kept.removed_faces;
     stats->pruned_edges += kept.removed_edges;
-    const std::vector<double> area = face_areas(m);
     for (std::size_t f = 0; f < area.size(); ++f)
       if (!kept.face_alive[f]) stats->pruned_area_mm2 += area[f];
   }
@@ -89,6 +99,7 @@ MedialComplex collapse_pass(const MedialComplex& m, const std::vector<char>& rem
                                        &m.face_vertices, &m.generators, &m.chosen},
                                       kept);
   out.stats = m.stats;
+  alive = kept.face_alive;
   return out;
 }
 
@@ -123,12 +134,14 @@ MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface,
   const std::vector<double> angle = spoke_angles(m, surface);
   std::vector<char> removable(angle.size());
   for (std::size_t f = 0; f < angle.size(); ++f) removable[f] = angle[f] < params.prune_angle_deg;
-  const MedialComplex pruned = collapse_pass(m, removable, angle, stats);
+  const std::vector<double> area_of_m = face_areas(m);
+  std::vector<char> alive;
+  const MedialComplex pruned = collapse_pass(m, removable, angle, area_of_m, stats, alive);
   // Sheets far below the sampling (area under (20 % of a sample spacing)^2: Voronoi vertices
   // of nearly cospherical samples all but coincident or on one line, e.g. along a
   // cylinder's axis) are noise too, whatever their angle.
   const double spacing = sample_spacing(surface), tiny_area = 0.04 * spacing * spacing;
-  const std::vector<double> area = face_areas(pruned);
+  const std::vector<double> area = kept_only(area_of_m, alive);
   if (std::none_of(area.begin(), area.end(), [&](double a) { return a < tiny_area; }))
     return pruned;
   const detail::ComplexEdges edges =
@@ -137,7 +150,8 @@ MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface,
   std::vector<char> tiny(sheet_area.size());
   for (std::size_t f = 0; f < tiny.size(); ++f) tiny[f] = sheet_area[f] < tiny_area;
   if (std::none_of(tiny.begin(), tiny.end(), [](char t) { return t != 0; })) return pruned;
-  return collapse_pass(pruned, tiny, spoke_angles(pruned, surface), stats, &edges);
+  std::vector<char> alive_again;
+  return collapse_pass(pruned, tiny, kept_only(angle, alive), area, stats, alive_again, &edges);
 }
 
 }  // namespace rvmedial

@@ -25,7 +25,7 @@ std::vector<ManualTarget> targets_of(const RunParams& p, int phase_index) {
 std::vector<PieceFigures> piece_figures(const Scaffold& sc, const Partition& part,
                                         const SurfaceRegions& regions) {
   std::vector<PieceFigures> out(part.pieces.size());
-  const std::vector<double> area = face_areas(sc.complex);
+  const std::vector<double> area = face_areas(sc);
   std::vector<double> weighted(part.pieces.size(), 0.0), weight(part.pieces.size(), 0.0);
   for (int f = 0; f < sc.complex.face_count(); ++f) {
     const int begin = sc.complex.face_offsets[static_cast<std::size_t>(f)],

@@ -68,7 +68,7 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   std::vector<int> id(static_cast<std::size_t>(nf), -1);
   p.face_piece.assign(static_cast<std::size_t>(nf), -1);
   p.pieces.clear();
-  const std::vector<double> own_area = face_area ? std::vector<double>{} : face_areas(s.complex);
+  const std::vector<double> own_area = face_area ? std::vector<double>{} : face_areas(s);
   const std::vector<double>& area = face_area ? *face_area : own_area;
   each_face([&](int f) {
     int& r = id[static_cast<std::size_t>(find_root(parent, f))];

@@ -21,8 +21,7 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
     own = std::make_unique<const detail::ComplexEdges>(
         detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices));
   const detail::ComplexEdges& e = own ? *own : s.face_edges;
-  Context x{s,  c,  p, std::move(own), e, face_areas(s.complex), {}, {}, {}, {}, {}, {}, {}, {},
-            {}, {}, {}};
+  Context x{s, c, p, std::move(own), e, face_areas(s), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   x.sheet_faces.assign(s.sheets.size(), {});
   x.sheet_edges.assign(s.sheets.size(), {});
   x.face_local.resize(static_cast<std::size_t>(s.complex.face_count()));

@@ -34,6 +34,12 @@ std::vector<double> spoke_angles(const MedialComplex& m, const TriangleMesh& sur
   return angle;
 }
 
+std::vector<double> face_areas(const Scaffold& s) {
+  return s.face_area.size() == static_cast<std::size_t>(s.complex.face_count())
+             ? s.face_area
+             : face_areas(s.complex);
+}
+
 std::vector<double> face_areas(const MedialComplex& m) {
   std::vector<double> area(static_cast<std::size_t>(m.face_count()), 0.0);
   tbb::parallel_for(0, m.face_count(), [&](int f) {

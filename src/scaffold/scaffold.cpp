@@ -137,7 +137,7 @@ void vertex_kinds(Scaffold& s) {
 // Areas, mean radii, and the links between sheets and curves.
 void sheet_figures(Scaffold& s, const detail::ComplexEdges& e) {
   const MedialComplex& c = s.complex;
-  const std::vector<double> area = face_areas(c);
+  const std::vector<double>& area = s.face_area;
   std::vector<double> weighted(s.sheets.size(), 0.0);
   for (int f = 0; f < c.face_count(); ++f) {
     ScaffoldSheet& sheet =
@@ -202,6 +202,7 @@ Scaffold scaffold(const MedialComplex& medial_axis, const TriangleMesh& surface,
   s.complex = prune(medial_axis, surface, params, &s.stats);
   if (!(params.junction_radius >= 0)) throw ParameterError("the junction radius must be >= 0");
   s.face_edges = detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices);
+  s.face_area = face_areas(s.complex);
   classify_edges(s, s.face_edges);
   vertex_kinds(s);
   s.stats.junction_radius_mm = params.junction_radius * sample_spacing(surface);

@@ -89,6 +89,7 @@ struct Scaffold {
   // The complex's face edges with their faces (edges[i] == face_edges.ends[i] for the face
   // edges), kept so that the partition and the topology report need not rebuild them.
   detail::ComplexEdges face_edges;
+  std::vector<double> face_area;  // per face (face_areas of the complex), mm^2
 
   ScaffoldCounts counts() const;
   // One of the vertex's sheets (the first), -1 for vertices on no face.
@@ -112,5 +113,8 @@ double sample_spacing(const TriangleMesh& surface);
 
 // Area of each face (fan triangulation), mm^2.
 std::vector<double> face_areas(const MedialComplex& medial_axis);
+
+// A scaffold's face areas: those it holds, or computed when it holds none (one built by hand).
+std::vector<double> face_areas(const Scaffold& scaffold);
 
 }  // namespace rvmedial

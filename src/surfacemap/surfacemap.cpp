@@ -18,7 +18,7 @@ SurfaceRegions surface_regions(const Scaffold& s, const Partition& part,
   out.sample_sheet.assign(n, -1);
   out.sample_area = vertex_areas(surface);
   // The larger face wins; equal areas: the lower face index (faces in order: deterministic).
-  const std::vector<double> area = face_areas(s.complex);
+  const std::vector<double> area = face_areas(s);
   std::vector<double> best(n, -1);
   for (int f = 0; f < s.complex.face_count(); ++f)
     for (int sample : s.complex.generators[static_cast<std::size_t>(f)]) {

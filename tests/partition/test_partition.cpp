@@ -109,17 +109,22 @@ TEST(Partition, CutFollowsARidge) {
   expect_pieces_cover(r.scaffold, part);
 }
 
-// The scaffold carries its face edges for the partition and the topology report; a scaffold
-// without them (built by hand, or emptied) must give the same results from edges rebuilt.
+// The scaffold carries its face edges and areas for the partition, the surface map and the
+// topology report; a scaffold without them (built by hand, or emptied) must give the same
+// results from edges and areas rebuilt.
 TEST(Partition, ScaffoldWithoutItsEdgesGivesTheSameResults) {
   PhantomParams p;
   p.shape = PhantomShape::RoundedBox;
   const StageRun r = run(p);
   ASSERT_TRUE(detail::fits(r.scaffold.face_edges, r.scaffold.complex.face_vertices));
+  EXPECT_EQ(r.scaffold.face_area, face_areas(r.scaffold.complex));
   Scaffold bare = r.scaffold;
   bare.face_edges = {};
+  bare.face_area = {};
   const Partition a = partition(r.scaffold, r.curvature), b = partition(bare, r.curvature);
   EXPECT_EQ(a.face_piece, b.face_piece);
+  for (std::size_t k = 0; k < std::min(a.pieces.size(), b.pieces.size()); ++k)
+    EXPECT_EQ(a.pieces[k].area_mm2, b.pieces[k].area_mm2);
   ASSERT_EQ(a.cuts.size(), b.cuts.size());
   for (std::size_t k = 0; k < a.cuts.size(); ++k) EXPECT_EQ(a.cuts[k].vertices, b.cuts[k].vertices);
   ASSERT_EQ(a.pieces.size(), b.pieces.size());

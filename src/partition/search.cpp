@@ -33,7 +33,7 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
   const auto nv = static_cast<std::size_t>(s.complex.vertex_count());
   x.edge_sheet.assign(x.e.ends.size(), -1);
   x.rim.assign(s.sheets.size(), {});
-  std::vector<std::vector<std::pair<int, int>>> adj(nv);
+  std::vector<int> inner;  // edges inside one sheet, ascending: the adjacency below
   x.sheet_touch_edges.assign(s.sheets.size(), {});
   for (std::size_t i = 0; i < x.e.ends.size(); ++i) {
     const auto faces = x.e.faces_of(static_cast<int>(i));
@@ -50,10 +50,7 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
       x.sheet_edges[static_cast<std::size_t>(a)].push_back(
           {static_cast<int>(i), x.face_local[static_cast<std::size_t>(*faces.begin())],
            x.face_local[static_cast<std::size_t>(*(faces.begin() + 1))]});
-      adj[static_cast<std::size_t>(x.e.ends[i][0])].emplace_back(x.e.ends[i][1],
-                                                                 static_cast<int>(i));
-      adj[static_cast<std::size_t>(x.e.ends[i][1])].emplace_back(x.e.ends[i][0],
-                                                                 static_cast<int>(i));
+      inner.push_back(static_cast<int>(i));
     } else if (x.e.face_count[i] == 1) {
       for (int v : x.e.ends[i])
         x.rim[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(*faces.begin())])]
@@ -64,10 +61,20 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
     std::sort(r.begin(), r.end());
     r.erase(std::unique(r.begin(), r.end()), r.end());
   }
+  // Per vertex, its inner edges in ascending order (CSR: a count, then a fill).
   x.offsets.assign(nv + 1, 0);
-  for (std::size_t v = 0; v < nv; ++v) {
-    x.adjacent.insert(x.adjacent.end(), adj[v].begin(), adj[v].end());
-    x.offsets[v + 1] = static_cast<int>(x.adjacent.size());
+  for (int i : inner)
+    for (int v : x.e.ends[static_cast<std::size_t>(i)])
+      ++x.offsets[static_cast<std::size_t>(v) + 1];
+  std::partial_sum(x.offsets.begin(), x.offsets.end(), x.offsets.begin());
+  x.adjacent.resize(static_cast<std::size_t>(x.offsets[nv]));
+  {
+    std::vector<int> fill(x.offsets.begin(), x.offsets.end() - 1);
+    for (int i : inner) {
+      const auto& [a, b] = x.e.ends[static_cast<std::size_t>(i)];
+      x.adjacent[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = {b, i};
+      x.adjacent[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = {a, i};
+    }
   }
   x.is_cut.assign(x.e.ends.size(), 0);
   x.on_cut.assign(nv, 0);

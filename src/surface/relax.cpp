@@ -86,11 +86,14 @@ TriangleMesh relax_on_level(const TriangleMesh& mesh, const ScalarGrid& phi, dou
   RowMatrix3d next(nv, 3);
   std::vector<char> undo(static_cast<std::size_t>(nv));
   std::vector<double> area(static_cast<std::size_t>(nt));
+  std::vector<Eigen::Vector3d> normal(static_cast<std::size_t>(nt));  // of `cur`, for the undo
   for (int round = 0; round < params.iterations; ++round) {
     const RowMatrix3d& cur = out.vertices;
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nt), [&](const auto& r) {
-      for (Eigen::Index t = r.begin(); t < r.end(); ++t)
-        area[static_cast<std::size_t>(t)] = face_normal(cur, mesh.triangles, t).norm();
+      for (Eigen::Index t = r.begin(); t < r.end(); ++t) {
+        normal[static_cast<std::size_t>(t)] = face_normal(cur, mesh.triangles, t);
+        area[static_cast<std::size_t>(t)] = normal[static_cast<std::size_t>(t)].norm();
+      }
     });
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nv), [&](const auto& r) {
       for (Eigen::Index v = r.begin(); v < r.end(); ++v) {
@@ -131,7 +134,7 @@ TriangleMesh relax_on_level(const TriangleMesh& mesh, const ScalarGrid& phi, dou
       std::fill(undo.begin(), undo.end(), 0);
       bool any = false;
       for (Eigen::Index t = 0; t < nt; ++t)
-        if (face_normal(next, mesh.triangles, t).dot(face_normal(cur, mesh.triangles, t)) <= 0) {
+        if (face_normal(next, mesh.triangles, t).dot(normal[static_cast<std::size_t>(t)]) <= 0) {
           any = true;
           for (int k = 0; k < 3; ++k) undo[static_cast<std::size_t>(mesh.triangles(t, k))] = 1;
         }

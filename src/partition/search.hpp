@@ -56,7 +56,8 @@ struct PieceLimit {
 
 bool passable(const Context& x, int v);
 Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p);
-// Areas of the parts of `sheet` with the current cuts plus `extra` edges cut.
+// Areas of the parts of `sheet` with the current cuts plus `extra` edges cut: one full count
+// (TrialParts below gives the same for many trials at once; this is its reference in tests).
 std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& extra);
 
 // Part areas for many trial cuts drawn from one pool of edges (the paths of one search's

@@ -108,6 +108,7 @@ BENCHMARK(BM_Scaffold)
 
 int main(int argc, char** argv) {
   rvmedial::keep_freed_memory();  // as the CLI does (both sides of the ratio alike)
+  rvmedial::huge_pages_for_heap();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/allocator.hpp"
 #include "io/mesh_io.hpp"
 
 namespace {
@@ -29,6 +30,11 @@ int main(int argc, char** argv) {
     std::cerr << "usage: bench_phase_delaunay OUTDIR [benchmark flags]\n";
     return 2;
   }
+  // The allocator as the CLI sets it, so that both sides of the ratio run alike: with glibc's
+  // defaults every iteration gave its memory back to the kernel and paid its page faults
+  // again, 20 % of the triangulation's time on this VM, which the pipeline does not pay.
+  rvmedial::keep_freed_memory();
+  rvmedial::huge_pages_for_heap();
   namespace fs = std::filesystem;
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(argv[1]))

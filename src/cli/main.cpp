@@ -10,6 +10,7 @@
 int main(int argc, char** argv) {
   using namespace rvmedial;
   keep_freed_memory();
+  huge_pages_for_heap();
   // Library diagnostics become exceptions with messages of our own; no VTK pop-up output.
   io::silence_itk_output();
   io::silence_vtk_output();

@@ -1,6 +1,10 @@
 // Process-wide allocator tuning, for executables (the CLI, benchmarks), never the library.
 #pragma once
 #include <malloc.h>
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
 
 namespace rvmedial {
 
@@ -18,6 +22,28 @@ inline void keep_freed_memory() {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_ARENA_MAX, 1);
+#endif
+}
+
+// Transparent huge pages for the heap's first `bytes` (call after keep_freed_memory, which
+// keeps all of it in one heap that is never trimmed): the range is reserved by one
+// allocation, marked MADV_HUGEPAGE and given back to malloc, so later allocations in it
+// fault in 2 MiB pages instead of 4 KiB ones. Debian's kernel hands out huge pages only to
+// ranges marked so ("madvise" mode). On this project's virtual machines a page fault cost
+// about 4 us, 3 % of a heart phase's time; with huge pages 10 phases ran 3.5 % faster on
+// one thread and 5 % on two, at the same peak memory. Untouched pages stay uncommitted.
+// glibc's tunable glibc.malloc.hugetlb=1 does the same, but only from the environment.
+inline void huge_pages_for_heap(std::size_t bytes = std::size_t{512} << 20) {
+#ifdef MADV_HUGEPAGE
+  void* block = std::malloc(bytes);
+  if (!block) return;
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(block) + huge - 1) & ~(huge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  std::free(block);
+#else
+  (void)bytes;
 #endif
 }
 

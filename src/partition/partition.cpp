@@ -39,6 +39,9 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
   const double extent = (hi - lo).norm();
   const double k_sheet = x.c.sheet_mean_abs[static_cast<std::size_t>(sheet)];
   if (extent <= 0 || k_sheet <= 0) return;
+  // Non-disk pieces of the sheet with the cuts so far: computed when a candidate first gets
+  // that far, then carried from point to point (only this loop cuts the sheet).
+  int non_disks_before = -1;
   for (std::size_t pi = 0; pi < s.points.size(); ++pi) {
     const ScaffoldPoint& point = s.points[pi];
     if (point.kind != PointKind::A1A3) continue;
@@ -87,7 +90,6 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
                               &x.sheet_touch_edges[static_cast<std::size_t>(sheet)], &x.face_area);
       return non_disks(q, sheet);
     };
-    int non_disks_before = -1;              // computed when a candidate first gets that far
     std::vector<Eigen::Vector3d> rejected;  // targets tried: their neighbours end alike
     for (const auto& [cost, target] : candidates) {
       const Eigen::Vector3d at = s.complex.vertices.row(target).transpose();
@@ -104,8 +106,10 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
         continue;
       // Nor may a cut leave more of the sheet's pieces that are not disks.
       if (non_disks_before < 0) non_disks_before = sheet_non_disks(nullptr);
-      if (sheet_non_disks(&cut) > non_disks_before) continue;
+      const int non_disks_after = sheet_non_disks(&cut);
+      if (non_disks_after > non_disks_before) continue;
       accept(x, out, std::move(cut), edges);
+      non_disks_before = non_disks_after;  // the count with the cuts so far, for the next point
       break;
     }
   }

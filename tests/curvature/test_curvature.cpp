@@ -234,6 +234,36 @@ TEST(Curvature, SmoothedNoisySaddle) {
               100 * worst);
 }
 
+// Angle sums through products of the corners' (cos, sin) vectors, turns counted: against
+// the sum of each corner's atan2 at fans whose angle sums are under, near and well over
+// 2 pi (saddles of up to 3.5 turns' worth of wedges), with a degenerate corner.
+TEST(Curvature, AngleSumsCountTheirTurns) {
+  for (const int k : {3, 5, 6, 8, 12, 24}) {
+    for (const double height : {0.0, 0.4, 1.5, 4.0}) {
+      TriangleMesh m;
+      m.vertices.resize(k + 2, 3);
+      m.vertices.row(0) << 0, 0, 0;
+      for (int j = 0; j < k; ++j) {
+        const double a = 2 * M_PI * j / k;
+        m.vertices.row(j + 1) << std::cos(a), std::sin(a), (j % 2 ? 1 : -1) * height;
+      }
+      m.vertices.row(k + 1) = m.vertices.row(1);  // a corner with a zero-length edge
+      m.triangles.resize(k + 1, 3);
+      for (int j = 0; j < k; ++j) m.triangles.row(j) << 0, j + 1, (j + 1) % k + 1;
+      m.triangles.row(k) << 0, 1, k + 1;
+      std::vector<double> d, area;
+      angle_deficits(m, d, area);
+      double sum = 0;  // at the centre, corner by corner
+      for (int j = 0; j <= k; ++j) {
+        const Eigen::Vector3d u = m.vertices.row(m.triangles(j, 1)).transpose(),
+                              w = m.vertices.row(m.triangles(j, 2)).transpose();
+        sum += std::atan2(u.cross(w).norm(), u.dot(w));
+      }
+      EXPECT_NEAR(d[0], 2 * M_PI - sum, 1e-12) << k << " wedges, height " << height;
+    }
+  }
+}
+
 TEST(Curvature, RejectsBadParameters) {
   TriangleMesh m = icosphere(1, 1);
   std::vector<char> fixed(static_cast<std::size_t>(m.vertices.rows()), 0);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/angle_sum.hpp"
 #include "core/error.hpp"
 #include "core/mesh_vertices.hpp"
 
@@ -31,18 +32,8 @@ void angle_deficits(const TriangleMesh& m, std::vector<double>& deficit,
                     std::vector<double>& third_area) {
   const auto nv = static_cast<std::size_t>(m.vertices.rows());
   third_area.assign(nv, 0.0);
-  // A vertex's angle sum is the argument of the product of its corners' (cos, sin) vectors,
-  // (u.w, |u x w|), plus the whole turns the product made: one atan2 per vertex instead of
-  // one per corner (450k per heart phase). Each corner adds an angle in [0, pi], so the
-  // product passes the positive real axis exactly when it moves from the lower half-plane
-  // (arguments in [pi, 2 pi)) into the upper one; rounding near that axis moves a turn from
-  // one step to the next, not the total.
-  struct Product {
-    double re = 1, im = 0;
-    int turns = 0;
-  };
-  std::vector<Product> z(nv);
-  auto lower = [](const Product& q) { return q.im < 0 || (q.im == 0 && q.re < 0); };
+  // Each vertex's angle sum in one atan2 (AngleSum), not one per corner: 450k per heart phase.
+  std::vector<AngleSum> sum(nv);
   for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
     Eigen::Vector3d p[3];
     for (int c = 0; c < 3; ++c) p[c] = m.vertices.row(m.triangles(t, c)).transpose();
@@ -51,30 +42,11 @@ void angle_deficits(const TriangleMesh& m, std::vector<double>& deficit,
       const Eigen::Vector3d u = p[(c + 1) % 3] - p[c], w = p[(c + 2) % 3] - p[c];
       const auto v = static_cast<std::size_t>(m.triangles(t, c));
       third_area[v] += area / 3;
-      const double cs = u.dot(w), sn = u.cross(w).norm();
-      if (cs == 0 && sn == 0) continue;  // a degenerate corner: no angle, as atan2(0, 0)
-      Product& q = z[v];
-      const bool was_lower = lower(q);
-      const double re = q.re * cs - q.im * sn, im = q.re * sn + q.im * cs;
-      q.re = re;
-      q.im = im;
-      if (was_lower && !lower(q)) ++q.turns;
-      // Kept away from overflow and underflow (a power of two: exact).
-      const double size = std::max(std::abs(re), std::abs(im));
-      if (size > 1e100 || size < 1e-100) {
-        int e = 0;
-        std::frexp(size, &e);
-        q.re = std::ldexp(q.re, -e);
-        q.im = std::ldexp(q.im, -e);
-      }
+      sum[v].add(u.dot(w), u.cross(w).norm());
     }
   }
   deficit.resize(nv);
-  for (std::size_t v = 0; v < nv; ++v) {
-    double arg = std::atan2(z[v].im, z[v].re);
-    if (arg < 0) arg += 2 * M_PI;
-    deficit[v] = 2 * M_PI - (2 * M_PI * z[v].turns + arg);
-  }
+  for (std::size_t v = 0; v < nv; ++v) deficit[v] = 2 * M_PI - sum[v].total();
 }
 
 int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/angle_sum.hpp"
 #include "core/error.hpp"
 #include "core/union_find.hpp"
 #include "medial/collapse.hpp"
@@ -20,16 +21,16 @@ std::vector<double> spoke_angles(const MedialComplex& m, const TriangleMesh& sur
     const auto [p, q] = m.generators[static_cast<std::size_t>(f)];
     const Eigen::Vector3d P = surface.vertices.row(p).transpose(),
                           Q = surface.vertices.row(q).transpose();
-    double sum = 0;
+    AngleSum sum;  // one atan2 per face, not per corner
     const int b = m.face_offsets[static_cast<std::size_t>(f)],
               e = m.face_offsets[static_cast<std::size_t>(f) + 1];
     for (int k = b; k < e; ++k) {
       const Eigen::Vector3d c =
           m.vertices.row(m.face_vertices[static_cast<std::size_t>(k)]).transpose();
       const Eigen::Vector3d u = P - c, w = Q - c;
-      sum += std::atan2(u.cross(w).norm(), u.dot(w));
+      sum.add(u.dot(w), u.cross(w).norm());
     }
-    angle[static_cast<std::size_t>(f)] = sum / (e - b) * 180.0 / M_PI;
+    angle[static_cast<std::size_t>(f)] = sum.total() / (e - b) * 180.0 / M_PI;
   });
   return angle;
 }

@@ -30,8 +30,10 @@ inline void keep_freed_memory() {
 // allocation, marked MADV_HUGEPAGE and given back to malloc, so later allocations in it
 // fault in 2 MiB pages instead of 4 KiB ones. Debian's kernel hands out huge pages only to
 // ranges marked so ("madvise" mode). On this project's virtual machines a page fault cost
-// about 4 us, 3 % of a heart phase's time; with huge pages 10 phases ran 3.5 % faster on
-// one thread and 5 % on two, at the same peak memory. Untouched pages stay uncommitted.
+// about 4 us, 3 % of a heart phase's time; with huge pages 10 phases took 3.9k faults
+// instead of 30k and ran 3-12 % faster on one thread and 4-5 % on two, at the same peak
+// memory. Untouched pages stay uncommitted. `bytes` must stay under keep_freed_memory's
+// mmap threshold (1 GiB): a larger block would be mapped apart and unmapped by its free.
 // glibc's tunable glibc.malloc.hugetlb=1 does the same, but only from the environment.
 inline void huge_pages_for_heap(std::size_t bytes = std::size_t{512} << 20) {
 #ifdef MADV_HUGEPAGE

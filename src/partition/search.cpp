@@ -93,11 +93,13 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
   return x;
 }
 
-// Areas of the parts of `sheet` with the current cuts plus `extra` edges cut (marked in
-// is_cut for the count, then unmarked: cheaper than a lookup per edge).
-std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& extra) {
-  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
-  std::vector<int> parent(faces.size());
+namespace {
+
+// Union-find over the faces of `sheet` (by their index in its list) joined across its edges,
+// except those cut and the `extra` ones (marked in is_cut for the pass, then unmarked:
+// cheaper than a lookup per edge).
+std::vector<int> sheet_parts(Context& x, int sheet, const std::vector<int>& extra) {
+  std::vector<int> parent(x.sheet_faces[static_cast<std::size_t>(sheet)].size());
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<int> marked;
   for (int i : extra)
@@ -112,6 +114,15 @@ std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& ex
     parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
   }
   for (int i : marked) x.is_cut[static_cast<std::size_t>(i)] = 0;
+  return parent;
+}
+
+}  // namespace
+
+// The parts' areas, summed in face order.
+std::vector<double> part_areas(Context& x, int sheet, const std::vector<int>& extra) {
+  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
+  std::vector<int> parent = sheet_parts(x, sheet, extra);
   std::vector<double> area(faces.size(), -1);
   for (std::size_t k = 0; k < faces.size(); ++k) {
     double& a = area[static_cast<std::size_t>(find_root(parent, static_cast<int>(k)))];
@@ -131,15 +142,7 @@ TrialParts::TrialParts(Context& x, int sheet, std::vector<int> pool) {
         !x.is_cut[static_cast<std::size_t>(i)])
       pool_.push_back(i);
   const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
-  std::vector<int> parent(faces.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (int i : pool_) x.is_cut[static_cast<std::size_t>(i)] = 1;
-  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
-    if (x.is_cut[static_cast<std::size_t>(i)]) continue;
-    const int ra = find_root(parent, a), rb = find_root(parent, b);
-    parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
-  }
-  for (int i : pool_) x.is_cut[static_cast<std::size_t>(i)] = 0;
+  std::vector<int> parent = sheet_parts(x, sheet, pool_);
   std::vector<int> part(faces.size(), -1);
   for (std::size_t k = 0; k < faces.size(); ++k) {
     int& p = part[static_cast<std::size_t>(find_root(parent, static_cast<int>(k)))];

@@ -74,10 +74,12 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
       candidates.resize(static_cast<std::size_t>(x.p.max_candidates));
     if (candidates.empty()) continue;
     // Every candidate's path is one of the search's: together they are the trials' pool.
-    std::vector<int> pool, path;
-    for (const auto& candidate : candidates) {
-      trace(x, r, candidate.second, sheet, static_cast<int>(pi), path);
-      pool.insert(pool.end(), path.begin(), path.end());
+    std::vector<Cut> cuts(candidates.size());
+    std::vector<std::vector<int>> paths(candidates.size());
+    std::vector<int> pool;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      cuts[k] = trace(x, r, candidates[k].second, sheet, static_cast<int>(pi), paths[k]);
+      pool.insert(pool.end(), paths[k].begin(), paths[k].end());
     }
     const TrialParts parts_with(x, sheet, std::move(pool));
     const std::size_t parts_before = parts_with({}).size();
@@ -91,14 +93,14 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
       return non_disks(q, sheet);
     };
     std::vector<Eigen::Vector3d> rejected;  // targets tried: their neighbours end alike
-    for (const auto& [cost, target] : candidates) {
-      const Eigen::Vector3d at = s.complex.vertices.row(target).transpose();
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const Eigen::Vector3d at = s.complex.vertices.row(candidates[k].second).transpose();
       if (std::any_of(rejected.begin(), rejected.end(),
                       [&](const Eigen::Vector3d& r) { return (r - at).norm() < 0.05 * extent; }))
         continue;
       rejected.push_back(at);
-      std::vector<int> edges;
-      Cut cut = trace(x, r, target, sheet, static_cast<int>(pi), edges);
+      Cut& cut = cuts[k];
+      const std::vector<int>& edges = paths[k];
       if (cut.mean_abs_curvature < x.p.ridge_ratio * k_sheet) continue;
       const std::vector<double> parts = parts_with(edges);
       if (parts.size() <= parts_before) continue;  // does not divide the sheet

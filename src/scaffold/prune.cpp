@@ -84,11 +84,11 @@ std::vector<double> kept_only(const std::vector<double>& per_face, const std::ve
 }
 
 // One collapse pass over `m` with the given removable faces and priority; `area`: m's face
-// areas; `edges`: complex_edges of m's faces when the caller has them. `alive` receives the
-// faces kept.
+// areas; `edges`: complex_edges of m's faces when the caller has them. `alive`, if given,
+// receives the faces kept.
 MedialComplex collapse_pass(const MedialComplex& m, const std::vector<char>& removable,
                             const std::vector<double>& priority, const std::vector<double>& area,
-                            ScaffoldStats* stats, std::vector<char>& alive,
+                            ScaffoldStats* stats, std::vector<char>* alive = nullptr,
                             const detail::ComplexEdges* edges = nullptr) {
   std::vector<std::array<int, 2>> bare = m.bare_edges;
   for (auto& e : bare)
@@ -106,7 +106,7 @@ MedialComplex collapse_pass(const MedialComplex& m, const std::vector<char>& rem
                                        &m.face_vertices, &m.generators, &m.chosen},
                                       kept);
   out.stats = m.stats;
-  alive = kept.face_alive;
+  if (alive) *alive = kept.face_alive;
   return out;
 }
 
@@ -143,7 +143,7 @@ MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface,
   for (std::size_t f = 0; f < angle.size(); ++f) removable[f] = angle[f] < params.prune_angle_deg;
   const std::vector<double> area_of_m = face_areas(m);
   std::vector<char> alive;
-  const MedialComplex pruned = collapse_pass(m, removable, angle, area_of_m, stats, alive);
+  const MedialComplex pruned = collapse_pass(m, removable, angle, area_of_m, stats, &alive);
   // Sheets far below the sampling (area under (20 % of a sample spacing)^2: Voronoi vertices
   // of nearly cospherical samples all but coincident or on one line, e.g. along a
   // cylinder's axis) are noise too, whatever their angle.
@@ -157,8 +157,7 @@ MedialComplex prune(const MedialComplex& m, const TriangleMesh& surface,
   std::vector<char> tiny(sheet_area.size());
   for (std::size_t f = 0; f < tiny.size(); ++f) tiny[f] = sheet_area[f] < tiny_area;
   if (std::none_of(tiny.begin(), tiny.end(), [](char t) { return t != 0; })) return pruned;
-  std::vector<char> alive_again;
-  return collapse_pass(pruned, tiny, kept_only(angle, alive), area, stats, alive_again, &edges);
+  return collapse_pass(pruned, tiny, kept_only(angle, alive), area, stats, nullptr, &edges);
 }
 
 }  // namespace rvmedial

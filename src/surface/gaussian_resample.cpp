@@ -36,7 +36,7 @@ AxisWeights axis_weights(int n, double s, int m, double h, double sigma) {
   w.first.resize(static_cast<std::size_t>(m));
   w.count.resize(static_cast<std::size_t>(m));
   w.offset.resize(static_cast<std::size_t>(m));
-  const double reach = gaussian_reach_mm(sigma, s);
+  const double reach = 4 * sigma + s;
   std::vector<double> local;
   for (int o = 0; o < m; ++o) {
     const double x = o * h;

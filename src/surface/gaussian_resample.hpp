@@ -19,10 +19,4 @@ namespace rvmedial {
 ScalarGrid gaussian_resample(const ScalarGrid& in, double spacing_mm,
                              const std::array<double, 3>& sigma_mm);
 
-// How far from an output point, along an axis of input spacing `spacing_mm`, the input
-// samples it sums lie: 4 sigma plus one spacing, mm.
-inline double gaussian_reach_mm(double sigma_mm, double spacing_mm) {
-  return 4 * sigma_mm + spacing_mm;
-}
-
 }  // namespace rvmedial

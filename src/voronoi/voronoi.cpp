@@ -159,26 +159,20 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
         cospherical[static_cast<std::size_t>(i)] |= static_cast<unsigned char>(1u << f);
     }
   });
-  // Real samples rarely have any: every class is then its own cell (no unions to make).
-  const bool any = std::any_of(cospherical.begin(), cospherical.end(),
-                               [](unsigned char bits) { return bits != 0; });
-  std::vector<int> root(static_cast<std::size_t>(nc));
+  std::vector<int> root(static_cast<std::size_t>(nc));  // a union-find, then flattened
   std::iota(root.begin(), root.end(), 0);
-  if (any) {
-    std::vector<int>& parent = root;  // flattened into the roots below
-    for (int i = 0; i < nc; ++i)
-      for (int f = 0; f < 4; ++f)
-        if (cospherical[static_cast<std::size_t>(i)] & (1u << f)) {
-          const int a = find_root(parent, i),
-                    b = find_root(
-                        parent,
-                        t.cell_neighbor[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)]);
-          parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-        }
-    for (int i = 0; i < nc; ++i)  // a parent has a smaller index: its root is final already
-      root[static_cast<std::size_t>(i)] =
-          root[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])];
-  }
+  for (int i = 0; i < nc; ++i)
+    for (int f = 0; f < 4; ++f)
+      if (cospherical[static_cast<std::size_t>(i)] & (1u << f)) {
+        const int a = find_root(root, i),
+                  b = find_root(
+                      root,
+                      t.cell_neighbor[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)]);
+        root[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      }
+  for (int i = 0; i < nc; ++i)  // a parent has a smaller index: its root is final already
+    root[static_cast<std::size_t>(i)] =
+        root[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])];
   // One representative per class, the cell with the smallest sorted point tuple, and vertex
   // ids in that order: canonical, whatever order CGAL stores cells in. Almost every class is
   // a single cell, so only the merged cells are visited one by one.
@@ -188,7 +182,7 @@ std::vector<int> merge_cospherical(const Triangulation& t, const std::vector<cha
   });
   std::vector<int> best(static_cast<std::size_t>(nc));
   std::iota(best.begin(), best.end(), 0);
-  for (int i = 0; any && i < nc; ++i) {
+  for (int i = 0; i < nc; ++i) {
     const int r = root[static_cast<std::size_t>(i)];
     if (r == i || !inside[static_cast<std::size_t>(i)]) continue;
     ++stats.merged_cells;

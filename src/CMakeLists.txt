@@ -40,6 +40,7 @@ add_library(rvmedial_lib STATIC
   partition/recursive.cpp
   surfacemap/surfacemap.cpp
   sequence/sequence.cpp
+  sequence/nearest_grid.cpp
   phantom/phantom.cpp
   phantom/twisted_slab.cpp
 )

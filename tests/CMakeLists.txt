@@ -28,7 +28,7 @@ rvmedial_test(test_scaffold scaffold/test_scaffold_shapes.cpp scaffold/test_scaf
 rvmedial_test(test_curvature curvature/test_curvature.cpp)
 rvmedial_test(test_partition partition/test_partition.cpp)
 rvmedial_test(test_surfacemap surfacemap/test_surfacemap.cpp)
-rvmedial_test(test_sequence sequence/test_track.cpp)
+rvmedial_test(test_sequence sequence/test_track.cpp sequence/test_nearest_grid.cpp)
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
 add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp

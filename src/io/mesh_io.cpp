@@ -17,6 +17,7 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -140,20 +141,38 @@ TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params) {
 namespace {
 
 vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
-  vtkSmartPointer<vtkDataArray> arr;
-  if (a.integer)
-    arr = vtkSmartPointer<vtkIntArray>::New();
-  else
-    arr = vtkSmartPointer<vtkDoubleArray>::New();
-  arr->SetName(a.name.c_str());
-  arr->SetNumberOfComponents(a.components);
   const vtkIdType n = static_cast<vtkIdType>(a.values.size() / a.components);
-  arr->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-    for (int c = 0; c < a.components; ++c)
-      arr->SetComponent(i, c, a.values[static_cast<std::size_t>(i) * a.components + c]);
-  return arr;
+  auto fill = [&](auto arr) {
+    arr->SetName(a.name.c_str());
+    arr->SetNumberOfComponents(a.components);
+    arr->SetNumberOfTuples(n);
+    std::copy(a.values.begin(), a.values.begin() + n * a.components, arr->GetPointer(0));
+    return vtkSmartPointer<vtkDataArray>(arr);
+  };
+  if (a.integer) return fill(vtkSmartPointer<vtkIntArray>::New());
+  return fill(vtkSmartPointer<vtkDoubleArray>::New());
 }
+
+// Cells in VTK's own layout with 32-bit ids: written as Int32 connectivity and offsets, a
+// fifth less to compress and write than 64-bit ones (ParaView and Slicer read both).
+class Cells {
+ public:
+  Cells() { offsets_->InsertNextValue(0); }
+  template <typename It>
+  void add(It begin, It end) {
+    for (It it = begin; it != end; ++it) connectivity_->InsertNextValue(static_cast<int>(*it));
+    offsets_->InsertNextValue(static_cast<int>(connectivity_->GetNumberOfValues()));
+  }
+  bool empty() const { return offsets_->GetNumberOfValues() == 1; }
+  vtkSmartPointer<vtkCellArray> array() {
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    cells->SetData(offsets_, connectivity_);
+    return cells;
+  }
+
+ private:
+  vtkNew<vtkTypeInt32Array> offsets_, connectivity_;
+};
 
 }  // namespace
 
@@ -161,39 +180,33 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
   vtkNew<vtkPolyData> poly;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> cells, verts, lines;
   const RowMatrix3d* V = content.mesh ? &content.mesh->vertices : content.points;
   if (V) {
     points->SetNumberOfPoints(V->rows());
-    for (Eigen::Index i = 0; i < V->rows(); ++i)
-      points->SetPoint(i, (*V)(i, 0), (*V)(i, 1), (*V)(i, 2));
+    auto* xyz = static_cast<double*>(points->GetVoidPointer(0));
+    std::copy(V->data(), V->data() + V->size(), xyz);  // both row-major x, y, z
   }
+  Cells polys, verts, lines;
   if (content.mesh) {
     const auto& T = content.mesh->triangles;
     for (Eigen::Index t = 0; t < T.rows(); ++t) {
-      const vtkIdType ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
-      cells->InsertNextCell(3, ids);
+      const int ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
+      polys.add(ids, ids + 3);
     }
   }
-  for (int v : content.verts) {
-    const vtkIdType id = v;
-    verts->InsertNextCell(1, &id);
-  }
-  for (const auto& line : content.lines) {
-    std::vector<vtkIdType> ids(line.begin(), line.end());
-    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  }
+  for (const int& v : content.verts) verts.add(&v, &v + 1);
+  for (const auto& line : content.lines) lines.add(line.begin(), line.end());
   poly->SetPoints(points);
-  poly->SetPolys(cells);
-  if (!content.verts.empty()) poly->SetVerts(verts);
-  if (!content.lines.empty()) poly->SetLines(lines);
+  poly->SetPolys(polys.array());
+  if (!verts.empty()) poly->SetVerts(verts.array());
+  if (!lines.empty()) poly->SetLines(lines.array());
   if (content.normals) {
     vtkNew<vtkDoubleArray> n;
     n->SetName("Normals");
     n->SetNumberOfComponents(3);
     n->SetNumberOfTuples(content.normals->rows());
-    for (Eigen::Index i = 0; i < content.normals->rows(); ++i)
-      n->SetTuple3(i, (*content.normals)(i, 0), (*content.normals)(i, 1), (*content.normals)(i, 2));
+    std::copy(content.normals->data(), content.normals->data() + content.normals->size(),
+              n->GetPointer(0));
     poly->GetPointData()->SetNormals(n);
   }
   for (const auto& a : content.point_data) poly->GetPointData()->AddArray(to_vtk_array(a));

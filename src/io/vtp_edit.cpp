@@ -99,6 +99,10 @@ void write_polydata(vtkPolyData* poly, const fs::path& path) {
     // zlib ones were.
     writer->SetCompressorTypeToLZ4();
     writer->EncodeAppendedDataOff();  // raw bytes: base64 would add a third, and its time
+    // Compressed in 256 KiB blocks, not VTK's 32 KiB: each block is its own write to the
+    // file, and a heart phase's medial.vtp took 19 ms to write in small ones, 10 in these
+    // (with 32-bit cells), at the same size.
+    writer->SetBlockSize(std::size_t{1} << 18);
     if (writer->Write() != 1 || trap.failed)
       throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
   });

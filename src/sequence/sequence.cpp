@@ -3,10 +3,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <boost/iterator/counting_iterator.hpp>
 
 #include "core/error.hpp"
-#include "core/kd_tree.hpp"
+#include "sequence/nearest_grid.hpp"
 
 namespace rvmedial {
 
@@ -26,29 +25,13 @@ const char* to_string(TrackEventKind kind) {
 
 namespace {
 
-using detail::KdTraits;
-using detail::KnnSearch;
-using detail::Point3;
-
 // Per sample of `from`: the nearest sample of `to` within max_distance, else -1.
 std::vector<int> nearest(const RowMatrix3d& from, const RowMatrix3d& to, double max_distance) {
   std::vector<int> out(static_cast<std::size_t>(from.rows()), -1);
   if (to.rows() == 0) return out;
-  std::vector<Point3> points = detail::to_points(to);  // non-const: the kd-tree's map
-  const auto pmap = CGAL::make_property_map(points);
-  // 20 points per leaf: 11 % faster than CGAL's default 10, or 40, on two heart phases.
-  KnnSearch::Tree tree(boost::counting_iterator<std::size_t>(0),
-                       boost::counting_iterator<std::size_t>(points.size()),
-                       KnnSearch::Tree::Splitter(20), KdTraits(pmap));
-  tree.build();  // lazily built otherwise, which is not thread-safe
-  const KnnSearch::Distance distance(pmap);
-  const double limit = max_distance * max_distance;
+  const NearestGrid grid(to);
   tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
-    const auto r = static_cast<Eigen::Index>(i);
-    const Point3 q(from(r, 0), from(r, 1), from(r, 2));
-    const KnnSearch search(tree, q, 1, 0, true, distance);
-    const auto it = search.begin();
-    if (it != search.end() && it->second <= limit) out[i] = static_cast<int>(it->first);
+    out[i] = grid.nearest(from.row(static_cast<Eigen::Index>(i)), max_distance);
   });
   return out;
 }

@@ -47,7 +47,7 @@ struct SampleMatches {
   std::vector<int> backward;  // per sample of the later phase: the nearest of the earlier one
 };
 
-// Nearest samples by a CGAL kd-tree on each side. Throws ParameterError for a distance <= 0.
+// Nearest samples (NearestGrid) on each side. Throws ParameterError for a distance <= 0.
 SampleMatches match_samples(const RowMatrix3d& earlier, const RowMatrix3d& later,
                             double max_distance_mm);
 

@@ -1,0 +1,111 @@
+#include "sequence/nearest_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace rvmedial {
+
+NearestGrid::NearestGrid(const RowMatrix3d& points) {
+  const Eigen::Index n = points.rows();
+  if (n == 0) {
+    start_.assign(2, 0);
+    return;
+  }
+  lo_ = points.colwise().minCoeff().transpose();
+  const Eigen::Vector3d extent = points.colwise().maxCoeff().transpose() - lo_;
+  // Flat or collinear sets: a floor on each side keeps the cube from vanishing, and cubes
+  // grow until there are at most 4 per point, which bounds the memory.
+  const double floor = std::max(extent.maxCoeff() * 1e-3, 1e-9);
+  h_ = std::cbrt(extent.cwiseMax(floor).prod() / static_cast<double>(n));
+  auto cubes = [&] {
+    double c = 1;
+    for (int k = 0; k < 3; ++k) c *= std::floor(extent[k] / h_) + 1;
+    return c;
+  };
+  while (cubes() > 4.0 * static_cast<double>(n) + 8) h_ *= 1.25;
+  for (int k = 0; k < 3; ++k) n_[k] = static_cast<int>(std::floor(extent[k] / h_)) + 1;
+  start_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2] + 1, 0);
+  std::vector<int> cube_of(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto c = static_cast<std::size_t>(cube(cube_coord(points(i, 0), 0),
+                                                 cube_coord(points(i, 1), 1),
+                                                 cube_coord(points(i, 2), 2)));
+    cube_of[static_cast<std::size_t>(i)] = static_cast<int>(c);
+    ++start_[c + 1];
+  }
+  std::partial_sum(start_.begin(), start_.end(), start_.begin());
+  std::vector<int> fill(start_.begin(), start_.end() - 1);
+  index_.resize(static_cast<std::size_t>(n));
+  xyz_.resize(3 * static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {  // in index order: each cube's entries ascend
+    const auto e = static_cast<std::size_t>(fill[static_cast<std::size_t>(
+        cube_of[static_cast<std::size_t>(i)])]++);
+    index_[e] = static_cast<int>(i);
+    for (int k = 0; k < 3; ++k) xyz_[3 * e + static_cast<std::size_t>(k)] = points(i, k);
+  }
+}
+
+int NearestGrid::cube_coord(double x, int axis) const {
+  const double c = std::floor((x - lo_[axis]) / h_);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(n_[axis] - 1)));
+}
+
+int NearestGrid::nearest(const Eigen::RowVector3d& q, double max_distance) const {
+  if (index_.empty()) return -1;
+  double best = max_distance * max_distance;
+  int found = -1;
+  auto scan = [&](int x, int y, int z) {
+    const int c = cube(x, y, z);
+    for (int e = start_[static_cast<std::size_t>(c)]; e < start_[static_cast<std::size_t>(c) + 1];
+         ++e) {
+      const double* p = &xyz_[3 * static_cast<std::size_t>(e)];
+      const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+      const double d = dx * dx + dy * dy + dz * dz;
+      const int i = index_[static_cast<std::size_t>(e)];
+      if (d < best || (d == best && (found < 0 || i < found))) {
+        best = d;
+        found = i;
+      }
+    }
+  };
+  // The squared distance from q to cube (x, y, z): no point in it can be nearer.
+  auto reach = [&](int x, int y, int z) {
+    const int c[3] = {x, y, z};
+    double s = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double a = lo_[k] + c[k] * h_, b = a + h_;
+      const double d = q[k] < a ? a - q[k] : q[k] > b ? q[k] - b : 0.0;
+      s += d * d;
+    }
+    return s;
+  };
+  const int cx = cube_coord(q[0], 0), cy = cube_coord(q[1], 1), cz = cube_coord(q[2], 2);
+  // Rings of cubes around q's own until something is found: a point in ring r is at least
+  // (r - 1) cubes away.
+  scan(cx, cy, cz);
+  for (int r = 1; found < 0 && (r - 1) * h_ <= max_distance; ++r) {
+    if (cx - r < 0 && cy - r < 0 && cz - r < 0 && cx + r >= n_[0] && cy + r >= n_[1] &&
+        cz + r >= n_[2])
+      break;  // the ring lies wholly outside the grid, and so do all later ones
+    for (int z = std::max(cz - r, 0); z <= std::min(cz + r, n_[2] - 1); ++z)
+      for (int y = std::max(cy - r, 0); y <= std::min(cy + r, n_[1] - 1); ++y)
+        for (int x = std::max(cx - r, 0); x <= std::min(cx + r, n_[0] - 1); ++x)
+          if (std::max({std::abs(x - cx), std::abs(y - cy), std::abs(z - cz)}) == r) scan(x, y, z);
+  }
+  if (found < 0) return -1;
+  // Then every cube the best distance reaches, nearer than it (or as near: ties). The slack
+  // only opens a cube more when rounding could tell a tie apart.
+  const double slack = best * (1 + 1e-9);
+  const double d = std::sqrt(slack);
+  const int x0 = cube_coord(q[0] - d, 0), x1 = cube_coord(q[0] + d, 0);
+  const int y0 = cube_coord(q[1] - d, 1), y1 = cube_coord(q[1] + d, 1);
+  const int z0 = cube_coord(q[2] - d, 2), z1 = cube_coord(q[2] + d, 2);
+  for (int z = z0; z <= z1; ++z)
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        if (!(x == cx && y == cy && z == cz) && reach(x, y, z) <= slack) scan(x, y, z);
+  return found;
+}
+
+}  // namespace rvmedial

@@ -1,0 +1,34 @@
+// Nearest-point queries between the surface samples of two phases, on a uniform bucket grid.
+#pragma once
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace rvmedial {
+
+// The points of one phase, bucketed in cubes whose side gives about one point per cube of
+// the bounding box (on a surface: a handful per occupied cube). Against CGAL's kd-tree on
+// heart phases (30k samples each way, one thread): 0.6 instead of 3.6 ms to build, 7 instead
+// of 8 ms to answer, because a query starts in its own cube and opens only the cubes its
+// best distance so far reaches.
+class NearestGrid {
+ public:
+  explicit NearestGrid(const RowMatrix3d& points);
+  // The point nearest to q within max_distance (mm), the lowest index among equally near
+  // ones; -1 when none is that near.
+  int nearest(const Eigen::RowVector3d& q, double max_distance) const;
+  double cube_mm() const { return h_; }
+
+ private:
+  int cube_coord(double x, int axis) const;
+  int cube(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
+
+  double h_ = 1;
+  Eigen::Vector3d lo_ = Eigen::Vector3d::Zero();
+  int n_[3] = {1, 1, 1};
+  std::vector<int> start_;   // cube c holds sorted entries start_[c] .. start_[c+1]
+  std::vector<int> index_;   // per sorted entry: the point's index
+  std::vector<double> xyz_;  // per sorted entry: its coordinates, contiguous
+};
+
+}  // namespace rvmedial

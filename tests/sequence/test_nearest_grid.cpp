@@ -1,0 +1,102 @@
+// The tracker's nearest-sample grid against brute force: random clouds, a sphere's surface
+// (the tracker's case), flat and collinear sets, queries far outside, the distance limit and
+// ties.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "sequence/nearest_grid.hpp"
+
+namespace rvmedial {
+namespace {
+
+int brute_nearest(const RowMatrix3d& p, const Eigen::RowVector3d& q, double max_distance) {
+  int found = -1;
+  double best = max_distance * max_distance;
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    const double d = (p.row(i) - q).squaredNorm();
+    if (d < best || (d == best && found < 0)) {  // ascending i: the first is the lowest
+      best = d;
+      found = static_cast<int>(i);
+    }
+  }
+  return found;
+}
+
+void expect_brute(const RowMatrix3d& p, const RowMatrix3d& queries, double max_distance) {
+  const NearestGrid grid(p);
+  int hits = 0;
+  for (Eigen::Index i = 0; i < queries.rows(); ++i) {
+    const int want = brute_nearest(p, queries.row(i), max_distance);
+    ASSERT_EQ(grid.nearest(queries.row(i), max_distance), want) << "query " << i;
+    hits += want >= 0;
+  }
+  EXPECT_GT(hits, 0);  // the cases must exercise found points, not only misses
+}
+
+RowMatrix3d uniform(int n, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, unsigned seed) {
+  std::mt19937 rng(seed);
+  RowMatrix3d p(n, 3);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+      p(i, k) = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+  return p;
+}
+
+TEST(NearestGrid, AgreesWithBruteForceInAVolume) {
+  const RowMatrix3d p = uniform(2000, {0, 0, 0}, {30, 20, 10}, 1);
+  // Queries inside, and up to 15 mm beyond the points' box on every side.
+  expect_brute(p, uniform(1500, {-15, -15, -15}, {45, 35, 25}, 2), 5.0);
+  expect_brute(p, uniform(300, {-15, -15, -15}, {45, 35, 25}, 3), 1e3);  // no limit in effect
+}
+
+TEST(NearestGrid, AgreesWithBruteForceBetweenTwoSurfaces) {
+  std::mt19937 rng(4);
+  auto sphere = [&](int n, double radius) {
+    RowMatrix3d p(n, 3);
+    std::normal_distribution<double> g;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::RowVector3d u(g(rng), g(rng), g(rng));
+      p.row(i) = radius * u.normalized();
+    }
+    return p;
+  };
+  expect_brute(sphere(3000, 30), sphere(2000, 31.5), 5.0);  // the next phase, a little larger
+  expect_brute(sphere(3000, 30), sphere(2000, 34.98), 5.0);  // near the limit: hits and misses
+}
+
+TEST(NearestGrid, HandlesFlatAndCollinearSets) {
+  RowMatrix3d flat = uniform(1000, {0, 0, 0}, {50, 50, 0}, 5);
+  expect_brute(flat, uniform(500, {-5, -5, -5}, {55, 55, 5}, 6), 4.0);
+  RowMatrix3d line = uniform(400, {0, 0, 0}, {100, 0, 0}, 7);
+  expect_brute(line, uniform(300, {-5, -2, -2}, {105, 2, 2}, 8), 3.0);
+  const NearestGrid one(RowMatrix3d(Eigen::RowVector3d(1, 2, 3)));
+  EXPECT_EQ(one.nearest(Eigen::RowVector3d(1, 2, 3.5), 1.0), 0);
+  EXPECT_EQ(one.nearest(Eigen::RowVector3d(1, 2, 4.5), 1.0), -1);
+  EXPECT_EQ(NearestGrid(RowMatrix3d(0, 3)).nearest(Eigen::RowVector3d(0, 0, 0), 1.0), -1);
+}
+
+TEST(NearestGrid, LimitIsInclusiveAndTiesGoToTheLowestIndex) {
+  // A lattice: a query at a cube centre is equally near to 8 points, from several cubes.
+  RowMatrix3d p(1000, 3);
+  for (int i = 0; i < 1000; ++i) p.row(i) << (i % 10) * 2.0, (i / 10 % 10) * 2.0, (i / 100) * 2.0;
+  RowMatrix3d shuffled = p;
+  std::mt19937 rng(9);
+  std::vector<int> order(1000);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  for (int i = 0; i < 1000; ++i) shuffled.row(i) = p.row(order[static_cast<std::size_t>(i)]);
+  RowMatrix3d centres(729, 3);
+  for (int i = 0; i < 729; ++i)
+    centres.row(i) << (i % 9) * 2.0 + 1, (i / 9 % 9) * 2.0 + 1, (i / 81) * 2.0 + 1;
+  expect_brute(shuffled, centres, 5.0);
+  // Exactly at the limit counts; just beyond does not.
+  const NearestGrid grid(p);
+  EXPECT_EQ(grid.nearest(Eigen::RowVector3d(0, 0, -1.5), 1.5), 0);
+  EXPECT_EQ(grid.nearest(Eigen::RowVector3d(0, 0, -1.5), 1.4999), -1);
+}
+
+}  // namespace
+}  // namespace rvmedial

@@ -7,10 +7,14 @@
 #include <Eigen/Geometry>
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
 
 #include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
@@ -77,6 +81,118 @@ using BallSearch = CGAL::K_neighbor_search<BallTraits, BallDistance>;
 constexpr unsigned kBucket = 40;  // balls per kd-tree leaf: 10 (CGAL's default) to 160
                                   // measured, 40 fastest to build and search together
 
+double ball_distance(const TriangleMesh& surface, Eigen::Index s, const Ball& b) {
+  const double dx = surface.vertices(s, 0) - b[0], dy = surface.vertices(s, 1) - b[1],
+               dz = surface.vertices(s, 2) - b[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz) - b[3];  // as BallDistance's, term by term
+}
+
+// Per untouched sample (`untouched[u]`): an upper bound of its distance to the union of the
+// balls, its distance to one ball `best[u]` (-1: none found, the bound is infinite). The
+// candidates are the balls through the sample's neighbours, then, in rounds, its
+// neighbours' best ones: untouched samples come in patches, where the balls beside the patch
+// reach in from its rim.
+void ball_bounds(const TriangleMesh& surface, const MedialComplex& c, const std::vector<Ball>& ball,
+                 const std::vector<Eigen::Index>& untouched, const std::vector<int>& first,
+                 const std::vector<int>& around, std::vector<double>& bound,
+                 std::vector<int>& best) {
+  const auto ns = static_cast<std::size_t>(surface.vertices.rows());
+  std::vector<int> ball_first(ns + 1, 0), ball_of(4 * ball.size());  // sample -> its balls
+  for (const auto& on : c.vertex_samples)
+    for (int k : on) ++ball_first[static_cast<std::size_t>(k) + 1];
+  std::partial_sum(ball_first.begin(), ball_first.end(), ball_first.begin());
+  std::vector<int> fill(ball_first.begin(), ball_first.end() - 1);
+  for (std::size_t b = 0; b < c.vertex_samples.size(); ++b)
+    for (int k : c.vertex_samples[b])
+      ball_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(k)]++)] = static_cast<int>(b);
+  std::vector<int> slot(ns, -1);  // sample -> u
+  for (std::size_t u = 0; u < untouched.size(); ++u)
+    slot[static_cast<std::size_t>(untouched[u])] = static_cast<int>(u);
+  bound.assign(untouched.size(), std::numeric_limits<double>::infinity());
+  best.assign(untouched.size(), -1);
+  auto neighbours = [&](std::size_t u, auto&& f) {
+    const auto s = static_cast<std::size_t>(untouched[u]);
+    for (int a = first[s]; a < first[s + 1]; ++a)
+      for (int k = 0; k < 3; ++k)
+        f(static_cast<std::size_t>(surface.triangles(around[static_cast<std::size_t>(a)], k)));
+  };
+  auto consider = [&](std::size_t u, int b) {
+    const double d = ball_distance(surface, untouched[u], ball[static_cast<std::size_t>(b)]);
+    if (d < bound[u] || (d == bound[u] && b < best[u])) {
+      bound[u] = d;
+      best[u] = b;
+    }
+  };
+  tbb::parallel_for(std::size_t{0}, untouched.size(), [&](std::size_t u) {
+    neighbours(u, [&](std::size_t n) {
+      for (int j = ball_first[n]; j < ball_first[n + 1]; ++j)
+        consider(u, ball_of[static_cast<std::size_t>(j)]);
+    });
+  });
+  // Each round reads the last one's choices only: the same result on any thread count. On
+  // heart phases it settles after 10-12 rounds (about 0.1 ms each).
+  for (int round = 0; round < 16; ++round) {
+    const std::vector<int> last = best;
+    tbb::parallel_for(std::size_t{0}, untouched.size(), [&](std::size_t u) {
+      neighbours(u, [&](std::size_t n) {
+        const int v = slot[n];
+        if (v >= 0 && last[static_cast<std::size_t>(v)] >= 0)
+          consider(u, last[static_cast<std::size_t>(v)]);
+      });
+    });
+    if (best == last) break;
+  }
+}
+
+// Surface to balls: the largest distance from an untouched sample to the union of the balls.
+// No sample lies inside a ball (their spheres are Delaunay circumspheres, empty of samples;
+// balls to surface below rests on the same fact), so a sample's distance is its least
+// distance to a ball and at most its bound. Samples in decreasing order of their bounds get
+// an exact search until the bound falls to the worst distance found: the maximum is exact.
+// On heart phases one sample in 2.8k needs a search; the first few scan all balls (0.2 ms
+// each), later ones use a kd-tree of balls (7 ms to build, 6 us per search).
+double surface_to_balls(const TriangleMesh& surface, const MedialComplex& c,
+                        const std::vector<Ball>& ball, const std::vector<Eigen::Index>& untouched,
+                        const std::vector<int>& first, const std::vector<int>& around) {
+  std::vector<double> bound;
+  std::vector<int> best;
+  ball_bounds(surface, c, ball, untouched, first, around, bound, best);
+  std::vector<std::size_t> order(untouched.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return bound[a] > bound[b] || (bound[a] == bound[b] && a < b);
+  });
+  constexpr int kScans = 16;  // exact searches by scanning, before the tree pays
+  int searches = 0;
+  std::unique_ptr<BallSearch::Tree> tree;
+  double worst = 0;
+  for (std::size_t u : order) {
+    if (bound[u] <= worst) break;
+    const Eigen::Index s = untouched[u];
+    double d;
+    if (searches++ < kScans) {
+      d = tbb::parallel_reduce(
+          tbb::blocked_range<std::size_t>(0, ball.size()), std::numeric_limits<double>::infinity(),
+          [&](const tbb::blocked_range<std::size_t>& r, double m) {
+            for (std::size_t b = r.begin(); b != r.end(); ++b)
+              m = std::min(m, ball_distance(surface, s, ball[b]));
+            return m;
+          },
+          [](double a, double b) { return std::min(a, b); });
+    } else {
+      if (!tree) {
+        tree = std::make_unique<BallSearch::Tree>(ball.begin(), ball.end(),
+                                                  BallSearch::Tree::Splitter(kBucket));
+        tree->build();
+      }
+      const Ball q{surface.vertices(s, 0), surface.vertices(s, 1), surface.vertices(s, 2), 0};
+      d = BallSearch(*tree, q, 1).begin()->second;
+    }
+    worst = std::max(worst, std::abs(d));
+  }
+  return worst;
+}
+
 }  // namespace
 
 ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleMesh& surface) {
@@ -101,24 +217,11 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
   for (int i = 0; i < nv; ++i)
     ball[static_cast<std::size_t>(i)] = {c.vertices(i, 0), c.vertices(i, 1), c.vertices(i, 2),
                                          c.radius[static_cast<std::size_t>(i)]};
-  BallSearch::Tree tree(ball.begin(), ball.end(), BallSearch::Tree::Splitter(kBucket));
-  tree.build();  // lazily built otherwise, which is not thread-safe
-  out.surface_to_balls_mm = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, untouched.size()), 0.0,
-      [&](const tbb::blocked_range<std::size_t>& range, double worst) {
-        for (std::size_t u = range.begin(); u != range.end(); ++u) {
-          const Eigen::Index s = untouched[u];
-          const Ball q{surface.vertices(s, 0), surface.vertices(s, 1), surface.vertices(s, 2), 0};
-          const BallSearch search(tree, q, 1);
-          worst = std::max(worst, std::abs(search.begin()->second));
-        }
-        return worst;
-      },
-      [](double a, double b) { return std::max(a, b); });
-  // Balls to surface: a sphere leaves the surface, if at all, between the samples on it, so
-  // the nearest surface point lies on the triangles at those four samples.
   std::vector<int> first, around;
   vertex_triangles(surface.triangles, surface.vertices.rows(), first, around);
+  out.surface_to_balls_mm = surface_to_balls(surface, c, ball, untouched, first, around);
+  // Balls to surface: a sphere leaves the surface, if at all, between the samples on it, so
+  // the nearest surface point lies on the triangles at those four samples.
   // Each triangle's plane (unit normal, offset): a point's distance to the plane is a lower
   // bound of its distance to the triangle (0 for a degenerate one).
   std::vector<Eigen::Vector4d> planes;

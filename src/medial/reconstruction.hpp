@@ -15,9 +15,13 @@ struct ReconstructionError {
 
 // Two-sided Hausdorff-type distance between the boundary of the union of medial balls and
 // the surface. Surface to balls: zero for a sample on a ball's sphere (one of the ball's
-// Delaunay tetrahedron's vertices); for any other sample outside every ball, its distance to the
-// union, and inside one, its depth (a lower bound of its distance to the union's boundary); found
-// exactly by a nearest search among the balls as points (centre, radius) of R^4.
+// Delaunay tetrahedron's vertices); for any other sample, its distance to the union. The balls
+// are taken to be empty of samples, as Delaunay circumspheres (medial()'s balls) are: each
+// sample's distance to one ball near it (through its neighbours' balls) bounds its distance
+// to the union, and samples get an exact nearest search among the balls as points
+// (centre, radius) of R^4 in decreasing order of that bound until it falls to the worst found,
+// which makes the maximum exact. (With balls that hold samples, a sample inside one is only
+// counted, by its depth, if it is searched.)
 // Balls to surface: how far each sphere reaches past, or stops short of, the surface at its
 // nearest point, searched on the triangles at the ball's four samples (exact distances only
 // for balls whose plane-distance bound could exceed the worst so far).

@@ -28,9 +28,8 @@ NearestGrid::NearestGrid(const RowMatrix3d& points) {
   start_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2] + 1, 0);
   std::vector<int> cube_of(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {
-    const auto c = static_cast<std::size_t>(cube(cube_coord(points(i, 0), 0),
-                                                 cube_coord(points(i, 1), 1),
-                                                 cube_coord(points(i, 2), 2)));
+    const auto c = static_cast<std::size_t>(cube(
+        cube_coord(points(i, 0), 0), cube_coord(points(i, 1), 1), cube_coord(points(i, 2), 2)));
     cube_of[static_cast<std::size_t>(i)] = static_cast<int>(c);
     ++start_[c + 1];
   }
@@ -39,8 +38,8 @@ NearestGrid::NearestGrid(const RowMatrix3d& points) {
   index_.resize(static_cast<std::size_t>(n));
   xyz_.resize(3 * static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {  // in index order: each cube's entries ascend
-    const auto e = static_cast<std::size_t>(fill[static_cast<std::size_t>(
-        cube_of[static_cast<std::size_t>(i)])]++);
+    const auto e = static_cast<std::size_t>(
+        fill[static_cast<std::size_t>(cube_of[static_cast<std::size_t>(i)])]++);
     index_[e] = static_cast<int>(i);
     for (int k = 0; k < 3; ++k) xyz_[3 * e + static_cast<std::size_t>(k)] = points(i, k);
   }

@@ -40,8 +40,7 @@ RowMatrix3d uniform(int n, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
   std::mt19937 rng(seed);
   RowMatrix3d p(n, 3);
   for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k)
-      p(i, k) = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+    for (int k = 0; k < 3; ++k) p(i, k) = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
   return p;
 }
 
@@ -63,7 +62,7 @@ TEST(NearestGrid, AgreesWithBruteForceBetweenTwoSurfaces) {
     }
     return p;
   };
-  expect_brute(sphere(3000, 30), sphere(2000, 31.5), 5.0);  // the next phase, a little larger
+  expect_brute(sphere(3000, 30), sphere(2000, 31.5), 5.0);   // the next phase, a little larger
   expect_brute(sphere(3000, 30), sphere(2000, 34.98), 5.0);  // near the limit: hits and misses
 }
 

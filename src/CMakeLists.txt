@@ -1,5 +1,6 @@
 # One static library holds every stage; the CLI links it, and so do the tests.
 add_library(rvmedial_lib STATIC
+  core/cgal_bridge.cpp
   core/mesh_measures.cpp
   core/mesh_vertices.cpp
   io/atomic_file.cpp

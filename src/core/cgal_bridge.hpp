@@ -13,20 +13,9 @@ using Point3 = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point3>;
 
 // Faces that cannot be added (they would make the mesh non-manifold) are skipped; callers
-// that care check manifoldness on the TriangleMesh first.
-inline SurfaceMesh to_surface_mesh(const TriangleMesh& m) {
-  SurfaceMesh sm;
-  sm.reserve(static_cast<SurfaceMesh::size_type>(m.vertices.rows()),
-             static_cast<SurfaceMesh::size_type>(3 * m.triangles.rows() / 2),
-             static_cast<SurfaceMesh::size_type>(m.triangles.rows()));
-  std::vector<SurfaceMesh::Vertex_index> vid(static_cast<std::size_t>(m.vertices.rows()));
-  for (Eigen::Index i = 0; i < m.vertices.rows(); ++i)
-    vid[static_cast<std::size_t>(i)] =
-        sm.add_vertex(Point3(m.vertices(i, 0), m.vertices(i, 1), m.vertices(i, 2)));
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-    sm.add_face(vid[m.triangles(t, 0)], vid[m.triangles(t, 1)], vid[m.triangles(t, 2)]);
-  return sm;
-}
+// that care check manifoldness on the TriangleMesh first. A closed, consistently oriented
+// manifold mesh is built directly (cgal_bridge.cpp), into the same mesh.
+SurfaceMesh to_surface_mesh(const TriangleMesh& m);
 
 // Compacts indices (drops removed elements) and copies out.
 inline TriangleMesh from_surface_mesh(SurfaceMesh sm) {

@@ -53,6 +53,18 @@ target_link_libraries(rvmedial_lib
   PRIVATE CGAL::CGAL ZLIB::ZLIB ${ITK_LIBRARIES} ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rvmedial_lib MODULES ${VTK_LIBRARIES})
 
+# ITK's DICOM IO as a module beside the executable (io/image_io.cpp loads it on demand).
+add_library(rvmedial_dicom MODULE io/dicom_module.cpp)
+target_link_libraries(rvmedial_dicom PRIVATE ITKIOGDCM gdcmCommon)
+target_include_directories(rvmedial_dicom PRIVATE ${ITKGDCM_INCLUDE_DIRS})
+set_target_properties(rvmedial_dicom PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  COMPILE_DEFINITIONS "")  # no ITK factory registration manager of its own
+target_compile_definitions(rvmedial_lib PRIVATE
+  RVMEDIAL_DICOM_MODULE="$<TARGET_FILE:rvmedial_dicom>")
+add_dependencies(rvmedial_lib rvmedial_dicom)
+target_link_libraries(rvmedial_lib PRIVATE ${CMAKE_DL_LIBS})
+
 add_executable(rvmedial
   cli/main.cpp
   cli/cmd_info.cpp

@@ -7,11 +7,15 @@
 #include <itkMultiThreaderBase.h>
 #include <itkVectorImage.h>
 
+#include <dlfcn.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <regex>
+#include <shared_mutex>
 #include <type_traits>
 
 #include "core/error.hpp"
@@ -23,6 +27,36 @@ namespace rvmedial::io {
 namespace fs = std::filesystem;
 
 namespace {
+
+// ITK's image IO factories: looked up under a shared lock, and the DICOM one registered
+// (once, on first need) under an exclusive one, since ITK's factory list is not safe to change
+// while another thread reads it.
+std::shared_mutex factories;
+
+// The DICOM module (src/io/dicom_module.cpp) next to the executable, else where the build
+// put it.
+bool load_dicom_io() {
+  std::vector<std::string> candidates;
+  char exe[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0)
+    candidates.push_back((fs::path(std::string(exe, static_cast<std::size_t>(n))).parent_path() /
+                          "librvmedial_dicom.so")
+                             .string());
+#ifdef RVMEDIAL_DICOM_MODULE
+  candidates.emplace_back(RVMEDIAL_DICOM_MODULE);
+#endif
+  for (const std::string& path : candidates) {
+    void* module = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!module) continue;
+    auto* register_io = reinterpret_cast<void (*)()>(::dlsym(module, "rvmedial_register_dicom_io"));
+    if (!register_io) continue;
+    std::unique_lock lock(factories);
+    register_io();
+    return true;
+  }
+  return false;
+}
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
@@ -54,8 +88,13 @@ void check_gzip_complete(const fs::path& path) {
 itk::ImageIOBase::Pointer open_image_io(const fs::path& path) {
   if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
   if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not an image file");
-  auto imageio = itk::ImageIOFactory::CreateImageIO(path.string().c_str(),
-                                                    itk::ImageIOFactory::FileModeEnum::ReadMode);
+  auto create = [&] {
+    std::shared_lock lock(factories);
+    return itk::ImageIOFactory::CreateImageIO(path.string().c_str(),
+                                              itk::ImageIOFactory::FileModeEnum::ReadMode);
+  };
+  auto imageio = create();
+  if (!imageio && dicom_io()) imageio = create();
   if (!imageio)
     throw InputError(path.string() +
                      ": not an image ITK can read (expected .nii, .nii.gz, .nrrd, .mha, .mhd)");
@@ -223,7 +262,15 @@ std::vector<LabelImage> read_label_phases(const fs::path& path, const ImageReadP
   }
 }
 
+bool dicom_io() {
+  static const bool loaded = load_dicom_io();
+  return loaded;
+}
+
 void write_label_image(const LabelImage& image, const fs::path& path) {
+  if (lower(path.extension().string()) == ".dcm" && !dicom_io())
+    throw OutputError(path.string() + ": cannot write DICOM, librvmedial_dicom.so is missing " +
+                      "(rebuild, or keep it next to the rvmedial executable)");
   const auto [lo, hi] = std::minmax_element(image.voxels.begin(), image.voxels.end());
   const bool small = image.voxels.empty() || (*lo >= 0 && *hi <= 255);
   write_atomically(path, [&](const fs::path& tmp) {
@@ -234,6 +281,7 @@ void write_label_image(const LabelImage& image, const fs::path& path) {
       writer->SetInput(itk_image);
       writer->SetUseCompression(true);
       try {
+        std::shared_lock lock(factories);
         writer->Update();
       } catch (const itk::ExceptionObject& e) {
         throw OutputError(path.string() + ": cannot write image (" + e.GetDescription() + ")");

@@ -44,6 +44,12 @@ ImageInfo read_image_info(const std::filesystem::path& path, const ImageReadPara
 std::vector<LabelImage> read_label_phases(const std::filesystem::path& path,
                                           const ImageReadParams& params = {});
 
+// DICOM files go through ITK's GDCM IO, which lives in its own module
+// (librvmedial_dicom.so, next to the executable) so that GDCM loads only for them: its data
+// dictionaries cost about 40 ms of start-up. Readers load it when no other IO takes a file;
+// this loads it now (once) and says whether it could. (Series in a folder are not read.)
+bool dicom_io();
+
 // Writes a label volume (compressed where the format allows), atomically.
 void write_label_image(const LabelImage& image, const std::filesystem::path& path);
 

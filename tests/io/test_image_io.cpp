@@ -60,6 +60,19 @@ TEST(ImageIO, RoundTripKeepsVoxelsAndPhysicalSpace) {
   }
 }
 
+// DICOM goes through the module that is loaded on first need (GDCM is not linked into the
+// program): a single-file volume keeps its voxels and physical space.
+TEST(ImageIO, DicomFilesLoadTheirModuleOnDemand) {
+  TempDir dir;
+  const LabelImage img = oblique_phantom();
+  io::write_label_image(img, dir / "a.dcm");
+  ASSERT_TRUE(io::dicom_io());
+  const auto phases = io::read_label_phases(dir / "a.dcm");
+  ASSERT_EQ(phases.size(), 1u);
+  expect_same_geometry(phases[0], img, 1e-4);
+  EXPECT_EQ(phases[0].voxels, img.voxels);
+}
+
 TEST(ImageIO, NiftiIsReadInLps) {
   // NIfTI stores RAS; ITK converts to LPS. The example heart's meshes are LPS and lie
   // inside its label volume's bounding box, which proves the conversion end to end.

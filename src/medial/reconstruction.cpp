@@ -110,11 +110,16 @@ void ball_bounds(const TriangleMesh& surface, const MedialComplex& c, const std:
     slot[static_cast<std::size_t>(untouched[u])] = static_cast<int>(u);
   bound.assign(untouched.size(), std::numeric_limits<double>::infinity());
   best.assign(untouched.size(), -1);
+  // The corner after the sample in each of its triangles: on a closed surface every
+  // neighbour once (on an open one a rim neighbour may be missed: a looser bound, no error).
   auto neighbours = [&](std::size_t u, auto&& f) {
-    const auto s = static_cast<std::size_t>(untouched[u]);
-    for (int a = first[s]; a < first[s + 1]; ++a)
-      for (int k = 0; k < 3; ++k)
-        f(static_cast<std::size_t>(surface.triangles(around[static_cast<std::size_t>(a)], k)));
+    const Eigen::Index s = untouched[u];
+    for (int a = first[static_cast<std::size_t>(s)]; a < first[static_cast<std::size_t>(s) + 1];
+         ++a) {
+      const Eigen::Index t = around[static_cast<std::size_t>(a)];
+      const int k = surface.triangles(t, 0) == s ? 1 : surface.triangles(t, 1) == s ? 2 : 0;
+      f(static_cast<std::size_t>(surface.triangles(t, k)));
+    }
   };
   auto consider = [&](std::size_t u, int b) {
     const double d = ball_distance(surface, untouched[u], ball[static_cast<std::size_t>(b)]);

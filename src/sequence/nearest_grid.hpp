@@ -7,10 +7,10 @@
 namespace rvmedial {
 
 // The points of one phase, bucketed in cubes whose side gives about one point per cube of
-// the bounding box (on a surface: a handful per occupied cube). Against CGAL's kd-tree on
-// heart phases (30k samples each way, one thread): 0.6 instead of 3.6 ms to build, 7 instead
-// of 8 ms to answer, because a query starts in its own cube and opens only the cubes its
-// best distance so far reaches.
+// the bounding box, rounded up to a power of two (on a surface: a few tens per occupied
+// cube). Against CGAL's kd-tree on two heart phases (30k samples each, both directions, one
+// thread): 14 instead of 24 ms, of which 1.2 instead of 7 to build; a query starts in its
+// own cube and opens only the cubes its best distance so far reaches.
 class NearestGrid {
  public:
   explicit NearestGrid(const RowMatrix3d& points);
@@ -23,7 +23,7 @@ class NearestGrid {
   int cube_coord(double x, int axis) const;
   int cube(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
 
-  double h_ = 1;
+  double h_ = 1, inverse_h_ = 1;  // cube side (a power of two, mm) and its inverse
   Eigen::Vector3d lo_ = Eigen::Vector3d::Zero();
   int n_[3] = {1, 1, 1};
   std::vector<int> start_;   // cube c holds sorted entries start_[c] .. start_[c+1]

@@ -123,26 +123,42 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   std::vector<std::pair<std::uint64_t, std::uint64_t>> boundary;    // per piece, as corner keys
   std::map<std::uint64_t, std::vector<std::pair<int, int>>> joins;  // cut corner -> joined faces
   std::vector<std::pair<int, int>> in_piece;                        // per edge: (piece, face)
+  // An edge's faces in each piece: two (not across a cut) join there, else the edge bounds it.
+  auto count_edge = [&](std::size_t i, int piece, int faces, int f0, int f1, bool cut) {
+    E[static_cast<std::size_t>(piece)] += faces == 2 && cut ? 2 : 1;
+    if (faces == 2 && !cut) {
+      for (int v : e.ends[i])
+        if (on_cut[static_cast<std::size_t>(v)]) joins[key(piece, v)].emplace_back(f0, f1);
+    } else {
+      boundary.emplace_back(key(piece, e.ends[i][0]), key(piece, e.ends[i][1]));
+    }
+  };
   each_edge([&](std::size_t i) {
     const bool cut = is_cut(i);
+    const auto fs = e.faces_of(static_cast<int>(i));
+    if (fs.end() - fs.begin() == 2) {  // most edges: no sorting
+      int f0 = *fs.begin(), f1 = *(fs.begin() + 1);
+      if (f1 < f0) std::swap(f0, f1);
+      const int p0 = p.face_piece[static_cast<std::size_t>(f0)],
+                p1 = p.face_piece[static_cast<std::size_t>(f1)];
+      if (p0 >= 0 && p0 == p1) {
+        count_edge(i, p0, 2, f0, f1, cut);
+      } else {
+        if (p0 >= 0) count_edge(i, p0, 1, f0, -1, cut);
+        if (p1 >= 0) count_edge(i, p1, 1, f1, -1, cut);
+      }
+      return;
+    }
     in_piece.clear();
-    for (int f : e.faces_of(static_cast<int>(i)))
+    for (int f : fs)
       if (p.face_piece[static_cast<std::size_t>(f)] >= 0)
         in_piece.emplace_back(p.face_piece[static_cast<std::size_t>(f)], f);
     std::sort(in_piece.begin(), in_piece.end());
     for (std::size_t j = 0; j < in_piece.size();) {
       std::size_t k = j;
       while (k < in_piece.size() && in_piece[k].first == in_piece[j].first) ++k;
-      const int piece = in_piece[j].first;
-      const bool two = k - j == 2, joined = two && !cut;
-      E[static_cast<std::size_t>(piece)] += two && cut ? 2 : 1;
-      if (joined) {
-        for (int v : e.ends[i])
-          if (on_cut[static_cast<std::size_t>(v)])
-            joins[key(piece, v)].emplace_back(in_piece[j].second, in_piece[j + 1].second);
-      } else {
-        boundary.emplace_back(key(piece, e.ends[i][0]), key(piece, e.ends[i][1]));
-      }
+      count_edge(i, in_piece[j].first, static_cast<int>(k - j), in_piece[j].second,
+                 k - j == 2 ? in_piece[j + 1].second : -1, cut);
       j = k;
     }
   });

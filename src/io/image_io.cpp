@@ -95,9 +95,13 @@ itk::ImageIOBase::Pointer open_image_io(const fs::path& path) {
   };
   auto imageio = create();
   if (!imageio && dicom_io()) imageio = create();
+  if (!imageio && lower(path.extension().string()) == ".dcm" && !dicom_io())
+    throw InputError(path.string() + ": cannot read DICOM, librvmedial_dicom.so is missing " +
+                     "(rebuild, or keep it next to the rvmedial executable)");
   if (!imageio)
     throw InputError(path.string() +
-                     ": not an image ITK can read (expected .nii, .nii.gz, .nrrd, .mha, .mhd)");
+                     ": not an image ITK can read (expected .nii, .nii.gz, .nrrd, .mha, .mhd, "
+                     ".dcm)");
   imageio->SetFileName(path.string());
   try {
     imageio->ReadImageInformation();

@@ -8,7 +8,8 @@ namespace rvmedial::detail {
 
 namespace {
 
-// A closed, consistently oriented, edge-manifold triangle mesh as a Surface_mesh, its
+// A closed, consistently oriented, manifold triangle mesh (two triangles per edge, one fan per
+// vertex) as a Surface_mesh, its
 // halfedges linked directly. Euler::add_face searches and re-links the border as it goes:
 // 5.3 ms for a 60k-triangle heart surface, twice per phase in the Delaunay flips. The result
 // is the mesh add_face builds, element for element: edges numbered in order of first
@@ -62,6 +63,29 @@ bool build_closed(const TriangleMesh& m, SurfaceMesh& sm) {
       half[3 * t + static_cast<std::size_t>(c)] = h;
     }
   if (std::find(twice.begin(), twice.end(), 0) != twice.end()) return false;  // open
+  // Each vertex's triangles must form one fan (add_face refuses a second one): walked from
+  // corner to corner across the edges into the vertex, they come round in as many steps as
+  // the vertex has corners.
+  std::vector<int> corner_of(2 * ends.size());  // halfedge -> the corner it leaves
+  for (std::size_t k = 0; k < half.size(); ++k)
+    corner_of[static_cast<std::size_t>(half[k])] = static_cast<int>(k);
+  std::vector<int> corners(nv, 0);
+  for (std::size_t k = 0; k < half.size(); ++k)
+    ++corners[static_cast<std::size_t>(corner(k / 3, static_cast<int>(k % 3)))];
+  std::vector<char> walked(nv, 0);
+  for (std::size_t k = 0; k < half.size(); ++k) {
+    const auto v = static_cast<std::size_t>(corner(k / 3, static_cast<int>(k % 3)));
+    if (walked[v]) continue;
+    walked[v] = 1;
+    int steps = 0;
+    std::size_t at = k;
+    do {
+      const std::size_t into = 3 * (at / 3) + (at % 3 + 2) % 3;  // the halfedge into v here
+      at = static_cast<std::size_t>(corner_of[static_cast<std::size_t>(half[into] ^ 1)]);
+      ++steps;
+    } while (at != k && steps <= corners[v]);
+    if (steps != corners[v]) return false;
+  }
 
   using V = SurfaceMesh::Vertex_index;
   using H = SurfaceMesh::Halfedge_index;

@@ -14,7 +14,7 @@ using SurfaceMesh = CGAL::Surface_mesh<Point3>;
 
 // Faces that cannot be added (they would make the mesh non-manifold) are skipped; callers
 // that care check manifoldness on the TriangleMesh first. A closed, consistently oriented
-// manifold mesh is built directly (cgal_bridge.cpp), into the same mesh.
+// manifold mesh is linked directly instead (cgal_bridge.cpp), into the same mesh.
 SurfaceMesh to_surface_mesh(const TriangleMesh& m);
 
 // Compacts indices (drops removed elements) and copies out.

@@ -154,7 +154,8 @@ vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
 }
 
 // Cells in VTK's own layout with 32-bit ids: written as Int32 connectivity and offsets, a
-// fifth less to compress and write than 64-bit ones (ParaView and Slicer read both).
+// fifth fewer bytes to compress than 64-bit ones (a heart phase's medial.vtp: 12.4 -> 9.8 MB
+// before LZ4, about 6.2 MB after either way); ParaView and Slicer read both.
 class Cells {
  public:
   Cells() { offsets_->InsertNextValue(0); }

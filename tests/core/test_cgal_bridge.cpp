@@ -75,5 +75,19 @@ TEST(CgalBridge, OpenOrMisorientedMeshesTakeAddFacesPath) {
   expect_same(detail::to_surface_mesh(flipped), by_add_face(flipped));
 }
 
+// Two closed tetrahedra sharing one vertex: every edge has two triangles, but the vertex
+// has two fans, which add_face does not join (it skips faces there).
+TEST(CgalBridge, TwoFansAtAVertexTakeAddFacesPath) {
+  TriangleMesh m;
+  m.vertices.resize(7, 3);
+  m.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 0, 0, 0, -1, 0, 0, 0, -1;
+  m.triangles.resize(8, 3);
+  m.triangles << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3,  // the first, outward
+      0, 4, 5, 0, 6, 4, 0, 5, 6, 4, 6, 5;             // its mirror image, reversed
+  const SurfaceMesh sm = detail::to_surface_mesh(m);
+  expect_same(sm, by_add_face(m));
+  EXPECT_LT(sm.number_of_faces(), 8u);  // add_face's refusal, kept
+}
+
 }  // namespace
 }  // namespace rvmedial

@@ -17,7 +17,6 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
-#include <vtkTypeInt32Array.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -153,28 +152,6 @@ vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
   return fill(vtkSmartPointer<vtkDoubleArray>::New());
 }
 
-// Cells in VTK's own layout with 32-bit ids: written as Int32 connectivity and offsets, a
-// fifth fewer bytes to compress than 64-bit ones (a heart phase's medial.vtp: 12.4 -> 9.8 MB
-// before LZ4, about 6.2 MB after either way); ParaView and Slicer read both.
-class Cells {
- public:
-  Cells() { offsets_->InsertNextValue(0); }
-  template <typename It>
-  void add(It begin, It end) {
-    for (It it = begin; it != end; ++it) connectivity_->InsertNextValue(static_cast<int>(*it));
-    offsets_->InsertNextValue(static_cast<int>(connectivity_->GetNumberOfValues()));
-  }
-  bool empty() const { return offsets_->GetNumberOfValues() == 1; }
-  vtkSmartPointer<vtkCellArray> array() {
-    auto cells = vtkSmartPointer<vtkCellArray>::New();
-    cells->SetData(offsets_, connectivity_);
-    return cells;
-  }
-
- private:
-  vtkNew<vtkTypeInt32Array> offsets_, connectivity_;
-};
-
 }  // namespace
 
 void write_vtp(const PolyDataContent& content, const fs::path& path) {
@@ -187,20 +164,31 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
     auto* xyz = static_cast<double*>(points->GetVoidPointer(0));
     std::copy(V->data(), V->data() + V->size(), xyz);  // both row-major x, y, z
   }
-  Cells polys, verts, lines;
+  // 32-bit cell storage: written as Int32 connectivity and offsets, a fifth fewer bytes to
+  // compress than 64-bit ones (a heart phase's medial.vtp: 12.4 -> 9.8 MB before LZ4, about
+  // 6.2 MB after either way); ParaView and Slicer read both.
+  vtkNew<vtkCellArray> polys, verts, lines;
+  for (vtkCellArray* cells : {polys.Get(), verts.Get(), lines.Get()}) cells->Use32BitStorage();
   if (content.mesh) {
     const auto& T = content.mesh->triangles;
+    polys->AllocateExact(T.rows(), 3 * T.rows());
     for (Eigen::Index t = 0; t < T.rows(); ++t) {
-      const int ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
-      polys.add(ids, ids + 3);
+      const vtkIdType ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
+      polys->InsertNextCell(3, ids);
     }
   }
-  for (const int& v : content.verts) verts.add(&v, &v + 1);
-  for (const auto& line : content.lines) lines.add(line.begin(), line.end());
+  for (int v : content.verts) {
+    const vtkIdType id = v;
+    verts->InsertNextCell(1, &id);
+  }
+  for (const auto& line : content.lines) {
+    const std::vector<vtkIdType> ids(line.begin(), line.end());
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
   poly->SetPoints(points);
-  poly->SetPolys(polys.array());
-  if (!verts.empty()) poly->SetVerts(verts.array());
-  if (!lines.empty()) poly->SetLines(lines.array());
+  poly->SetPolys(polys);
+  if (!content.verts.empty()) poly->SetVerts(verts);
+  if (!content.lines.empty()) poly->SetLines(lines);
   if (content.normals) {
     vtkNew<vtkDoubleArray> n;
     n->SetName("Normals");

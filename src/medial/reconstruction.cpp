@@ -87,24 +87,34 @@ double ball_distance(const TriangleMesh& surface, Eigen::Index s, const Ball& b)
   return std::sqrt(dx * dx + dy * dy + dz * dz) - b[3];  // as BallDistance's, term by term
 }
 
+// The balls through each sample (on whose sphere it lies): balls[first[s] .. first[s+1]).
+struct SampleBalls {
+  std::vector<int> first, balls;
+  SampleBalls(const MedialComplex& c, Eigen::Index samples)
+      : first(static_cast<std::size_t>(samples) + 1, 0), balls(4 * c.vertex_samples.size()) {
+    for (const auto& on : c.vertex_samples)
+      for (int k : on) ++first[static_cast<std::size_t>(k) + 1];
+    std::partial_sum(first.begin(), first.end(), first.begin());
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (std::size_t b = 0; b < c.vertex_samples.size(); ++b)
+      for (int k : c.vertex_samples[b])
+        balls[static_cast<std::size_t>(fill[static_cast<std::size_t>(k)]++)] = static_cast<int>(b);
+  }
+  bool none(Eigen::Index s) const {
+    return first[static_cast<std::size_t>(s)] == first[static_cast<std::size_t>(s) + 1];
+  }
+};
+
 // Per untouched sample (`untouched[u]`): an upper bound of its distance to the union of the
 // balls, its distance to one ball `best[u]` (-1: none found, the bound is infinite). The
 // candidates are the balls through the sample's neighbours, then, in rounds, its
 // neighbours' best ones: untouched samples come in patches, where the balls beside the patch
 // reach in from its rim.
-void ball_bounds(const TriangleMesh& surface, const MedialComplex& c, const std::vector<Ball>& ball,
-                 const std::vector<Eigen::Index>& untouched, const std::vector<int>& first,
-                 const std::vector<int>& around, std::vector<double>& bound,
-                 std::vector<int>& best) {
+void ball_bounds(const TriangleMesh& surface, const SampleBalls& through,
+                 const std::vector<Ball>& ball, const std::vector<Eigen::Index>& untouched,
+                 const std::vector<int>& first, const std::vector<int>& around,
+                 std::vector<double>& bound, std::vector<int>& best) {
   const auto ns = static_cast<std::size_t>(surface.vertices.rows());
-  std::vector<int> ball_first(ns + 1, 0), ball_of(4 * ball.size());  // sample -> its balls
-  for (const auto& on : c.vertex_samples)
-    for (int k : on) ++ball_first[static_cast<std::size_t>(k) + 1];
-  std::partial_sum(ball_first.begin(), ball_first.end(), ball_first.begin());
-  std::vector<int> fill(ball_first.begin(), ball_first.end() - 1);
-  for (std::size_t b = 0; b < c.vertex_samples.size(); ++b)
-    for (int k : c.vertex_samples[b])
-      ball_of[static_cast<std::size_t>(fill[static_cast<std::size_t>(k)]++)] = static_cast<int>(b);
   std::vector<int> slot(ns, -1);  // sample -> u
   for (std::size_t u = 0; u < untouched.size(); ++u)
     slot[static_cast<std::size_t>(untouched[u])] = static_cast<int>(u);
@@ -130,8 +140,8 @@ void ball_bounds(const TriangleMesh& surface, const MedialComplex& c, const std:
   };
   tbb::parallel_for(std::size_t{0}, untouched.size(), [&](std::size_t u) {
     neighbours(u, [&](std::size_t n) {
-      for (int j = ball_first[n]; j < ball_first[n + 1]; ++j)
-        consider(u, ball_of[static_cast<std::size_t>(j)]);
+      for (int j = through.first[n]; j < through.first[n + 1]; ++j)
+        consider(u, through.balls[static_cast<std::size_t>(j)]);
     });
   });
   // Each round reads the last one's choices only: the same result on any thread count. On
@@ -156,12 +166,12 @@ void ball_bounds(const TriangleMesh& surface, const MedialComplex& c, const std:
 // an exact search until the bound falls to the worst distance found: the maximum is exact.
 // On heart phases one sample in 2.8k needs a search; the first few scan all balls (0.2 ms
 // each), later ones use a kd-tree of balls (7 ms to build, 6 us per search).
-double surface_to_balls(const TriangleMesh& surface, const MedialComplex& c,
+double surface_to_balls(const TriangleMesh& surface, const SampleBalls& through,
                         const std::vector<Ball>& ball, const std::vector<Eigen::Index>& untouched,
                         const std::vector<int>& first, const std::vector<int>& around) {
   std::vector<double> bound;
   std::vector<int> best;
-  ball_bounds(surface, c, ball, untouched, first, around, bound, best);
+  ball_bounds(surface, through, ball, untouched, first, around, bound, best);
   std::vector<std::size_t> order(untouched.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -208,15 +218,12 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
     out.relative = 1;
     return out;
   }
-  // How many balls pass through each sample (on whose sphere it lies).
-  std::vector<int> balls_through(static_cast<std::size_t>(surface.vertices.rows()), 0);
-  for (const auto& on : c.vertex_samples)
-    for (int k : on) ++balls_through[static_cast<std::size_t>(k)];
   // The samples on a ball's sphere (its Delaunay tetrahedron) touch the union exactly. Only
   // the others need a search.
+  const SampleBalls through(c, surface.vertices.rows());
   std::vector<Eigen::Index> untouched;
   for (Eigen::Index s = 0; s < surface.vertices.rows(); ++s)
-    if (balls_through[static_cast<std::size_t>(s)] == 0) untouched.push_back(s);
+    if (through.none(s)) untouched.push_back(s);
   out.untouched_samples = static_cast<int>(untouched.size());
   std::vector<Ball> ball(static_cast<std::size_t>(nv));
   for (int i = 0; i < nv; ++i)
@@ -224,7 +231,7 @@ ReconstructionError reconstruction_error(const MedialComplex& c, const TriangleM
                                          c.radius[static_cast<std::size_t>(i)]};
   std::vector<int> first, around;
   vertex_triangles(surface.triangles, surface.vertices.rows(), first, around);
-  out.surface_to_balls_mm = surface_to_balls(surface, c, ball, untouched, first, around);
+  out.surface_to_balls_mm = surface_to_balls(surface, through, ball, untouched, first, around);
   // Balls to surface: a sphere leaves the surface, if at all, between the samples on it, so
   // the nearest surface point lies on the triangles at those four samples.
   // Each triangle's plane (unit normal, offset): a point's distance to the plane is a lower

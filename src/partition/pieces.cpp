@@ -11,10 +11,8 @@
 namespace rvmedial {
 
 void build_pieces(const Scaffold& s, Partition& p) {
-  if (detail::fits(s.face_edges, s.complex.face_vertices))
-    build_pieces(s, s.face_edges, p);
-  else
-    build_pieces(s, detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices), p);
+  detail::ComplexEdges own;
+  build_pieces(s, face_edges(s, own), p);
 }
 
 void build_pieces(const Scaffold& s, const detail::ComplexEdges& e, Partition& p) {

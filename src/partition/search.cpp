@@ -16,11 +16,8 @@ bool passable(const Context& x, int v) {
 }
 
 Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p) {
-  std::unique_ptr<const detail::ComplexEdges> own;
-  if (!detail::fits(s.face_edges, s.complex.face_vertices))
-    own = std::make_unique<const detail::ComplexEdges>(
-        detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices));
-  const detail::ComplexEdges& e = own ? *own : s.face_edges;
+  auto own = std::make_unique<detail::ComplexEdges>();  // stays empty when s has its edges
+  const detail::ComplexEdges& e = face_edges(s, *own);
   Context x{s, c, p, std::move(own), e, face_areas(s), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   x.sheet_faces.assign(s.sheets.size(), {});
   x.sheet_edges.assign(s.sheets.size(), {});

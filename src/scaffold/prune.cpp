@@ -41,6 +41,12 @@ std::vector<double> face_areas(const Scaffold& s) {
              : face_areas(s.complex);
 }
 
+const detail::ComplexEdges& face_edges(const Scaffold& s, detail::ComplexEdges& own) {
+  if (detail::fits(s.face_edges, s.complex.face_vertices)) return s.face_edges;
+  own = detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices);
+  return own;
+}
+
 std::vector<double> face_areas(const MedialComplex& m) {
   std::vector<double> area(static_cast<std::size_t>(m.face_count()), 0.0);
   tbb::parallel_for(0, m.face_count(), [&](int f) {

@@ -117,4 +117,8 @@ std::vector<double> face_areas(const MedialComplex& medial_axis);
 // A scaffold's face areas: those it holds, or computed when it holds none (one built by hand).
 std::vector<double> face_areas(const Scaffold& scaffold);
 
+// A scaffold's face edges: those it holds, or built into `own` when it holds none (one built
+// by hand, or once the CLI has freed them).
+const detail::ComplexEdges& face_edges(const Scaffold& scaffold, detail::ComplexEdges& own);
+
 }  // namespace rvmedial

@@ -3,6 +3,7 @@ add_library(rvmedial_lib STATIC
   core/cgal_bridge.cpp
   core/mesh_measures.cpp
   core/mesh_vertices.cpp
+  core/spatial_order.cpp
   io/atomic_file.cpp
   io/image_io.cpp
   io/mesh_io.cpp

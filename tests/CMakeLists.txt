@@ -16,7 +16,8 @@ rvmedial_test(test_io io/test_inputs.cpp io/test_image_io.cpp io/itk_fixtures.cp
 rvmedial_test(test_surface surface/test_surface_phantoms.cpp surface/test_mesh_input.cpp surface/test_labels.cpp
               surface/test_inside.cpp surface/test_gaussian_resample.cpp surface/test_relax.cpp
               surface/test_distance.cpp surface/test_edt.cpp)
-rvmedial_test(test_core core/test_mesh_measures.cpp core/test_cgal_bridge.cpp)
+rvmedial_test(test_core core/test_mesh_measures.cpp core/test_cgal_bridge.cpp
+              core/test_spatial_order.cpp)
 rvmedial_test(test_phantom phantom/test_phantom.cpp)
 rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp cli/test_run_series.cpp
               io/itk_fixtures.cpp)

@@ -7,7 +7,6 @@
 #include <CGAL/spatial_sort.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.hpp"
+#include "core/spatial_order.hpp"
 #include "voronoi/delaunay_detail.hpp"
 
 namespace rvmedial::detail {
@@ -140,17 +140,9 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
   for (Eigen::Index i = 0; i < n; ++i)
     given[static_cast<std::size_t>(i)] = {surface.vertices(i, 0), surface.vertices(i, 1),
                                           surface.vertices(i, 2)};
-  // The lexicographic ranks while CGAL inserts: only the centres need them.
-  std::vector<int> rank(static_cast<std::size_t>(n));
-  auto ranks = [&] {
-    std::vector<int> order(static_cast<std::size_t>(n));
-    std::iota(order.begin(), order.end(), 0);
-    tbb::parallel_sort(order.begin(), order.end(), [&](int a, int b) {
-      return given[static_cast<std::size_t>(a)] < given[static_cast<std::size_t>(b)];
-    });
-    for (std::size_t r = 0; r < order.size(); ++r)
-      rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
-  };
+  // The samples' spatial ranks while CGAL inserts: only the centres and keys need them.
+  std::vector<int> rank;
+  auto ranks = [&] { rank = spatial_ranks(given); };
   auto dt = std::make_unique<Delaunay>();
   tbb::parallel_invoke(ranks, [&] { insert_samples(given, *dt); });
   if (dt->dimension() < 3) throw InputError("the surface samples are coplanar: there is no solid");
@@ -196,8 +188,8 @@ void circumcentres(Triangulation& t) {
     return Eigen::Vector3d(p[0], p[1], p[2]);
   };
   tbb::parallel_for(std::size_t{0}, nc, [&](std::size_t i) {
-    // Points in lexicographic order, so that the rounding of the construction does not
-    // depend on the order CGAL stores them in (shuffled input gives identical output).
+    // Points in rank order, so that the rounding of the construction does not depend on
+    // the order CGAL stores them in (shuffled input gives identical output).
     std::array<int, 4> v = t.cell_vertex[i];
     std::sort(v.begin(), v.end(), [&](int a, int b) {
       return t.rank[static_cast<std::size_t>(a)] < t.rank[static_cast<std::size_t>(b)];

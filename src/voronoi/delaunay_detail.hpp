@@ -21,9 +21,9 @@ struct Triangulation {
   std::vector<int> original;
   std::vector<int> internal;
   std::vector<Vec3> point;  // per sample, mm
-  // Per sample: its place in the lexicographic (x, y, z) order of the points. Keys built
+  // Per sample: its place in the spatial order of the points (spatial_ranks). Keys built
   // from ranks order things by the points themselves, so that shuffled samples give the
-  // same diagram.
+  // same diagram, and things near in space get near places in the arrays.
   std::vector<int> rank;
   // Finite cells, positively oriented (as CGAL stores them). cell_neighbor[c][i] is the
   // cell across the facet opposite cell_vertex[c][i], or -1 for the infinite cells beyond

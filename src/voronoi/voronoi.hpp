@@ -52,8 +52,8 @@ struct InnerVoronoi {
   // Facets: one per Delaunay edge pq all of whose tetrahedra are inside; a polygon given as
   // the ring of vertex indices ring[ring_offsets[f]] .. ring[ring_offsets[f + 1] - 1], in
   // circular order from its smallest vertex id, repeated vertices removed. Sorted by their
-  // generator points (lexicographically), vertices by their tetrahedra's sorted points: the
-  // same samples in any order give the same diagram.
+  // generator points (by their spatial_ranks, smaller first), vertices by their tetrahedra's
+  // sorted points: the same samples in any order give the same diagram.
   std::vector<std::array<int, 2>> generators;  // (p, q) sample indices, p < q
   std::vector<int> ring_offsets;               // size facets + 1
   std::vector<int> ring;

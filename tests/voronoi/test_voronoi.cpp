@@ -14,6 +14,7 @@
 #include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
 #include "core/mesh_measures.hpp"
+#include "core/spatial_order.hpp"
 #include "phantom/phantom.hpp"
 #include "surface/surface.hpp"
 #include "voronoi/voronoi.hpp"
@@ -45,16 +46,15 @@ TEST(Voronoi, InsideCellsTriangulateTheSolid) {
   EXPECT_EQ(v.stats.boundary_euler_characteristic, 2);
   EXPECT_TRUE(v.stats.boundary_manifold);
   EXPECT_GT(v.facet_count(), 0);
-  // Facets are ordered by their generator points (lexicographically, smaller point first).
+  // Facets are ordered by their generator points' spatial ranks (smaller rank first).
+  std::vector<Vec3> points(static_cast<std::size_t>(s.vertices.rows()));
+  for (Eigen::Index i = 0; i < s.vertices.rows(); ++i)
+    points[static_cast<std::size_t>(i)] = {s.vertices(i, 0), s.vertices(i, 1), s.vertices(i, 2)};
+  const std::vector<int> rank = spatial_ranks(points);
   auto key = [&](std::size_t f) {
-    std::array<double, 6> k{};
-    Eigen::RowVector3d a = s.vertices.row(v.generators[f][0]),
-                       b = s.vertices.row(v.generators[f][1]);
-    if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3))
-      std::swap(a, b);
-    for (int i = 0; i < 3; ++i)
-      k[static_cast<std::size_t>(i)] = a[i], k[static_cast<std::size_t>(i + 3)] = b[i];
-    return k;
+    const int a = rank[static_cast<std::size_t>(v.generators[f][0])],
+              b = rank[static_cast<std::size_t>(v.generators[f][1])];
+    return std::pair(std::min(a, b), std::max(a, b));
   };
   for (std::size_t f = 0; f + 1 < v.generators.size(); ++f) {
     EXPECT_LT(v.generators[f][0], v.generators[f][1]);

@@ -57,7 +57,8 @@ std::vector<int> spatial_ranks(const std::vector<Vec3>& points) {
     if (points[ua] != points[ub]) return points[ua] < points[ub];
     return a < b;
   });
-  for (std::size_t r = 0; r < n; ++r) rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
+  for (std::size_t r = 0; r < n; ++r)
+    rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
   return rank;
 }
 

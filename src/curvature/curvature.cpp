@@ -26,6 +26,14 @@ double total_area(const TriangleMesh& m) {
   return a;
 }
 
+// The sum of x[index[0]] .. x[index[n - 1]], in that order. A function of its own: inlined
+// in the smoothing loop, gcc kept the sum in memory (a store and a load per term).
+__attribute__((noinline)) double sum_at(const double* x, const int* index, int n) {
+  double sum = 0;
+  for (int k = 0; k < n; ++k) sum += x[index[k]];
+  return sum;
+}
+
 }  // namespace
 
 void angle_deficits(const TriangleMesh& m, std::vector<double>& deficit,
@@ -94,9 +102,8 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
       const Eigen::RowVector3d old = m.vertices.row(static_cast<Eigen::Index>(v));
       const Eigen::RowVector3d target = old + p.lambda * (mean_of(m.vertices, v) - old);
       const int first = star_offsets[v], n = star_offsets[v + 1] - first;
-      double before = 0, after = 0;
-      for (int k = first; k < first + n; ++k)
-        before += area[static_cast<std::size_t>(star[static_cast<std::size_t>(k)])];
+      const double before = sum_at(area.data(), star.data() + first, n);
+      double after = 0;
       m.vertices.row(static_cast<Eigen::Index>(v)) = target;
       moved_area.resize(static_cast<std::size_t>(n));
       for (int k = 0; k < n; ++k)

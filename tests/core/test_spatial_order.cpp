@@ -47,7 +47,8 @@ TEST(SpatialOrder, LatticeFollowsItsMortonOrder) {
   for (const auto& c : cell) points.push_back({c[0] - 3.5, c[1] + 10.0, c[2] - 100.25});
   const std::vector<int> rank = spatial_ranks(points);
   std::vector<int> by_rank(rank.size());
-  for (std::size_t i = 0; i < rank.size(); ++i) by_rank[static_cast<std::size_t>(rank[i])] = static_cast<int>(i);
+  for (std::size_t i = 0; i < rank.size(); ++i)
+    by_rank[static_cast<std::size_t>(rank[i])] = static_cast<int>(i);
   for (std::size_t r = 0; r < by_rank.size(); ++r) {
     const auto& c = cell[static_cast<std::size_t>(by_rank[r])];
     EXPECT_EQ(interleave(c[0], c[1], c[2]), r);

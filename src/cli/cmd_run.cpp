@@ -13,6 +13,8 @@
 #include "core/error.hpp"
 #include "io/image_io.hpp"
 #include "io/inputs.hpp"
+#include "io/mesh_io.hpp"
+#include "io/phases.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -61,13 +63,23 @@ struct RunOptions {
   std::string targets_file;
 };
 
-// Reads every input (in parallel): a file may hold several phases (a 4D image). Phases keep
-// the order of the inputs; a file that cannot be read is one failed phase.
-std::vector<PhaseResult> read_inputs(const RunOptions& o, std::vector<io::PhaseData>& data,
-                                     std::vector<double>& read_seconds) {
+// What the phases start from: data already read, or the file a phase reads when it starts.
+struct Inputs {
+  std::vector<io::PhaseData> data;
+  std::vector<fs::path> deferred;  // per phase: its file, read by the phase's task; or empty
+  std::vector<double> read_seconds;
+};
+
+// Lists every input's phases (in parallel): a file may hold several (a 4D image), which are
+// read here; a file of one phase (a 3D image, a mesh) is only checked here (its header) and
+// read by its phase's task, so that a run holds the voxels of the phases running, not of all
+// of them (on 25 heart phases 5 MiB each), and a resumed phase reads nothing. Phases keep the
+// order of the inputs; a file that cannot be read is one failed phase.
+std::vector<PhaseResult> read_inputs(const RunOptions& o, Inputs& in) {
   const std::vector<fs::path> files = io::expand_inputs(o.inputs);
   struct Read {
     std::vector<io::PhaseData> phases;
+    bool deferred = false;
     std::string error;
     double seconds = 0;
   };
@@ -75,7 +87,9 @@ std::vector<PhaseResult> read_inputs(const RunOptions& o, std::vector<io::PhaseD
   tbb::parallel_for(std::size_t{0}, files.size(), [&](std::size_t i) {
     Stopwatch clock;
     try {
-      reads[i].phases = io::read_phases(files[i], o.read);
+      reads[i].deferred =
+          io::is_mesh_path(files[i]) || io::read_image_info(files[i], o.read.image).dimension < 4;
+      if (!reads[i].deferred) reads[i].phases = io::read_phases(files[i], o.read);
     } catch (const InputError& e) {
       reads[i].error = e.what();
     }
@@ -89,17 +103,33 @@ std::vector<PhaseResult> read_inputs(const RunOptions& o, std::vector<io::PhaseD
       r.index = static_cast<int>(results.size() - 1);
       r.dir = phase_dir_name(results.size() - 1);
       r.source = source;
-      data.emplace_back();
-      read_seconds.push_back(reads[i].seconds);
+      in.data.emplace_back();
+      in.deferred.emplace_back();
+      in.read_seconds.push_back(reads[i].seconds);
       return r;
     };
-    if (!reads[i].error.empty()) add(files[i].string()).error = reads[i].error;
+    if (!reads[i].error.empty()) {
+      add(files[i].string()).error = reads[i].error;
+    } else if (reads[i].deferred) {
+      add(files[i].string());
+      in.deferred.back() = files[i];
+    }
     for (io::PhaseData& p : reads[i].phases) {
       add(p.source).time = p.time;
-      data.back() = std::move(p);
+      in.data.back() = std::move(p);
     }
   }
   return results;
+}
+
+// A deferred phase's file, read in its task. Throws InputError.
+io::PhaseData read_deferred(const fs::path& file, const io::PhaseReadParams& params) {
+  std::vector<io::PhaseData> phases = io::read_phases(file, params);
+  if (phases.size() != 1)
+    throw InputError(file.string() + ": holds " + std::to_string(phases.size()) +
+                     " phases now, but held one when the run started: was it replaced? Run "
+                     "again on files that do not change during the run");
+  return std::move(phases.front());
 }
 
 void run(const RunOptions& o, int& exit_code) {
@@ -110,9 +140,8 @@ void run(const RunOptions& o, int& exit_code) {
   RunParams params = o.params;
   if (!o.targets_file.empty()) params.targets = read_targets(o.targets_file);
   const fs::path outdir(o.outdir);
-  std::vector<io::PhaseData> data;
-  std::vector<double> read_seconds;
-  std::vector<PhaseResult> results = read_inputs(o, data, read_seconds);
+  Inputs inputs;
+  std::vector<PhaseResult> results = read_inputs(o, inputs);
   // Phases in parallel keep every thread busy; ITK's own pool on top of them would only
   // oversubscribe the cores (measured: 3 % slower on 10 heart phases with 2 threads).
   io::set_itk_threads(results.size() >= static_cast<std::size_t>(threads) ? 1 : threads);
@@ -190,11 +219,21 @@ void run(const RunOptions& o, int& exit_code) {
         reused = false;  // an unreadable earlier output: the phase is computed again
       }
     }
+    if (r.error.empty() && !reused && !inputs.deferred[i].empty()) {
+      progress.stage(r.index, "reading");
+      Stopwatch read_clock;
+      try {
+        inputs.data[i] = read_deferred(inputs.deferred[i], o.read);
+      } catch (const InputError& e) {
+        r.error = e.what();
+      }
+      inputs.read_seconds[i] = read_clock.seconds();
+    }
     if (r.error.empty()) {
       if (!reused) {
         try {
           process_phase(
-              std::move(data[i]), params, read_seconds[i], outdir / r.dir,
+              std::move(inputs.data[i]), params, inputs.read_seconds[i], outdir / r.dir,
               [&](const char* stage) { progress.stage(r.index, stage); }, r);
         } catch (const OutputError&) {
           throw;  // the output folder is unusable: nothing else can succeed either

@@ -227,5 +227,30 @@ TEST(Cli, RunReportsAFailedPhaseAndFinishesTheOthers) {
   EXPECT_EQ(io::inspect_pvd(out / "series.pvd").times, (std::vector<double>{0, 2}));
 }
 
+// A file whose header reads but whose voxels are cut short fails when its phase reads it
+// (single-phase files are read by their phase's task), with the reason, and the others run.
+TEST(Cli, RunReportsAPhaseWhoseVoxelsAreCutShort) {
+  TempDir dir;
+  for (const char* name : {"p_1.nii.gz", "p_2.nii.gz", "p_3.nii.gz"})
+    ASSERT_EQ(run_cli("phantom --size 12,9,6 --spacing 0.6,0.6,1.2 -o " +
+                      quote((dir / "in" / name).string()))
+                  .exit_code,
+              0);
+  const auto cut = dir / "in" / "p_2.nii.gz";
+  std::filesystem::resize_file(cut, std::filesystem::file_size(cut) - 200);
+  const auto out = dir / "out";
+  const auto r = run_cli("run " + quote((dir / "in").string()) + " -o " + quote(out.string()) +
+                         " --quiet -j 2");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const auto summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["failed"], 1);
+  EXPECT_EQ(summary["phases"][0]["ok"], true);
+  EXPECT_EQ(summary["phases"][2]["ok"], true);
+  const std::string error = summary["phases"][1]["error"].get<std::string>();
+  EXPECT_NE(error.find("p_2.nii.gz"), std::string::npos) << error;
+  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(out / "phase_001"));
+}
+
 }  // namespace
 }  // namespace rvmedial

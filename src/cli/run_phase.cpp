@@ -7,6 +7,8 @@
 #include "io/report.hpp"
 #include "io/vtp_edit.hpp"
 #include "medial/reconstruction.hpp"
+
+#include <memory>
 #include "voronoi/voronoi.hpp"
 
 namespace rvmedial::cli {
@@ -113,11 +115,18 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   const TriangleMesh& mesh = out.surface.mesh;
   on_stage("medial");
   Stopwatch medial_clock;
-  const InnerVoronoi vor = with_context(source, [&] { return voronoi(mesh); });
-  const MedialComplex ma = with_context(source, [&] { return medial(vor, mesh, params.medial); });
+  // The diagram and the unpruned medial axis are freed once the scaffold is made (only their
+  // figures are reported), so that the later stages reuse their memory.
+  auto vor = std::make_unique<InnerVoronoi>(with_context(source, [&] { return voronoi(mesh); }));
+  auto ma = std::make_unique<MedialComplex>(
+      with_context(source, [&] { return medial(*vor, mesh, params.medial); }));
   const double t_voronoi_medial = medial_clock.seconds();
+  const VoronoiStats vor_stats = vor->stats;
+  vor.reset();
   on_stage("scaffold");
-  out.scaffold = with_context(source, [&] { return scaffold(ma, mesh, params.scaffold); });
+  out.scaffold = with_context(source, [&] { return scaffold(*ma, mesh, params.scaffold); });
+  const int unpruned_vertices = ma->vertex_count(), unpruned_faces = ma->face_count();
+  ma.reset();
   on_stage("curvature");
   out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
   on_stage("partition");
@@ -148,9 +157,9 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
                                {"mean_abs_per_mm2", out.field.sheet_mean_abs[k]}});
   nlohmann::json medial_json =
       io::medial_report(out.scaffold.complex,
-                        topology(out.scaffold.complex, &out.scaffold.face_edges), rec, vor.stats);
+                        topology(out.scaffold.complex, &out.scaffold.face_edges), rec, vor_stats);
   out.scaffold.face_edges = {};  // its last use: free it while the phase waits to be tracked
-  medial_json["before_pruning"] = {{"vertices", ma.vertex_count()}, {"faces", ma.face_count()}};
+  medial_json["before_pruning"] = {{"vertices", unpruned_vertices}, {"faces", unpruned_faces}};
   out.report = {
       {"version", RVMEDIAL_VERSION},
       {"input", {{"source", source}, {"kind", kind}}},
@@ -178,8 +187,8 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
       {"timings_s",
        {{"read", read_seconds},
         {"surface", t_surface},
-        {"delaunay", vor.stats.delaunay_seconds},
-        {"medial", t_voronoi_medial - vor.stats.delaunay_seconds},
+        {"delaunay", vor_stats.delaunay_seconds},
+        {"medial", t_voronoi_medial - vor_stats.delaunay_seconds},
         {"scaffold", out.scaffold.stats.seconds},
         {"curvature", out.field.seconds},
         {"partition", out.partition.seconds},

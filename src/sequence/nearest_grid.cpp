@@ -40,12 +40,14 @@ NearestGrid::NearestGrid(const RowMatrix3d& points) {
   std::partial_sum(start_.begin(), start_.end(), start_.begin());
   std::vector<int> fill(start_.begin(), start_.end() - 1);
   index_.resize(static_cast<std::size_t>(n));
-  xyz_.resize(3 * static_cast<std::size_t>(n));
+  for (std::vector<double>* axis : {&x_, &y_, &z_}) axis->resize(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {  // in index order: each cube's entries ascend
     const auto e = static_cast<std::size_t>(
         fill[static_cast<std::size_t>(cube_of[static_cast<std::size_t>(i)])]++);
     index_[e] = static_cast<int>(i);
-    for (int k = 0; k < 3; ++k) xyz_[3 * e + static_cast<std::size_t>(k)] = points(i, k);
+    x_[e] = points(i, 0);
+    y_[e] = points(i, 1);
+    z_[e] = points(i, 2);
   }
 }
 
@@ -59,19 +61,29 @@ int NearestGrid::nearest(const Eigen::RowVector3d& q, double max_distance) const
   if (index_.empty()) return -1;
   double best = max_distance * max_distance;
   int found = -1;
+  // A cube's squared distances over packets into a buffer, its nearest as their minimum
+  // (exact in any order), and the first entry that near: the lowest index, as the entries
+  // ascend. Against one comparison per entry as it is computed: match_samples of two heart
+  // phases 16.5 -> 11.1 ms (one thread), the same matches.
+  thread_local std::vector<double> buffer;
   auto scan = [&](int x, int y, int z) {
     const int c = cube(x, y, z);
-    for (int e = start_[static_cast<std::size_t>(c)]; e < start_[static_cast<std::size_t>(c) + 1];
-         ++e) {
-      const double* p = &xyz_[3 * static_cast<std::size_t>(e)];
-      const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
-      const double d = dx * dx + dy * dy + dz * dz;
-      const int i = index_[static_cast<std::size_t>(e)];
-      if (d < best || (d == best && (found < 0 || i < found))) {
-        best = d;
-        found = i;
-      }
-    }
+    const int first = start_[static_cast<std::size_t>(c)];
+    const int n = start_[static_cast<std::size_t>(c) + 1] - first;
+    if (n == 0) return;
+    using Column = Eigen::Map<const Eigen::ArrayXd>;
+    const Column px(&x_[static_cast<std::size_t>(first)], n),
+        py(&y_[static_cast<std::size_t>(first)], n), pz(&z_[static_cast<std::size_t>(first)], n);
+    if (buffer.size() < static_cast<std::size_t>(n)) buffer.resize(static_cast<std::size_t>(n));
+    Eigen::Map<Eigen::ArrayXd> squared(buffer.data(), n);
+    squared = (px - q[0]).square() + (py - q[1]).square() + (pz - q[2]).square();
+    const double nearest = squared.minCoeff();
+    if (nearest > best) return;
+    int k = 0;
+    while (squared[k] != nearest) ++k;
+    const int i = index_[static_cast<std::size_t>(first + k)];
+    if (nearest < best || found < 0 || i < found) found = i;
+    best = nearest;
   };
   // The squared distance from q to cube (x, y, z): no point in it can be nearer.
   auto reach = [&](int x, int y, int z) {

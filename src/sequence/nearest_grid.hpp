@@ -9,8 +9,9 @@ namespace rvmedial {
 // The points of one phase, bucketed in cubes whose side gives about one point per cube of
 // the bounding box, rounded up to a power of two (on a surface: a few tens per occupied
 // cube). Against CGAL's kd-tree on two heart phases (30k samples each, both directions, one
-// thread): 14 instead of 24 ms, of which 1.2 instead of 7 to build; a query starts in its
-// own cube and opens only the cubes its best distance so far reaches.
+// thread): 14 instead of 24 ms (11 since a cube's distances are scanned as packets), of
+// which 1.2 instead of 7 to build; a query starts in its own cube and opens only the cubes
+// its best distance so far reaches. Coordinates are stored one array per axis, in cube order.
 class NearestGrid {
  public:
   explicit NearestGrid(const RowMatrix3d& points);
@@ -26,9 +27,9 @@ class NearestGrid {
   double h_ = 1, inverse_h_ = 1;  // cube side (a power of two, mm) and its inverse
   Eigen::Vector3d lo_ = Eigen::Vector3d::Zero();
   int n_[3] = {1, 1, 1};
-  std::vector<int> start_;   // cube c holds sorted entries start_[c] .. start_[c+1]
-  std::vector<int> index_;   // per sorted entry: the point's index
-  std::vector<double> xyz_;  // per sorted entry: its coordinates, contiguous
+  std::vector<int> start_;         // cube c holds sorted entries start_[c] .. start_[c+1]
+  std::vector<int> index_;         // per sorted entry: the point's index
+  std::vector<double> x_, y_, z_;  // per sorted entry: its coordinates, one array per axis
 };
 
 }  // namespace rvmedial

@@ -91,6 +91,11 @@ TEST(NearestGrid, LimitIsInclusiveAndTiesGoToTheLowestIndex) {
   for (int i = 0; i < 729; ++i)
     centres.row(i) << (i % 9) * 2.0 + 1, (i / 9 % 9) * 2.0 + 1, (i / 81) * 2.0 + 1;
   expect_brute(shuffled, centres, 5.0);
+  // With a far point the cubes are 128 mm: the whole lattice, and so every tie, in one cube.
+  RowMatrix3d with_far(1001, 3);
+  with_far << shuffled, Eigen::RowVector3d(1000, 1000, 1000);
+  ASSERT_GE(NearestGrid(with_far).cube_mm(), 64.0);
+  expect_brute(with_far, centres, 5.0);
   // Exactly at the limit counts; just beyond does not.
   const NearestGrid grid(p);
   EXPECT_EQ(grid.nearest(Eigen::RowVector3d(0, 0, -1.5), 1.5), 0);

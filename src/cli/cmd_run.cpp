@@ -177,8 +177,13 @@ void run(const RunOptions& o, int& exit_code) {
   // Pieces and sheets label the same samples: one correspondence per pair of phases serves
   // both trackers.
   RowMatrix3d first_samples, last_samples;
+  auto closes = [&] { return params.tracking.closed_cycle && tracking.phase_of.size() >= 3; };
+  SampleMatches closing;
+  bool closed = false;  // `closing` is computed
+  double t_closing = 0;
   auto track_ready = [&](std::size_t i) {
     std::vector<std::size_t> ready;
+    bool all_tracked = false;  // by this call: the last phases' files are what is left
     std::vector<std::pair<std::vector<int>, std::vector<int>>> ids;
     // Isolated: while the tracker's own parallel loops wait, this thread must not pick up
     // another phase's task, which would come back here for the mutex it holds.
@@ -203,9 +208,21 @@ void run(const RunOptions& o, int& exit_code) {
         ready.push_back(frontier);
       }
       t_track += clock.seconds();
+      all_tracked = frontier == results.size();
     });
-    for (std::size_t k = 0; k < ready.size(); ++k)
-      finish_phase(results[ready[k]], ids[k].first, ids[k].second, outdir / results[ready[k]].dir);
+    auto finish_ready = [&] {
+      for (std::size_t k = 0; k < ready.size(); ++k)
+        finish_phase(results[ready[k]], ids[k].first, ids[k].second,
+                     outdir / results[ready[k]].dir);
+    };
+    // The cycle's closing correspondence beside the last files: nothing else is left to run.
+    if (!all_tracked || !closes() || ready.empty()) return finish_ready();
+    tbb::parallel_invoke(finish_ready, [&] {
+      Stopwatch clock;
+      closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
+      closed = true;
+      t_closing = clock.seconds();
+    });
   };
   tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t) {
     const std::size_t i = next++;
@@ -247,14 +264,13 @@ void run(const RunOptions& o, int& exit_code) {
   });
   {
     Stopwatch clock;
-    SampleMatches closing;
-    const bool closes = params.tracking.closed_cycle && tracking.phase_of.size() >= 3;
-    if (closes)
+    const bool closes_cycle = closes();
+    if (closes_cycle && !closed)  // the last phases failed: no files were left to write
       closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
     tbb::parallel_invoke(
-        [&] { tracking.pieces = piece_tracker.finish(closes ? &closing : nullptr); },
-        [&] { tracking.sheets = sheet_tracker.finish(closes ? &closing : nullptr); });
-    t_track += clock.seconds();
+        [&] { tracking.pieces = piece_tracker.finish(closes_cycle ? &closing : nullptr); },
+        [&] { tracking.sheets = sheet_tracker.finish(closes_cycle ? &closing : nullptr); });
+    t_track += clock.seconds() + t_closing;
   }
   int failed = 0;
   for (const PhaseResult& r : results) failed += !r.error.empty();

@@ -7,9 +7,9 @@
 #include "io/report.hpp"
 #include "io/vtp_edit.hpp"
 #include "medial/reconstruction.hpp"
+#include "voronoi/voronoi.hpp"
 
 #include <memory>
-#include "voronoi/voronoi.hpp"
 
 namespace rvmedial::cli {
 

@@ -9,8 +9,6 @@
 #include "medial/reconstruction.hpp"
 #include "voronoi/voronoi.hpp"
 
-#include <memory>
-
 namespace rvmedial::cli {
 
 namespace fs = std::filesystem;
@@ -117,16 +115,15 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   Stopwatch medial_clock;
   // The diagram and the unpruned medial axis are freed once the scaffold is made (only their
   // figures are reported), so that the later stages reuse their memory.
-  auto vor = std::make_unique<InnerVoronoi>(with_context(source, [&] { return voronoi(mesh); }));
-  auto ma = std::make_unique<MedialComplex>(
-      with_context(source, [&] { return medial(*vor, mesh, params.medial); }));
+  InnerVoronoi vor = with_context(source, [&] { return voronoi(mesh); });
+  MedialComplex ma = with_context(source, [&] { return medial(vor, mesh, params.medial); });
   const double t_voronoi_medial = medial_clock.seconds();
-  const VoronoiStats vor_stats = vor->stats;
-  vor.reset();
+  const VoronoiStats vor_stats = vor.stats;
+  vor = {};
   on_stage("scaffold");
-  out.scaffold = with_context(source, [&] { return scaffold(*ma, mesh, params.scaffold); });
-  const int unpruned_vertices = ma->vertex_count(), unpruned_faces = ma->face_count();
-  ma.reset();
+  out.scaffold = with_context(source, [&] { return scaffold(ma, mesh, params.scaffold); });
+  const int unpruned_vertices = ma.vertex_count(), unpruned_faces = ma.face_count();
+  ma = {};
   on_stage("curvature");
   out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
   on_stage("partition");

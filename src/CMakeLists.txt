@@ -6,7 +6,9 @@ add_library(rvmedial_lib STATIC
   core/spatial_order.cpp
   io/atomic_file.cpp
   io/image_io.cpp
+  io/header_checks.cpp
   io/mesh_io.cpp
+  io/mesh_checks.cpp
   io/inputs.cpp
   io/json_io.cpp
   io/phases.cpp
@@ -75,6 +77,7 @@ add_executable(rvmedial
   cli/run_phase.cpp
   cli/run_series.cpp
   cli/progress.cpp
+  cli/messages.cpp
   cli/common.cpp
 )
 target_link_libraries(rvmedial PRIVATE rvmedial_lib CLI11::CLI11)

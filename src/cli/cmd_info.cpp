@@ -36,7 +36,13 @@ nlohmann::json image_info(const std::filesystem::path& path, const io::PhaseRead
   nlohmann::json per_phase = nlohmann::json::array();
   for (const auto& img : phases) {
     nlohmann::json labels = nlohmann::json::array();
-    for (const auto& [label, n] : io::label_histogram(img)) {
+    // The phases come cropped to their labels: the background is what the header's grid
+    // holds beyond the labelled voxels.
+    std::map<int, std::size_t> counts = io::label_histogram(img);
+    std::size_t labelled = 0;
+    for (const auto& [label, n] : counts) labelled += label != 0 ? n : 0;
+    counts[0] = info.size[0] * info.size[1] * info.size[2] - labelled;
+    for (const auto& [label, n] : counts) {
       nlohmann::json l{{"label", label}, {"voxels", n}, {"volume_ml", n * voxel_ml}};
       if (info.segment_names.count(label)) l["name"] = info.segment_names.at(label);
       labels.push_back(l);

@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include "cli/common.hpp"
+#include "cli/messages.hpp"
 #include "cli/progress.hpp"
 #include "cli/run_phase.hpp"
 #include "cli/run_series.hpp"
@@ -33,8 +34,11 @@ std::string phase_dir_name(std::size_t index) {
   return buf;
 }
 
+// The phase's line, then its notes (what the surface stage did to the input), one a line.
 std::string done_line(const PhaseResult& r, double seconds) {
   if (!r.error.empty()) return "rvmedial: [" + r.dir + "] failed: " + r.error;
+  std::string notes;
+  for (const std::string& n : r.notes) notes += "\nrvmedial: [" + r.dir + "] note: " + n;
   const nlohmann::json& rep = r.report;
   const auto& m = rep["medial"];
   char buf[512];
@@ -49,7 +53,7 @@ std::string done_line(const PhaseResult& r, double seconds) {
       100 * m["reconstruction_error"].get<double>(), rep["scaffold"]["counts"]["sheets"].get<int>(),
       rep["scaffold"]["counts"]["seam_curves"].get<int>(), rep["partition"]["pieces"].get<int>(),
       r.resumed ? "resumed" : (std::to_string(seconds).substr(0, 4) + " s").c_str());
-  return buf;
+  return buf + notes;
 }
 
 struct RunOptions {
@@ -134,6 +138,7 @@ io::PhaseData read_deferred(const fs::path& file, const io::PhaseReadParams& par
 
 void run(const RunOptions& o, int& exit_code) {
   Stopwatch total;
+  validate(o.params.surface);  // before any input is read: a bad option is exit code 2
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control control(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
@@ -254,8 +259,19 @@ void run(const RunOptions& o, int& exit_code) {
               [&](const char* stage) { progress.stage(r.index, stage); }, r);
         } catch (const OutputError&) {
           throw;  // the output folder is unusable: nothing else can succeed either
+        } catch (const ParameterError& e) {
+          r.error = e.what();
+          r.parameter_error = true;
         } catch (const Error& e) {
           r.error = e.what();
+        } catch (const std::bad_alloc&) {
+          r.error = r.source +
+                    ": out of memory in this phase (run with fewer --threads, or "
+                    "on coarser voxels)";
+        } catch (const std::exception& e) {
+          // A fault of ours, not of the input: the phase fails with it and the others go on.
+          r.error =
+              r.source + ": internal error: " + e.what() + " (please report this with the input)";
         }
       }
     }
@@ -274,22 +290,34 @@ void run(const RunOptions& o, int& exit_code) {
   }
   int failed = 0;
   for (const PhaseResult& r : results) failed += !r.error.empty();
-  write_series(results, tracking, params.tracking,
-               {{"version", RVMEDIAL_VERSION},
-                {"stale_phase_folders", stale},
-                {"threads", threads},
-                {"tracking_seconds", t_track},
-                {"seconds", total.seconds()}},
-               outdir);
+  const int untracked = write_series(results, tracking, params.tracking,
+                                     {{"version", RVMEDIAL_VERSION},
+                                      {"stale_phase_folders", stale},
+                                      {"threads", threads},
+                                      {"tracking_seconds", t_track},
+                                      {"seconds", total.seconds()}},
+                                     outdir);
   progress.finish();
-  if (!o.quiet)
-    std::fprintf(stderr,
+  if (!o.quiet && untracked > 0)
+    std::fprintf(user_stderr(),
+                 "rvmedial: note: %d piece(s) own no surface region (a few faces each) and are "
+                 "not tracked; pieces.csv lists them with id -1\n",
+                 untracked);
+  if (!o.quiet && failed == static_cast<int>(results.size()))
+    std::fprintf(user_stderr(),
+                 "rvmedial: no phase succeeded: only summary.json and phases.csv (with each "
+                 "phase's reason) were written to %s\n",
+                 outdir.string().c_str());
+  else if (!o.quiet)
+    std::fprintf(user_stderr(),
                  "rvmedial: %zu of %zu phases done in %.1f s (%d threads); %d tracked pieces, "
                  "%zu events; outputs in %s\n",
                  results.size() - static_cast<std::size_t>(failed), results.size(), total.seconds(),
                  threads, tracking.pieces.ids, tracking.pieces.events.size(),
                  outdir.string().c_str());
-  exit_code = failed ? kInputError : kOk;
+  bool parameter_error = false;
+  for (const PhaseResult& r : results) parameter_error |= r.parameter_error;
+  exit_code = parameter_error ? kUsageError : failed ? kInputError : kOk;
 }
 
 }  // namespace

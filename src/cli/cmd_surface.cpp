@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "cli/messages.hpp"
 #include "core/error.hpp"
 #include "core/mesh_measures.hpp"
 #include "io/report.hpp"
@@ -30,6 +31,7 @@ void register_surface(CLI::App& app, int& exit_code) {
   add_read_options(*cmd, opts->read);
   cmd->callback([opts, &exit_code] {
     Stopwatch clock;
+    validate(opts->surface);  // before any input is read: a bad option is exit code 2
     auto phases = io::read_phases(opts->input, opts->read);
     if (opts->phase >= static_cast<int>(phases.size()))
       throw ParameterError(opts->input + ": --phase " + std::to_string(opts->phase) +
@@ -43,7 +45,7 @@ void register_surface(CLI::App& app, int& exit_code) {
       j["seconds"] = clock.seconds();
       std::cout << j.dump(2) << '\n';
     } else {
-      for (const auto& note : s.notes) std::cerr << "rvmedial: note: " << note << '\n';
+      for (const auto& note : s.notes) user_err() << "rvmedial: note: " << note << '\n';
       std::printf(
           "%s: %d samples, %d triangles, %.2f ml, %.0f mm2, bbox diagonal %.1f mm (%.2f s)\n",
           opts->output.c_str(), m.vertices, m.triangles, m.volume_ml(), m.area_mm2,

@@ -85,13 +85,34 @@ void write_surface(const Surface& s, const std::filesystem::path& path,
   io::write_vtp(content, path);
 }
 
+namespace {
+
+// The kind written for a curve: scaffold.vtp's cell kinds follow PointKind (rim 1, seam 2,
+// A1A3 3, A1^4 4; cuts 5), not EdgeKind, whose seam is 3.
+double curve_kind(EdgeKind k) {
+  return static_cast<double>(k == EdgeKind::Seam ? PointKind::Seam : PointKind::Rim);
+}
+
+}  // namespace
+
 void write_medial(const Scaffold& s, const CurvatureField& field, const Partition* partition,
                   const std::filesystem::path& path, const std::vector<int>* tracked) {
   const MedialComplex& c = s.complex;
   const std::vector<int>& triangle_face = field.triangle_face;
+  // The points are the ball centres, so that the file's (centre, radius) pairs are the medial
+  // axis transform itself (each ball touches the samples it was built from); the smoothed
+  // positions the curvature was measured on are a point array. Cells: isolated vertices
+  // (vertex cells), bare edges (lines), then the polygons' triangles, so that the file alone
+  // has the reported Euler characteristic and components.
+  TriangleMesh mesh;
+  mesh.vertices = c.vertices;
+  mesh.triangles = field.mesh.triangles;
   io::PolyDataContent content;
-  content.mesh = &field.mesh;
-  std::vector<double> kind, sheet, cell_sheet;
+  content.mesh = &mesh;
+  content.verts = c.isolated_vertices;
+  for (const auto& e : c.bare_edges) content.lines.push_back({e[0], e[1]});
+  const std::size_t extra_cells = content.verts.size() + content.lines.size();
+  std::vector<double> kind, sheet, cell_sheet(extra_cells, -1.0);
   for (int v = 0; v < c.vertex_count(); ++v) {
     kind.push_back(static_cast<double>(s.vertex_kind[static_cast<std::size_t>(v)]));
     sheet.push_back(s.vertex_sheet(v));
@@ -101,8 +122,14 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
   content.point_data.push_back({"kind", kind, 1, true});
   content.point_data.push_back({"sheet", sheet, 1, true});
   content.point_data.push_back({"gaussian_curvature", field.gaussian, 1, false});
+  content.point_data.push_back(
+      {"smoothed_position",
+       std::vector<double>(field.mesh.vertices.data(),
+                           field.mesh.vertices.data() + field.mesh.vertices.size()),
+       3, false});
   if (partition) {
-    std::vector<double> vertex_piece(static_cast<std::size_t>(c.vertex_count()), -1), cell_piece;
+    std::vector<double> vertex_piece(static_cast<std::size_t>(c.vertex_count()), -1),
+        cell_piece(extra_cells, -1.0);
     for (int f = c.face_count() - 1; f >= 0; --f)  // the first face's piece wins
       for (int k = c.face_offsets[static_cast<std::size_t>(f)];
            k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k)
@@ -124,15 +151,16 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
       content.cell_data.push_back({"tracked_piece", map(cell_piece), 1, true});
     }
   }
-  content.cell_data.push_back(
-      {"face", std::vector<double>(triangle_face.begin(), triangle_face.end()), 1, true});
+  std::vector<double> cell_face(extra_cells, -1.0);
+  cell_face.insert(cell_face.end(), triangle_face.begin(), triangle_face.end());
+  content.cell_data.push_back({"face", cell_face, 1, true});
   content.cell_data.push_back({"sheet", cell_sheet, 1, true});
   io::write_vtp(content, path);
 }
 
 void write_scaffold(const Scaffold& s, const Partition* partition,
-                    const std::filesystem::path& path, const RowMatrix3d* positions) {
-  const RowMatrix3d& at = positions ? *positions : s.complex.vertices;
+                    const std::filesystem::path& path) {
+  const RowMatrix3d& at = s.complex.vertices;
   io::PolyDataContent content;
   std::vector<double> kind, curve, point, cut;
   for (std::size_t p = 0; p < s.points.size(); ++p) {
@@ -146,7 +174,7 @@ void write_scaffold(const Scaffold& s, const Partition* partition,
     std::vector<int> line = s.curves[k].vertices;
     if (s.curves[k].closed) line.push_back(line.front());
     content.lines.push_back(std::move(line));
-    kind.push_back(static_cast<double>(s.curves[k].kind));
+    kind.push_back(curve_kind(s.curves[k].kind));
     curve.push_back(static_cast<double>(k));
     point.push_back(-1);
     cut.push_back(-1);

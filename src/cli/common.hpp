@@ -36,23 +36,25 @@ Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p);
 void write_surface(const Surface& s, const std::filesystem::path& path,
                    std::vector<io::NamedArray> point_data = {});
 
-// medial.vtp: the pruned medial axis's polygons as triangles, at the smoothed positions;
-// point data radius (mm), kind (0 interior, 1 rim, 2 seam, 3 A1A3, 4 A1^4), sheet (one of
-// the vertex's sheets, -1 none), gaussian_curvature (1/mm^2); cell data face (polygon) and
-// sheet.
+// medial.vtp: the pruned medial axis at its ball centres (the medial axis transform: each
+// point with its `radius` touches the surface samples it was built from). Cells: isolated
+// vertices as vertex cells, bare edges as lines, the polygons as triangles, so that the file
+// alone has the reported Euler characteristic and components. Point data radius (mm), kind
+// (0 interior, 1 rim, 2 seam, 3 A1A3, 4 A1^4), sheet (one of the vertex's sheets, -1 none),
+// gaussian_curvature (1/mm^2, measured at the smoothed positions), smoothed_position (mm, 3
+// components); cell data face (polygon, -1 on vertex and line cells) and sheet (-1 there).
 // With a partition: point data piece (one of the vertex's pieces, -1 none), cell data piece;
 // with `tracked` (tracked id per piece) also tracked_piece, point and cell data.
 void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* partition,
                   const std::filesystem::path& path, const std::vector<int>* tracked = nullptr);
 
-// scaffold.vtp: the junction points as vertex cells (kind 3 or 4, point id), then the rim
-// and seam curves as polylines (kind 1 or 2, curve id), over the medial-axis vertices they use
-// (point data vertex: the index in medial.vtp; radius).
-// With a partition, its cuts follow as polylines of kind 5 (curve -1, cut id in `cut`).
-// `positions`: where to draw the vertices (run: the smoothed ones, as in medial.vtp; rims,
-// seams and junctions do not move in smoothing, cuts do); default the scaffold's own.
+// scaffold.vtp: the junction points as vertex cells (kind 3 A1A3 or 4 A1^4, point id), then
+// the rim and seam curves as polylines (kind 1 rim or 2 seam, curve id), over the medial-axis
+// vertices they use, at their ball centres as in medial.vtp (point data vertex: the index in
+// medial.vtp; radius). With a partition, its cuts follow as polylines of kind 5 (curve -1,
+// cut id in `cut`).
 void write_scaffold(const Scaffold& s, const Partition* partition,
-                    const std::filesystem::path& path, const RowMatrix3d* positions = nullptr);
+                    const std::filesystem::path& path);
 
 // Manual targets for the partition, from a JSON file: {"targets": [{"phase": N (optional:
 // every phase), "source": [x, y, z], "target": [x, y, z]}, ...]}, mm (LPS).

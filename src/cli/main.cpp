@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
+#include "cli/messages.hpp"
 #include "core/allocator.hpp"
 #include "core/error.hpp"
 #include "io/image_io.hpp"
@@ -9,6 +10,7 @@
 
 int main(int argc, char** argv) {
   using namespace rvmedial;
+  cli::claim_stderr();
   keep_freed_memory();
   huge_pages_for_heap();
   // Library diagnostics become exceptions with messages of our own; no VTK pop-up output.
@@ -27,20 +29,20 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
+    const int code = app.exit(e, std::cout, cli::user_err());
     return code == 0 ? cli::kOk : cli::kUsageError;
   } catch (const InputError& e) {
-    std::cerr << "rvmedial: error: " << e.what() << '\n';
+    cli::user_err() << "rvmedial: error: " << e.what() << '\n';
     return cli::kInputError;
   } catch (const ParameterError& e) {
-    std::cerr << "rvmedial: error: " << e.what() << '\n';
+    cli::user_err() << "rvmedial: error: " << e.what() << '\n';
     return cli::kUsageError;
   } catch (const OutputError& e) {
-    std::cerr << "rvmedial: error: " << e.what() << '\n';
+    cli::user_err() << "rvmedial: error: " << e.what() << '\n';
     return cli::kOutputError;
   } catch (const std::exception& e) {
-    std::cerr << "rvmedial: internal error: " << e.what()
-              << " (please report this with the input)\n";
+    cli::user_err() << "rvmedial: internal error: " << e.what()
+                    << " (please report this with the input)\n";
     return cli::kInternalError;
   }
   return exit_code;

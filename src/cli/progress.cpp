@@ -4,16 +4,18 @@
 
 #include <cstdio>
 
+#include "cli/messages.hpp"
+
 namespace rvmedial::cli {
 
 Progress::Progress(int phases, bool quiet)
     : phases_(phases),
       quiet_(quiet),
-      tty_(isatty(STDERR_FILENO) != 0),
+      tty_(isatty(fileno(user_stderr())) != 0),
       running_(static_cast<std::size_t>(phases)) {}
 
 void Progress::clear() {
-  if (tty_) std::fputs("\r\033[K", stderr);
+  if (tty_) std::fputs("\r\033[K", user_stderr());
 }
 
 void Progress::draw() {
@@ -29,8 +31,8 @@ void Progress::draw() {
       std::snprintf(name, sizeof name, " | phase_%03zu: ", p);
       line += name + running_[p];
     }
-  std::fputs(line.substr(0, 200).c_str(), stderr);
-  std::fflush(stderr);
+  std::fputs(line.substr(0, 200).c_str(), user_stderr());
+  std::fflush(user_stderr());
 }
 
 void Progress::stage(int phase, const std::string& name) {
@@ -46,7 +48,7 @@ void Progress::done(int phase, const std::string& line) {
   running_[static_cast<std::size_t>(phase)].clear();
   ++finished_;
   clear();
-  std::fprintf(stderr, "%s\n", line.c_str());
+  std::fprintf(user_stderr(), "%s\n", line.c_str());
   draw();
 }
 
@@ -54,7 +56,7 @@ void Progress::message(const std::string& line) {
   if (quiet_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   clear();
-  std::fprintf(stderr, "%s\n", line.c_str());
+  std::fprintf(user_stderr(), "%s\n", line.c_str());
   draw();
 }
 
@@ -62,7 +64,7 @@ void Progress::finish() {
   if (quiet_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   clear();
-  std::fflush(stderr);
+  std::fflush(user_stderr());
 }
 
 }  // namespace rvmedial::cli

@@ -109,6 +109,7 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   Stopwatch clock;
   out.surface = surface_of(phase, params.surface);
   phase.data = TriangleMesh{};  // the input is no longer needed; free it early
+  out.notes = out.surface.notes;
   const double t_surface = clock.seconds();
   const TriangleMesh& mesh = out.surface.mesh;
   on_stage("medial");
@@ -195,7 +196,7 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   if (!std::isnan(out.time)) out.report["time"] = out.time;
   out.report["scaffold"]["counts"]["pieces"] = out.partition.pieces.size();  // as scaffold.json
   on_stage("writing");
-  write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp", &out.field.mesh.vertices);
+  write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp");
   io::write_json(io::scaffold_graph(out.scaffold, &out.partition), dir / "scaffold.json");
 }
 
@@ -225,6 +226,9 @@ bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResu
   }
   set_labels(out, surface.mesh, vertex_areas(surface.mesh), sample_piece,
              report["scaffold"]["counts"]["sheets"].get<int>());
+  out.notes.clear();
+  for (const auto& n : report["surface"].value("notes", nlohmann::json::array()))
+    if (n.is_string()) out.notes.push_back(n.get<std::string>());
   out.report = std::move(report);
   out.resumed = true;
   return true;

@@ -45,7 +45,9 @@ struct PhaseResult {
   std::string dir, source;
   double time = std::numeric_limits<double>::quiet_NaN();  // as the input states it
   std::string error;                                       // empty on success
-  bool resumed = false;  // loaded from an earlier run's complete outputs
+  bool parameter_error = false;    // the failure is the parameters' (exit code 2), not the input's
+  std::vector<std::string> notes;  // what the surface stage did to the input, for the user
+  bool resumed = false;            // loaded from an earlier run's complete outputs
   nlohmann::json report;
   std::vector<PieceFigures> pieces;
   PhaseLabels piece_labels, sheet_labels;  // what the tracker needs

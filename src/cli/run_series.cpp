@@ -60,8 +60,11 @@ nlohmann::json events_json(const Tracking& t) {
   return out;
 }
 
-void write_series(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
-                  const TrackParams& params, const nlohmann::json& extra, const fs::path& outdir) {
+namespace {
+
+int write_tracked(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
+                  const TrackParams& params, const fs::path& outdir) {
+  int untracked = 0;
   // tracking.json: every tracked piece with its figures per phase, then the events.
   nlohmann::json pieces = nlohmann::json::array();
   for (int id = 0; id < tr.pieces.ids; ++id)
@@ -77,9 +80,15 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
     const PhaseResult& r = results[static_cast<std::size_t>(tr.phase_of[t])];
     for (std::size_t k = 0; k < r.pieces.size(); ++k) {
       const int id = tr.pieces.id[t][k];
-      if (id < 0) continue;
       const PieceFigures& f = r.pieces[k];
       const int sheet_id = f.sheet >= 0 ? tr.sheets.id[t][static_cast<std::size_t>(f.sheet)] : -1;
+      if (id < 0) {  // no surface region, so not tracked: listed in pieces.csv with id -1
+        ++untracked;
+        piece_rows.push_back({"-1", std::to_string(r.index), std::to_string(k),
+                              std::to_string(f.sheet), std::to_string(sheet_id), number(f.area_mm2),
+                              number(f.mean_radius_mm), number(f.surface_area_mm2)});
+        continue;
+      }
       nlohmann::json& p = pieces[static_cast<std::size_t>(id)];
       p["phases"].push_back(r.index);
       p["piece"].push_back(k);
@@ -138,7 +147,11 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
       entries.push_back({time, part++, name, r.dir + "/" + name + ".vtp"});
   }
   io::write_pvd(entries, outdir / "series.pvd");
+  return untracked;
+}
 
+void write_tables(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
+                  const nlohmann::json& extra, const fs::path& outdir) {
   // summary.json and phases.csv: one entry per phase, failed ones with their reason.
   nlohmann::json summary = extra;
   summary["phases"] = nlohmann::json::array();
@@ -178,6 +191,26 @@ void write_series(const std::vector<PhaseResult>& results, const SeriesTracking&
     header.push_back(k);
   for (const char* k : kTimings) header.push_back(std::string("t_") + k + "_s");
   io::write_csv(header, rows, outdir / "phases.csv");
+}
+
+}  // namespace
+
+int write_series(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
+                 const TrackParams& params, const nlohmann::json& extra, const fs::path& outdir) {
+  int untracked = 0;
+  if (tr.phase_of.empty()) {
+    // No phase succeeded: nothing to track or show. Only summary.json and phases.csv (with
+    // every phase's reason) are written; series files of an earlier run would describe
+    // phases this run does not have, so they go.
+    for (const char* name : {"series.pvd", "tracking.json", "pieces.csv"}) {
+      std::error_code ec;
+      fs::remove(outdir / name, ec);
+    }
+  } else {
+    untracked = write_tracked(results, tr, params, outdir);
+  }
+  write_tables(results, tr, extra, outdir);
+  return untracked;
 }
 
 }  // namespace rvmedial::cli

@@ -15,10 +15,13 @@ struct SeriesTracking {
   Tracking pieces, sheets;
 };
 
-// `extra` goes into summary.json as it is (threads, seconds...).
-void write_series(const std::vector<PhaseResult>& results, const SeriesTracking& tracking,
-                  const TrackParams& params, const nlohmann::json& extra,
-                  const std::filesystem::path& outdir);
+// `extra` goes into summary.json as it is (threads, seconds...). With no phase tracked (all
+// failed) only summary.json and phases.csv are written, and an earlier run's series.pvd,
+// tracking.json and pieces.csv are removed. Returns the number of pieces (over all phases)
+// that own no surface region and so have no tracked id (pieces.csv lists them with id -1).
+int write_series(const std::vector<PhaseResult>& results, const SeriesTracking& tracking,
+                 const TrackParams& params, const nlohmann::json& extra,
+                 const std::filesystem::path& outdir);
 
 nlohmann::json events_json(const Tracking& t);
 

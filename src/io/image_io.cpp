@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/itk_bridge.hpp"
 #include "io/atomic_file.hpp"
+#include "io/header_checks.hpp"
 
 namespace rvmedial::io {
 
@@ -85,9 +86,21 @@ void check_gzip_complete(const fs::path& path) {
                      (msg.empty() ? "unexpected end of file" : msg) + "); copy or export it again");
 }
 
+// An ITK exception's text for our message: without its "ITK ERROR: Class(0x55...): " prefix
+// (an address means nothing to a user) and on one line.
+std::string itk_text(const itk::ExceptionObject& e) {
+  std::string t = e.GetDescription();
+  static const std::regex prefix("ITK ERROR: [A-Za-z0-9_:]+\\(0x[0-9a-fA-F]+\\): ");
+  t = std::regex_replace(t, prefix, "");
+  std::replace(t.begin(), t.end(), '\n', ' ');
+  while (!t.empty() && (t.back() == ' ' || t.back() == '.')) t.pop_back();
+  return t;
+}
+
 itk::ImageIOBase::Pointer open_image_io(const fs::path& path) {
   if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
   if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not an image file");
+  checks::check_nifti_header(path, false);
   auto create = [&] {
     std::shared_lock lock(factories);
     return itk::ImageIOFactory::CreateImageIO(path.string().c_str(),
@@ -106,7 +119,7 @@ itk::ImageIOBase::Pointer open_image_io(const fs::path& path) {
   try {
     imageio->ReadImageInformation();
   } catch (const itk::ExceptionObject& e) {
-    throw InputError(path.string() + ": unreadable image header (" + e.GetDescription() + ")");
+    throw InputError(path.string() + ": unreadable image header (" + itk_text(e) + ")");
   }
   return imageio;
 }
@@ -138,38 +151,82 @@ auto read_itk(const fs::path& path, itk::ImageIOBase* io) {
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path.string() +
                      ": cannot read the voxels, the file may be truncated or corrupt (" +
-                     e.GetDescription() + ")");
+                     itk_text(e) + ")");
   }
   return typename Image::Pointer(reader->GetOutput());
 }
 
-// Converts one time point (or the only one) of a vector image to a LabelImage.
+// A voxel's label from its components (Slicer layers: the first non-zero one). Integer pixels
+// of up to 16 bits are labels as they stand; others are checked to be integers.
+template <typename Pixel>
+std::int32_t label_of(const fs::path& path, const Pixel* px, unsigned comps) {
+  std::int32_t label = 0;
+  for (unsigned c = 0; c < comps && label == 0; ++c) {
+    const Pixel raw = px[c];
+    if constexpr (std::is_integral_v<Pixel> && sizeof(Pixel) <= 2) {
+      label = static_cast<std::int32_t>(raw);
+    } else {
+      const double v = static_cast<double>(raw);
+      if (!std::isfinite(v) || v != std::round(v) || std::abs(v) > 2e9)
+        throw InputError(path.string() + ": voxel values are not integer labels (found " +
+                         std::to_string(v) + "); threshold the image into a label map first");
+      label = static_cast<std::int32_t>(v);
+    }
+  }
+  return label;
+}
+
+// Converts one time point (or the only one) of a vector image to a LabelImage, cropped to the
+// box of its non-zero voxels plus one voxel of background on each side (clamped to the
+// image): what lies beyond is background, which the surface stage pads back as its margin
+// needs, so the result is the same while a large, mostly empty volume costs only the box.
+// (A volume without any label gives one background voxel: the surface stage says "empty".)
 template <typename Pixel, unsigned Dim>
 LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim>& img,
                          std::size_t t) {
-  LabelImage out;
-  static_cast<GridGeometry&>(out) = detail::geometry_of(img);
-  const std::size_t n = out.voxel_count();
+  LabelImage full;
+  static_cast<GridGeometry&>(full) = detail::geometry_of(img);
+  const std::size_t n = full.voxel_count();
   const unsigned comps = img.GetNumberOfComponentsPerPixel();
   const Pixel* buf = img.GetBufferPointer() + t * n * comps;
-  out.voxels.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t label = 0;
-    for (unsigned c = 0; c < comps && label == 0; ++c) {
-      const Pixel raw = buf[i * comps + c];
-      // Integer pixels of up to 16 bits are labels as they stand; others are checked.
-      if constexpr (std::is_integral_v<Pixel> && sizeof(Pixel) <= 2) {
-        label = static_cast<std::int32_t>(raw);
-      } else {
-        const double v = static_cast<double>(raw);
-        if (!std::isfinite(v) || v != std::round(v) || std::abs(v) > 2e9)
-          throw InputError(path.string() + ": voxel values are not integer labels (found " +
-                           std::to_string(v) + "); threshold the image into a label map first");
-        label = static_cast<std::int32_t>(v);
-      }
+  const std::size_t nx = static_cast<std::size_t>(full.size[0]),
+                    ny = static_cast<std::size_t>(full.size[1]);
+  int lo[3] = {full.size[0], full.size[1], full.size[2]}, hi[3] = {-1, -1, -1};
+  for (int k = 0; k < full.size[2]; ++k)
+    for (int j = 0; j < full.size[1]; ++j) {
+      const Pixel* row =
+          buf + (static_cast<std::size_t>(k) * ny + static_cast<std::size_t>(j)) * nx * comps;
+      int first = -1, last = -1;
+      for (std::size_t i = 0; i < nx * comps; ++i)
+        if (row[i] != Pixel(0) || row[i] != row[i]) {  // NaN counts: it is checked below
+          if (first < 0) first = static_cast<int>(i / comps);
+          last = static_cast<int>(i / comps);
+        }
+      if (first < 0) continue;
+      lo[0] = std::min(lo[0], first);
+      hi[0] = std::max(hi[0], last);
+      lo[1] = std::min(lo[1], j);
+      hi[1] = std::max(hi[1], j);
+      lo[2] = std::min(lo[2], k);
+      hi[2] = std::max(hi[2], k);
     }
-    out.voxels[i] = label;
-  }
+  if (hi[0] < 0)
+    lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0;  // no label: one voxel
+  else
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(0, lo[a] - 1);
+      hi[a] = std::min(full.size[static_cast<std::size_t>(a)] - 1, hi[a] + 1);
+    }
+  LabelImage out;
+  static_cast<GridGeometry&>(out) = full;
+  for (int a = 0; a < 3; ++a) out.size[static_cast<std::size_t>(a)] = hi[a] - lo[a] + 1;
+  out.origin = full.point(lo[0], lo[1], lo[2]);
+  out.voxels.resize(out.voxel_count());
+  std::size_t o = 0;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i)
+        out.voxels[o++] = label_of(path, buf + full.index(i, j, k) * comps, comps);
   return out;
 }
 
@@ -230,6 +287,10 @@ ImageInfo read_image_info(const fs::path& path, const ImageReadParams& params) {
   if (!std::all_of(info.spacing.begin(), info.spacing.end(),
                    [](double v) { return v > 0 && std::isfinite(v); }))
     throw InputError(path.string() + ": voxel spacing must be positive and finite");
+  if (!std::all_of(info.origin.begin(), info.origin.end(),
+                   [](double v) { return std::isfinite(v); }))
+    throw InputError(path.string() + ": the image origin is not finite; fix its header");
+  checks::check_direction(path, info.direction, info.dimension);
   read_segment_names(*io, info);
   return info;
 }
@@ -237,6 +298,8 @@ ImageInfo read_image_info(const fs::path& path, const ImageReadParams& params) {
 std::vector<LabelImage> read_label_phases(const fs::path& path, const ImageReadParams& params) {
   const ImageInfo info = read_image_info(path, params);
   if (ends_with(lower(path.filename().string()), ".gz")) check_gzip_complete(path);
+  checks::check_nifti_header(path, true);
+  checks::check_metaimage_data(path);
   if (info.dimension == 2)
     throw InputError(path.string() + ": a 2D image; rvmedial needs a 3D label volume");
   auto io = open_image_io(path);
@@ -288,7 +351,7 @@ void write_label_image(const LabelImage& image, const fs::path& path) {
         std::shared_lock lock(factories);
         writer->Update();
       } catch (const itk::ExceptionObject& e) {
-        throw OutputError(path.string() + ": cannot write image (" + e.GetDescription() + ")");
+        throw OutputError(path.string() + ": cannot write image (" + itk_text(e) + ")");
       }
     };
     if (small)
@@ -296,6 +359,15 @@ void write_label_image(const LabelImage& image, const fs::path& path) {
           image, [](std::int32_t v) { return static_cast<unsigned char>(v); }));
     else
       write(detail::to_itk<std::int32_t>(image, [](std::int32_t v) { return v; }));
+    // ITK's NIfTI writer does not report a short write (a full disk): the file is checked as
+    // a reader would, so that only a complete one is renamed into place.
+    try {
+      if (ends_with(lower(tmp.filename().string()), ".gz")) check_gzip_complete(tmp);
+      checks::check_nifti_header(tmp, true);
+    } catch (const InputError& e) {
+      throw OutputError(path.string() +
+                        ": the written file is incomplete (disk full?): " + e.what());
+    }
   });
 }
 

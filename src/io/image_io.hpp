@@ -38,7 +38,9 @@ bool is_image_path(const std::filesystem::path& path);
 // Reads the header; throws InputError naming the file if it is missing or not an image.
 ImageInfo read_image_info(const std::filesystem::path& path, const ImageReadParams& params = {});
 
-// Reads every phase of a label image: one for a 3D file, one per time point for a 4D file.
+// Reads every phase of a label image: one for a 3D file, one per time point for a 4D file,
+// each cropped to the box of its non-zero voxels plus one voxel of background (clamped to the
+// image; one background voxel when there is no label), in the same physical space.
 // Multi-layer Slicer segmentations are merged (each voxel takes its first non-zero layer).
 // Non-integer voxel values are an error (a probability map is not a label image).
 std::vector<LabelImage> read_label_phases(const std::filesystem::path& path,

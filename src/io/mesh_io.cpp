@@ -11,6 +11,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
+#include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -25,6 +26,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/mesh_checks.hpp"
 #include "io/vtk_detail.hpp"
 
 namespace rvmedial::io {
@@ -70,7 +72,10 @@ vtkSmartPointer<vtkDataObject> read_any(const fs::path& path, const std::string&
 }  // namespace
 
 void silence_vtk_output() {
-  vtkObject::GlobalWarningDisplayOff();
+  // Not GlobalWarningDisplayOff(): with it VTK's error macros skip the error events too, and
+  // the readers' and writers' VtkErrorTraps would never fire. The output window drops the
+  // text instead; the events still reach the traps.
+  vtkOutputWindow::GetInstance()->SetDisplayMode(vtkOutputWindow::NEVER);
 }
 
 bool is_mesh_path(const fs::path& path) {
@@ -83,7 +88,11 @@ bool is_mesh_path(const fs::path& path) {
 TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params) {
   if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
   if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not a mesh file");
-  auto data = read_any(path, lower_name(path));
+  const std::string name = lower_name(path);
+  if (has_ext(name, ".ply")) detail::check_ply(path);
+  if (has_ext(name, ".stl")) detail::check_stl(path);
+  auto data = read_any(path, name);
+  detail::check_cell_ids(path, data);
   vtkSmartPointer<vtkPolyData> poly = vtkPolyData::SafeDownCast(data);
   if (!poly) {
     auto ds = vtkDataSet::SafeDownCast(data);

@@ -3,6 +3,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkErrorCode.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
@@ -103,8 +104,15 @@ void write_polydata(vtkPolyData* poly, const fs::path& path) {
     // file, and a heart phase's medial.vtp took 19 ms to write in small ones, 10 in these
     // (with 32-bit cells), at the same size.
     writer->SetBlockSize(std::size_t{1} << 18);
-    if (writer->Write() != 1 || trap.failed)
-      throw OutputError(path.string() + ": cannot write VTK PolyData (" + trap.message + ")");
+    // The error code too: a full disk is vtkErrorCode::OutOfDiskSpaceError, which some
+    // writer paths set without an error event.
+    if (writer->Write() != 1 || trap.failed || writer->GetErrorCode() != 0)
+      throw OutputError(path.string() + ": cannot write VTK PolyData (" +
+                        (trap.message.empty()
+                             ? std::string(vtkErrorCode::GetStringFromErrorCode(
+                                   static_cast<unsigned long>(writer->GetErrorCode())))
+                             : trap.message) +
+                        "; disk full or no permission?)");
   });
 }
 

@@ -79,9 +79,10 @@ ScalarGrid smooth_signed_distance(const LabelImage& mask, const SignedDistancePa
   // Before any distance is computed.
   double voxels = 1;
   for (int a = 0; a < 3; ++a) voxels *= std::floor((mask.size[a] - 1) * mask.spacing[a] / h) + 1;
-  if (voxels > 4e8)
-    throw ParameterError(
-        "the contour grid would need over 400 million points; use a larger --edge");
+  if (!(voxels <= params.max_voxels))
+    throw ParameterError("the contour grid would need " + std::to_string(voxels / 1e6) +
+                         " million points, over the limit of " +
+                         std::to_string(params.max_voxels / 1e6) + " million; use a larger --edge");
   std::array<double, 3> sigma{};
   if (params.smoothing_sigma_mm > 0)
     for (std::size_t a = 0; a < 3; ++a)

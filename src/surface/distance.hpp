@@ -18,6 +18,7 @@ struct SignedDistanceParams {
                                     // between coarse slices leaves a crease at every slice,
                                     // which a Gaussian of half the slice spacing attenuates
                                     // to under 1 % (exp(-2 pi^2 ratio^2)); 0 = off
+  double max_voxels = 64.0 * 1024 * 1024;  // refuse output grids of more points than this
 };
 
 // Signed distance in mm, negative inside. Each voxel gets the distance to the nearest voxel

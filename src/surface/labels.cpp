@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -127,8 +128,34 @@ LabelSelection select_label(const LabelImage& image, const LabelSelectionParams&
   for (int a = 0; a < 3; ++a) out.touches_border |= lo[a] == 0 || hi[a] == image.size[a] - 1;
 
   // Crop to the object plus margin; where the margin leaves the image, pad with background.
+  // Sized before anything is allocated: a fine image of a tiny object (or a huge margin)
+  // would otherwise ask for billions of voxels.
   Size3 start;
   LabelImage& mask = out.mask;
+  double object_voxels = 1, padded_voxels = 1;
+  for (int a = 0; a < 3; ++a) {
+    const double pad = std::ceil(params.margin_mm / image.spacing[a]) + 1;
+    object_voxels *= hi[a] - lo[a] + 1;
+    padded_voxels *= hi[a] - lo[a] + 1 + 2 * pad;
+  }
+  if (padded_voxels > params.max_voxels) {
+    char what[512];
+    std::snprintf(what, sizeof what,
+                  "the working grid would hold %.0f million voxels (the object, %.3g x %.3g x "
+                  "%.3g mm at %.3g x %.3g x %.3g mm voxels, with a margin of %.3g mm), over the "
+                  "limit of %.0f million: ",
+                  padded_voxels / 1e6, (hi[0] - lo[0] + 1) * image.spacing[0],
+                  (hi[1] - lo[1] + 1) * image.spacing[1], (hi[2] - lo[2] + 1) * image.spacing[2],
+                  image.spacing[0], image.spacing[1], image.spacing[2], params.margin_mm,
+                  params.max_voxels / 1e6);
+    if (object_voxels > params.max_voxels)
+      throw InputError(std::string(what) +
+                       "check the voxel spacing in the header (mm), or resample the image to "
+                       "coarser voxels");
+    throw ParameterError(std::string(what) +
+                         "lower --margin (it need only exceed 3 x --sigma); for a small object "
+                         "scale --sigma, --edge and --margin to it");
+  }
   for (int a = 0; a < 3; ++a) {
     const int pad = static_cast<int>(std::ceil(params.margin_mm / image.spacing[a])) + 1;
     start[a] = lo[a] - pad;

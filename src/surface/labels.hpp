@@ -12,6 +12,8 @@ struct LabelSelectionParams {
   double margin_mm = 5;  // background margin around the object's bounding box, mm; the
                          // image is padded with background where the margin leaves it, so
                          // an object touching the border still gets a closed surface
+  double max_voxels = 64.0 * 1024 * 1024;  // the cropped, padded mask may hold at most this
+                                           // many voxels (see SurfaceParams::max_grid_voxels)
 };
 
 struct LabelSelection {
@@ -23,8 +25,10 @@ struct LabelSelection {
   bool touches_border = false;                  // the object reached the image border
 };
 
-// Throws InputError when the image holds no non-zero label, when `label` is absent, or when
-// several labels are present and none was chosen (the message lists labels and counts).
+// Throws InputError when the image holds no non-zero label, when `label` is absent, when
+// several labels are present and none was chosen (the message lists labels and counts), or
+// when the object alone needs more than max_voxels; ParameterError when the margin makes the
+// mask exceed max_voxels.
 LabelSelection select_label(const LabelImage& image, const LabelSelectionParams& params = {});
 
 }  // namespace rvmedial

@@ -18,22 +18,6 @@ namespace rvmedial {
 
 namespace {
 
-void check(const SurfaceParams& p) {
-  if (!(p.grid_spacing_mm > 0) || !std::isfinite(p.grid_spacing_mm))
-    throw ParameterError("grid spacing must be a positive number of mm");
-  if (!(p.smoothing_sigma_mm >= 0) || !std::isfinite(p.smoothing_sigma_mm))
-    throw ParameterError("smoothing sigma must be >= 0 mm");
-  if (!(p.target_edge_mm > 0) || !std::isfinite(p.target_edge_mm))
-    throw ParameterError("target edge length must be a positive number of mm");
-  if (p.remesh_iterations < 0) throw ParameterError("remeshing iterations must be >= 0");
-  if (p.relax_iterations < 0) throw ParameterError("relaxation rounds must be >= 0");
-  if (!(p.snap_gap >= 0 && p.snap_gap < 0.5)) throw ParameterError("snap gap must be in [0, 0.5)");
-  if (!(p.margin_mm >= 0)) throw ParameterError("margin must be >= 0 mm");
-  if (p.label < 0) throw ParameterError("label must be >= 0");
-  if (!(p.slice_anisotropy >= 1)) throw ParameterError("slice anisotropy must be >= 1");
-  if (!(p.slice_sigma_ratio >= 0)) throw ParameterError("slice sigma ratio must be >= 0");
-}
-
 std::string fmt(double v) {
   std::ostringstream s;
   s.precision(3);
@@ -54,22 +38,28 @@ double contour_spacing_mm(const SurfaceParams& p) {
 void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surface& out) {
   const ScalarGrid phi = smooth_signed_distance(
       mask, {contour_spacing_mm(params), params.smoothing_sigma_mm, params.shape_based_slices,
-             params.slice_anisotropy, params.slice_sigma_ratio});
+             params.slice_anisotropy, params.slice_sigma_ratio, params.max_grid_voxels});
   TriangleMesh raw = contour(phi, 0.0);
   if (raw.triangles.rows() == 0)
     throw InputError(
         "the object is too small to give a surface at this grid spacing and smoothing");
+  double target = 0;  // the label's voxel volume, mm^3, when it is to be kept
   if (params.preserve_volume) {
     // Contour at the level c whose surface encloses the voxel volume. phi grows outward by
     // about 1 mm per mm (less between coarse slices), so a level c moves the surface out by
     // about c: a Newton step from c = 0, then secant steps until the volume matches.
     std::size_t inside = 0;
     for (auto v : mask.voxels) inside += v != 0;
-    const double target = static_cast<double>(inside) * mask.voxel_volume_mm3();
+    target = static_cast<double>(inside) * mask.voxel_volume_mm3();
     const auto [volume0, area0] = mesh_volume_area(raw);
     double c_prev = 0, v_prev = std::abs(volume0);
     double c = (target - v_prev) / area0;
-    for (int step = 0; step < 4 && std::abs(c) < 2 * params.grid_spacing_mm; ++step) {
+    // The level is searched within two of the coarsest spacings (the contour grid's or the
+    // input's: a stack of 10 mm slices, smoothed across them, loses its caps and needs a
+    // level of several mm), in at most 8 steps.
+    const double reach = 2 * std::max({params.grid_spacing_mm, contour_spacing_mm(params),
+                                       mask.spacing[0], mask.spacing[1], mask.spacing[2]});
+    for (int step = 0; step < 8 && std::abs(c) < reach; ++step) {
       TriangleMesh candidate = contour(phi, c);
       const double v = std::abs(mesh_volume_mm3(candidate));
       raw = std::move(candidate);
@@ -101,16 +91,60 @@ void mask_to_surface(const LabelImage& mask, const SurfaceParams& params, Surfac
                 std::to_string(m.nonmanifold_edges) + ", components " +
                 std::to_string(m.components) + ")");
   out.normals = vertex_normals(out.mesh);
+  // Said, not hidden: a surface whose volume is off the voxels' by more than 3 % (the level
+  // search failed, or the largest component is only part of the object).
+  const double volume = std::abs(m.volume_mm3);
+  if (target > 0 && std::abs(volume - target) > 0.03 * target)
+    out.notes.push_back("the surface encloses " + fmt(volume / 1000) + " ml, " +
+                        fmt(100 * (volume - target) / target) +
+                        " % off the label's voxel volume of " + fmt(target / 1000) +
+                        " ml: check the surface against the image");
 }
 
 }  // namespace
 
+void validate(const SurfaceParams& p) {
+  // The upper bounds are far beyond any heart (an RV is about 100 mm across) and keep the
+  // grids and kernels they size finite.
+  auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+  if (!(p.grid_spacing_mm > 0) || !in(p.grid_spacing_mm, 0, 50))
+    throw ParameterError("--grid-spacing must be in (0, 50] mm");
+  if (!in(p.smoothing_sigma_mm, 0, 50)) throw ParameterError("--sigma must be in [0, 50] mm");
+  if (!(p.target_edge_mm > 0) || !in(p.target_edge_mm, 0, 50))
+    throw ParameterError("--edge must be in (0, 50] mm");
+  if (!in(p.remesh_iterations, 0, 100))
+    throw ParameterError("--remesh-iterations must be in [0, 100]");
+  if (!in(p.relax_iterations, 0, 100))
+    throw ParameterError("--relax-iterations must be in [0, 100]");
+  if (!(p.snap_gap >= 0 && p.snap_gap < 0.5)) throw ParameterError("snap gap must be in [0, 0.5)");
+  if (!in(p.margin_mm, 0, 500)) throw ParameterError("--margin must be in [0, 500] mm");
+  if (p.label < 0) throw ParameterError("--label must be >= 0");
+  if (!in(p.slice_anisotropy, 1, 1e9)) throw ParameterError("--slice-anisotropy must be >= 1");
+  if (!in(p.slice_sigma_ratio, 0, 10)) throw ParameterError("--slice-sigma must be in [0, 10]");
+  if (!(p.max_grid_voxels >= 1)) throw ParameterError("the grid limit must be at least 1 voxel");
+}
+
 Surface surface(const LabelImage& labels, const SurfaceParams& params) {
-  check(params);
+  validate(params);
   LabelSelectionParams sel_params;
   sel_params.label = params.label;
   sel_params.margin_mm = params.margin_mm;
+  sel_params.max_voxels = params.max_grid_voxels;
   const LabelSelection sel = select_label(labels, sel_params);
+  // An object of under three contour-grid spacings has no surface worth the name (a few
+  // triangles): say so with the figures, before any work.
+  double extent = 0;
+  for (int a = 0; a < 3; ++a)
+    extent = std::max(
+        extent, (sel.mask.size[a] - 2 * (std::ceil(params.margin_mm / sel.mask.spacing[a]) + 1)) *
+                    sel.mask.spacing[a]);
+  if (extent < 3 * contour_spacing_mm(params))
+    throw InputError("the object is only " + fmt(extent) +
+                     " mm across, too small for a surface "
+                     "sampled every " +
+                     fmt(contour_spacing_mm(params)) +
+                     " mm: for a small object scale --edge, --sigma and --margin to it (or check "
+                     "the voxel spacing in the header: is it in mm?)");
   Surface out;
   out.label = sel.label;
   out.discarded_components_ml = sel.discarded_components_ml;
@@ -140,9 +174,10 @@ Surface surface(const LabelImage& labels, const SurfaceParams& params) {
 }
 
 Surface surface(const TriangleMesh& mesh, const SurfaceParams& params) {
-  check(params);
+  validate(params);
   const ClosedMesh closed = close_mesh(mesh);
-  LabelImage mask = voxelize(closed.mesh, {params.grid_spacing_mm, params.margin_mm});
+  LabelImage mask =
+      voxelize(closed.mesh, {params.grid_spacing_mm, params.margin_mm, params.max_grid_voxels});
   SurfaceParams p = params;
   p.label = 1;
   Surface out = surface(mask, p);

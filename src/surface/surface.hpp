@@ -33,10 +33,17 @@ struct SurfaceParams {
                                     // relaxation (slower: ~0.2 s per round on a heart phase)
   double margin_mm = 5.0;           // background kept around the object, mm (must exceed
                                     // about 3 sigma so smoothing is not clipped)
-  bool preserve_volume = true;      // contour at the level whose surface encloses the
-                                    // label's voxel volume, undoing the shrinkage that
-                                    // smoothing causes on convex shapes (about sigma^2/2
-                                    // times the mean curvature sum, ~1 % for the RV)
+  double max_grid_voxels =
+      64.0 * 1024 * 1024;       // the largest working grid (the cropped,
+                                // padded label mask; the voxelised mesh; the contour
+                                // grid), voxels: about 1.5 GB of peak memory. The heart
+                                // of examples/ needs 2 million; a larger grid is refused
+                                // with advice (coarser voxels, a smaller margin), so no
+                                // input can exhaust memory or run for hours
+  bool preserve_volume = true;  // contour at the level whose surface encloses the
+                                // label's voxel volume, undoing the shrinkage that
+                                // smoothing causes on convex shapes (about sigma^2/2
+                                // times the mean curvature sum, ~1 % for the RV)
 };
 
 struct Surface {
@@ -51,6 +58,11 @@ struct Surface {
   double contour_level_mm = 0;                  // level of phi contoured (preserve_volume)
   std::vector<std::string> notes;               // what was done to the input, for the user
 };
+
+// Throws ParameterError naming the option when a field is out of its range: grid spacing,
+// edge and sigma within (0, 50] mm (sigma may be 0), margin within [0, 500] mm, rounds within
+// [0, 100]. The stages call it; front ends call it before reading any input.
+void validate(const SurfaceParams& params);
 
 // Label volume -> surface: label choice, largest component, cavities filled, signed
 // distance smoothed onto an isotropic grid, contoured (flying edges), relaxed on the level.

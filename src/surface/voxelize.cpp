@@ -9,6 +9,7 @@
 #include <vtkPolyDataToImageStencil.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 
@@ -20,14 +21,31 @@ LabelImage voxelize(const TriangleMesh& mesh, const VoxelizeParams& params) {
       mesh.vertices.colwise().minCoeff().transpose().array() - params.margin_mm;
   const Eigen::Vector3d hi =
       mesh.vertices.colwise().maxCoeff().transpose().array() + params.margin_mm;
+  // Counted in double before any size is made an int: a coordinate of 1e30 must not wrap.
+  const Eigen::Vector3d extent = hi - lo - Eigen::Vector3d::Constant(2 * params.margin_mm);
+  double voxels = 1, object_voxels = 1;
+  for (int a = 0; a < 3; ++a) {
+    voxels *= std::ceil((hi[a] - lo[a]) / params.spacing_mm) + 1;
+    object_voxels *= std::ceil(extent[a] / params.spacing_mm) + 1;
+  }
+  if (!(voxels <= params.max_voxels)) {
+    char what[400];
+    std::snprintf(what, sizeof what,
+                  "the mesh spans %.4g x %.4g x %.4g mm: voxelised at %.3g mm with a margin of "
+                  "%.3g mm that is %.4g million voxels, over the limit of %.0f million; ",
+                  extent[0], extent[1], extent[2], params.spacing_mm, params.margin_mm,
+                  voxels / 1e6, params.max_voxels / 1e6);
+    if (!(object_voxels <= params.max_voxels))
+      throw InputError(std::string(what) +
+                       "are its coordinates in mm, and is every point part of the surface? "
+                       "Otherwise use a coarser --grid-spacing");
+    throw ParameterError(std::string(what) + "lower --margin or use a coarser --grid-spacing");
+  }
   LabelImage img;
   img.spacing = {params.spacing_mm, params.spacing_mm, params.spacing_mm};
   img.origin = to_vec3(lo);
   for (int a = 0; a < 3; ++a)
     img.size[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) / params.spacing_mm)) + 1;
-  if (static_cast<double>(img.size[0]) * img.size[1] * img.size[2] > 4e8)
-    throw ParameterError(
-        "voxelising the mesh would need over 400 million voxels; use a coarser --grid-spacing");
 
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();

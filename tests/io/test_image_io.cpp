@@ -38,13 +38,44 @@ std::string input_error(const std::filesystem::path& path) {
   return "";
 }
 
-void expect_same_geometry(const LabelImage& a, const LabelImage& b, double tol) {
-  EXPECT_EQ(a.size, b.size);
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(a.spacing[i], b.spacing[i], tol);
-    EXPECT_NEAR(a.origin[i], b.origin[i], tol);
+// `read` is `original` cropped as read_label_phases promises: the same spacing and
+// orientation, voxels on the same lattice, every label where it was, and a box that holds the
+// labels with at most one voxel of background around them (less at the image's border).
+void expect_same_labels(const LabelImage& read, const LabelImage& original, double tol) {
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(read.spacing[i], original.spacing[i], tol);
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(read.direction[i], original.direction[i], tol);
+  // The read grid's first voxel as a voxel of the original: an integer offset.
+  int offset[3];
+  for (int a = 0; a < 3; ++a) {
+    double g = 0;
+    for (int r = 0; r < 3; ++r) g += original.dir(r, a) * (read.origin[r] - original.origin[r]);
+    g /= original.spacing[a];
+    offset[a] = static_cast<int>(std::lround(g));
+    EXPECT_NEAR(g, offset[a], 1e-3) << "axis " << a;
   }
-  for (int i = 0; i < 9; ++i) EXPECT_NEAR(a.direction[i], b.direction[i], tol);
+  int lo[3] = {original.size[0], original.size[1], original.size[2]}, hi[3] = {-1, -1, -1};
+  for (int k = 0; k < original.size[2]; ++k)
+    for (int j = 0; j < original.size[1]; ++j)
+      for (int i = 0; i < original.size[0]; ++i) {
+        const int v = original.voxels[original.index(i, j, k)];
+        const int c[3] = {i - offset[0], j - offset[1], k - offset[2]};
+        const bool inside = c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < read.size[0] &&
+                            c[1] < read.size[1] && c[2] < read.size[2];
+        const int got = inside ? read.voxels[read.index(c[0], c[1], c[2])] : 0;
+        ASSERT_EQ(got, v) << "voxel " << i << " " << j << " " << k;
+        if (v != 0) {
+          const int p[3] = {i, j, k};
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], p[a]);
+            hi[a] = std::max(hi[a], p[a]);
+          }
+        }
+      }
+  for (int a = 0; a < 3; ++a) {
+    if (hi[a] < 0) continue;
+    EXPECT_EQ(offset[a], std::max(0, lo[a] - 1)) << "axis " << a;
+    EXPECT_EQ(offset[a] + read.size[a] - 1, std::min(original.size[a] - 1, hi[a] + 1));
+  }
 }
 
 TEST(ImageIO, RoundTripKeepsVoxelsAndPhysicalSpace) {
@@ -55,8 +86,7 @@ TEST(ImageIO, RoundTripKeepsVoxelsAndPhysicalSpace) {
     io::write_label_image(img, dir / name);
     const auto phases = io::read_label_phases(dir / name);
     ASSERT_EQ(phases.size(), 1u);
-    expect_same_geometry(phases[0], img, 1e-4);  // NIfTI stores float32
-    EXPECT_EQ(phases[0].voxels, img.voxels);
+    expect_same_labels(phases[0], img, 1e-4);  // NIfTI stores float32
   }
 }
 
@@ -69,17 +99,17 @@ TEST(ImageIO, DicomFilesLoadTheirModuleOnDemand) {
   ASSERT_TRUE(io::dicom_io());
   const auto phases = io::read_label_phases(dir / "a.dcm");
   ASSERT_EQ(phases.size(), 1u);
-  expect_same_geometry(phases[0], img, 1e-4);
-  EXPECT_EQ(phases[0].voxels, img.voxels);
+  expect_same_labels(phases[0], img, 1e-4);
 }
 
 TEST(ImageIO, NiftiIsReadInLps) {
   // NIfTI stores RAS; ITK converts to LPS. The example heart's meshes are LPS and lie
   // inside its label volume's bounding box, which proves the conversion end to end.
-  const LabelImage heart =
-      io::read_label_phases(RVMEDIAL_EXAMPLE_DIR "/labels_0p39x0p39x5mm/phase_000.nii.gz").front();
-  EXPECT_NEAR(heart.origin[0], -75.797, 1e-3);  // RAS x = +75.797 in the file
-  EXPECT_NEAR(heart.origin[1], -37.468, 1e-3);
+  const char* file = RVMEDIAL_EXAMPLE_DIR "/labels_0p39x0p39x5mm/phase_000.nii.gz";
+  const io::ImageInfo info = io::read_image_info(file);
+  EXPECT_NEAR(info.origin[0], -75.797, 1e-3);  // RAS x = +75.797 in the file
+  EXPECT_NEAR(info.origin[1], -37.468, 1e-3);
+  const LabelImage heart = io::read_label_phases(file).front();  // cropped to the labels
   EXPECT_NEAR(heart.dir(0, 0), 1.0, 1e-9);
   EXPECT_NEAR(heart.spacing[2], 5.0, 1e-6);
   const auto counts = io::label_histogram(heart);
@@ -111,7 +141,7 @@ TEST(ImageIO, FourDimensionalImageGivesOnePhasePerTimePoint) {
   const auto read = io::read_phases(dir / "cine.nii.gz");
   ASSERT_EQ(read.size(), 3u);
   for (std::size_t t = 0; t < 3; ++t) {
-    EXPECT_EQ(std::get<LabelImage>(read[t].data).voxels, phases[t].voxels);
+    expect_same_labels(std::get<LabelImage>(read[t].data), phases[t], 1e-4);
     EXPECT_NE(read[t].source.find("[t=" + std::to_string(t) + "]"), std::string::npos);
   }
 }
@@ -123,14 +153,14 @@ TEST(ImageIO, SlicerSegmentationNamesAreRead) {
   const io::ImageInfo info = io::read_image_info(dir / "rv.seg.nrrd");
   ASSERT_EQ(info.segment_names.count(3), 1u);
   EXPECT_EQ(info.segment_names.at(3), "RV cavity");
-  EXPECT_EQ(io::read_label_phases(dir / "rv.seg.nrrd").front().voxels, img.voxels);
+  expect_same_labels(io::read_label_phases(dir / "rv.seg.nrrd").front(), img, 1e-4);
 }
 
 TEST(ImageIO, FloatImagesMustHoldIntegers) {
   TempDir dir;
   const LabelImage img = oblique_phantom();
   testing::write_float(img, 0.0f, dir / "int.nii.gz");
-  EXPECT_EQ(io::read_label_phases(dir / "int.nii.gz").front().voxels, img.voxels);
+  expect_same_labels(io::read_label_phases(dir / "int.nii.gz").front(), img, 1e-4);
   testing::write_float(img, 0.25f, dir / "prob.nii.gz");
   EXPECT_NE(input_error(dir / "prob.nii.gz").find("not integer labels"), std::string::npos);
 }

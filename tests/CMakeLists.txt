@@ -20,6 +20,8 @@ rvmedial_test(test_core core/test_mesh_measures.cpp core/test_cgal_bridge.cpp
               core/test_spatial_order.cpp)
 rvmedial_test(test_phantom phantom/test_phantom.cpp)
 rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp cli/test_run_series.cpp
+              cli/test_faithful_files.cpp cli/test_hostile_inputs.cpp
+              cli/test_full_disk.cpp
               io/itk_fixtures.cpp)
 add_dependencies(test_cli rvmedial)
 rvmedial_test(test_voronoi voronoi/test_voronoi.cpp)

@@ -275,7 +275,7 @@ void run(const RunOptions& o, int& exit_code) {
         }
       }
     }
-    progress.done(r.index, done_line(r, clock.seconds()));
+    progress.done(r.index, done_line(r, clock.seconds()), !r.error.empty());
     track_ready(i);
   });
   {

@@ -42,8 +42,14 @@ void Progress::stage(int phase, const std::string& name) {
   draw();
 }
 
-void Progress::done(int phase, const std::string& line) {
-  if (quiet_) return;
+void Progress::done(int phase, const std::string& line, bool failed) {
+  if (quiet_) {
+    if (failed) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      std::fprintf(user_stderr(), "%s\n", line.c_str());
+    }
+    return;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   running_[static_cast<std::size_t>(phase)].clear();
   ++finished_;

@@ -12,7 +12,8 @@ class Progress {
   Progress(int phases, bool quiet);
   // Thread-safe: a phase starts a stage, or finishes with a one-line summary.
   void stage(int phase, const std::string& name);
-  void done(int phase, const std::string& line);
+  // `failed`: the line is an error, printed even when quiet.
+  void done(int phase, const std::string& line, bool failed = false);
   void message(const std::string& line);  // a line of its own (e.g. a later step)
   void finish();                          // clears the bar
 

@@ -13,6 +13,13 @@ namespace rvmedial::io {
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp)>& writer);
 
+// The same for writers that make more than one file (MetaImage's .mhd and its data file,
+// Analyze's .hdr and .img): `writer` gets `path`'s name inside a fresh hidden folder beside
+// it; then every file it made there is renamed into place, `path` itself last, and the folder
+// removed. On an exception nothing reaches `path`'s folder.
+void write_files_atomically(const std::filesystem::path& path,
+                            const std::function<void(const std::filesystem::path& tmp)>& writer);
+
 // Writes `text` to `path` the same way.
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 

@@ -340,7 +340,7 @@ void write_label_image(const LabelImage& image, const fs::path& path) {
                       "(rebuild, or keep it next to the rvmedial executable)");
   const auto [lo, hi] = std::minmax_element(image.voxels.begin(), image.voxels.end());
   const bool small = image.voxels.empty() || (*lo >= 0 && *hi <= 255);
-  write_atomically(path, [&](const fs::path& tmp) {
+  write_files_atomically(path, [&](const fs::path& tmp) {
     auto write = [&](auto itk_image) {
       using Image = typename decltype(itk_image)::ObjectType;
       auto writer = itk::ImageFileWriter<Image>::New();
@@ -359,15 +359,25 @@ void write_label_image(const LabelImage& image, const fs::path& path) {
           image, [](std::int32_t v) { return static_cast<unsigned char>(v); }));
     else
       write(detail::to_itk<std::int32_t>(image, [](std::int32_t v) { return v; }));
-    // ITK's NIfTI writer does not report a short write (a full disk): the file is checked as
-    // a reader would, so that only a complete one is renamed into place.
+    // ITK's writers do not all report a short write (a full disk: NIfTI and MetaImage write a
+    // truncated file and succeed), so the file is read back as a user's run would read it and
+    // must hold every label voxel; only then is it renamed into place.
+    std::map<int, std::size_t> written;
     try {
-      if (ends_with(lower(tmp.filename().string()), ".gz")) check_gzip_complete(tmp);
-      checks::check_nifti_header(tmp, true);
+      for (const LabelImage& back : read_label_phases(tmp)) {
+        const auto h = label_histogram(back);
+        written.insert(h.begin(), h.end());
+      }
     } catch (const InputError& e) {
       throw OutputError(path.string() +
                         ": the written file is incomplete (disk full?): " + e.what());
     }
+    std::map<int, std::size_t> expected = label_histogram(image);
+    expected.erase(0);
+    written.erase(0);
+    if (written != expected)
+      throw OutputError(path.string() +
+                        ": the written file does not hold the image's labels (disk full?)");
   });
 }
 

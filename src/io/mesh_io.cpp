@@ -53,9 +53,8 @@ vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
   reader->SetFileName(path.string().c_str());
   reader->Update();
   if (trap.failed) {
-    std::string msg = trap.message;
-    msg.erase(std::remove(msg.begin(), msg.end(), '\n'), msg.end());
-    throw InputError(path.string() + ": unreadable or truncated mesh file (VTK: " + msg + ")");
+    throw InputError(path.string() + ": unreadable or truncated mesh file (VTK: " + trap.text() +
+                     ")");
   }
   return reader->GetOutputDataObject(0);
 }

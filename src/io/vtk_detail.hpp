@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 
 #include <filesystem>
+#include <regex>
 #include <string>
 
 namespace rvmedial::io::detail {
@@ -26,6 +27,15 @@ class VtkErrorTrap {
   }
   bool failed = false;
   std::string message;
+  // The message for a user: without VTK's "ERROR: In ./IO/XML/vtkXMLReader.cxx, line 521" and
+  // "vtkXMLPolyDataReader (0x55...): " (source lines and addresses mean nothing to a user).
+  std::string text() const {
+    std::string t = std::regex_replace(message, std::regex("ERROR: In [^,]*, line [0-9]+\\s*"), "");
+    t = std::regex_replace(t, std::regex("[A-Za-z0-9_]+ \\(0x[0-9a-fA-F]+\\): "), "");
+    t = std::regex_replace(t, std::regex("\\s+"), " ");
+    while (!t.empty() && (t.back() == ' ' || t.back() == '.')) t.pop_back();
+    return t;
+  }
 
  private:
   vtkNew<vtkCallbackCommand> cb_;

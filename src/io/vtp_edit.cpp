@@ -67,6 +67,47 @@ VtpMesh read_vtp_mesh(const fs::path& path, const std::string& point_array) {
   return out;
 }
 
+VtpData read_vtp(const fs::path& path) {
+  vtkSmartPointer<vtkPolyData> poly = detail::read_polydata(path);
+  VtpData out;
+  const vtkIdType n = poly->GetNumberOfPoints();
+  out.points.resize(n, 3);
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3];
+    poly->GetPoint(i, p);
+    out.points.row(i) << p[0], p[1], p[2];
+  }
+  auto cells = [](vtkCellArray* a, std::vector<std::vector<int>>& to) {
+    if (!a) return;
+    vtkNew<vtkIdList> ids;
+    for (a->InitTraversal(); a->GetNextCell(ids);) {
+      std::vector<int> c(static_cast<std::size_t>(ids->GetNumberOfIds()));
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        c[static_cast<std::size_t>(k)] = static_cast<int>(ids->GetId(k));
+      to.push_back(std::move(c));
+    }
+  };
+  cells(poly->GetVerts(), out.verts);
+  cells(poly->GetLines(), out.lines);
+  cells(poly->GetPolys(), out.polys);
+  cells(poly->GetStrips(), out.strips);
+  auto arrays = [](vtkFieldData* data, std::map<std::string, VtpData::Array>& to) {
+    for (int i = 0; i < data->GetNumberOfArrays(); ++i) {
+      vtkDataArray* a = data->GetArray(i);
+      if (!a || !a->GetName()) continue;
+      VtpData::Array& v = to[a->GetName()];
+      v.components = a->GetNumberOfComponents();
+      v.values.resize(static_cast<std::size_t>(a->GetNumberOfTuples() * v.components));
+      for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+        for (int c = 0; c < v.components; ++c)
+          v.values[static_cast<std::size_t>(t * v.components + c)] = a->GetComponent(t, c);
+    }
+  };
+  arrays(poly->GetPointData(), out.point_data);
+  arrays(poly->GetCellData(), out.cell_data);
+  return out;
+}
+
 void map_vtp_array(const fs::path& path, const std::string& from, const std::string& to,
                    const std::vector<int>& lookup) {
   vtkSmartPointer<vtkPolyData> poly = detail::read_polydata(path);
@@ -84,7 +125,7 @@ vtkSmartPointer<vtkPolyData> read_polydata(const fs::path& path) {
   reader->SetFileName(path.string().c_str());
   reader->Update();
   if (trap.failed)
-    throw InputError(path.string() + ": cannot read VTK PolyData (" + trap.message + ")");
+    throw InputError(path.string() + ": cannot read VTK PolyData (" + trap.text() + ")");
   return reader->GetOutput();
 }
 
@@ -108,10 +149,9 @@ void write_polydata(vtkPolyData* poly, const fs::path& path) {
     // writer paths set without an error event.
     if (writer->Write() != 1 || trap.failed || writer->GetErrorCode() != 0)
       throw OutputError(path.string() + ": cannot write VTK PolyData (" +
-                        (trap.message.empty()
-                             ? std::string(vtkErrorCode::GetStringFromErrorCode(
-                                   static_cast<unsigned long>(writer->GetErrorCode())))
-                             : trap.message) +
+                        (!trap.failed ? std::string(vtkErrorCode::GetStringFromErrorCode(
+                                            static_cast<unsigned long>(writer->GetErrorCode())))
+                                      : trap.text()) +
                         "; disk full or no permission?)");
   });
 }

@@ -12,6 +12,7 @@
 #include "support/heart.hpp"
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
+#include "support/vtp_checks.hpp"
 
 namespace rvmedial {
 namespace {
@@ -43,6 +44,15 @@ TEST_P(HeartSeries, WholeCycleInOneRun) {
     EXPECT_EQ(region->tuples, s.points);
     EXPECT_GE(region->min, 0) << "phase " << phase << ": a surface sample without a region";
     const auto report = io::read_json(folder / "report.json");
+    // The files alone say what the report says: medial.vtp's topology and balls, scaffold.vtp's
+    // kinds.
+    {
+      SCOPED_TRACE("phase " + std::to_string(phase));
+      const io::VtpData surface = io::read_vtp(folder / "surface.vtp");
+      testing::expect_faithful_medial(folder / "medial.vtp", report["medial"], surface.points);
+      testing::expect_scaffold_kinds(folder / "scaffold.vtp",
+                                     io::read_json(folder / "scaffold.json"));
+    }
     for (const auto& id : report["tracking"]["piece_ids"]) tracked_rows += id.get<int>() >= 0;
   }
   const io::PvdInfo pvd = io::inspect_pvd(out / "series.pvd");

@@ -12,6 +12,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RVMEDIAL_BUILD_TESTS "Build the tests" ON)
 option(RVMEDIAL_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# `make test-asan` and `make fuzz` (README, Development): AddressSanitizer and
+# UndefinedBehaviorSanitizer on everything of ours, and the fuzz drivers in fuzz/.
+option(RVMEDIAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RVMEDIAL_FUZZ "Build the fuzz drivers (fuzz/; for AFL++, scripts/fuzz.sh)" OFF)
+if(RVMEDIAL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_compile_definitions(RVMEDIAL_SANITIZED=1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
@@ -34,6 +44,9 @@ add_subdirectory(src)
 if(RVMEDIAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(RVMEDIAL_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(RVMEDIAL_BUILD_BENCHMARKS)
   add_subdirectory(bench)

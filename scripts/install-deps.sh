@@ -14,6 +14,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev         # tests and benchmarks
   zlib1g-dev
 )
+# `install-deps.sh sanitizers` (make test-asan, make fuzz): AFL++, whose afl-g++ wraps gcc
+# (Debian's ITK 5.2 headers accept gcc only, so neither clang nor libFuzzer; and Debian 12's
+# afl-g++-fast plugin refuses its own gcc: "GCC and plugin have incompatible versions").
+if [[ "${1:-}" == "sanitizers" ]]; then
+  packages+=(afl++)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -18,7 +18,7 @@ namespace rvmedial {
 // stage at 200k samples 12 % slower). Measured on a whole heart with two phases at a time:
 // no cost from the shared lock.
 inline void keep_freed_memory() {
-#ifdef M_MMAP_THRESHOLD
+#if defined(M_MMAP_THRESHOLD) && !defined(RVMEDIAL_SANITIZED)
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_ARENA_MAX, 1);
@@ -36,7 +36,7 @@ inline void keep_freed_memory() {
 // mmap threshold (1 GiB): a larger block would be mapped apart and unmapped by its free.
 // glibc's tunable glibc.malloc.hugetlb=1 does the same, but only from the environment.
 inline void huge_pages_for_heap(std::size_t bytes = std::size_t{512} << 20) {
-#ifdef MADV_HUGEPAGE
+#if defined(MADV_HUGEPAGE) && !defined(RVMEDIAL_SANITIZED)  // sanitizers keep their own heap
   void* block = std::malloc(bytes);
   if (!block) return;
   constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;

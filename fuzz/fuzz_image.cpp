@@ -8,8 +8,7 @@
 int main(int argc, char** argv) {
   rvmedial::io::silence_itk_output();
   const std::string bytes = rvmedial::fuzz::read_input(argc, argv);
-  const auto path =
-      rvmedial::fuzz::as_file(bytes, {".nii", ".nii.gz", ".mha", ".nrrd", ".hdr"});
+  const auto path = rvmedial::fuzz::as_file(bytes, {".nii", ".nii.gz", ".mha", ".nrrd", ".hdr"});
   rvmedial::io::ImageReadParams params;
   params.max_voxels = std::size_t{16} << 20;  // keeps each run small
   try {

@@ -12,23 +12,13 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/file_names.hpp"
 
 namespace rvmedial::io::checks {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower_name(const fs::path& p) {
-  std::string s = p.filename().string();
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 // Reads a value of type T at byte `offset` of the header, swapping bytes when asked.
 template <typename T>
@@ -75,7 +65,7 @@ int datatype_bytes(int code) {
 }  // namespace
 
 void check_nifti_header(const fs::path& path, bool data_too) {
-  const std::string name = lower_name(path);
+  const std::string name = lower_file_name(path);
   const bool gz = ends_with(name, ".nii.gz") || ends_with(name, ".hdr.gz");
   if (!gz && !ends_with(name, ".nii") && !ends_with(name, ".hdr")) return;
   unsigned char h[540] = {};
@@ -147,7 +137,7 @@ void check_nifti_header(const fs::path& path, bool data_too) {
 }
 
 void check_metaimage_data(const fs::path& path) {
-  const std::string name = lower_name(path);
+  const std::string name = lower_file_name(path);
   if (!ends_with(name, ".mha") && !ends_with(name, ".mhd")) return;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open the file");

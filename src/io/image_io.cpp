@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/itk_bridge.hpp"
 #include "io/atomic_file.hpp"
+#include "io/file_names.hpp"
 #include "io/header_checks.hpp"
 
 namespace rvmedial::io {
@@ -57,11 +58,6 @@ bool load_dicom_io() {
     return true;
   }
   return false;
-}
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string lower(std::string s) {

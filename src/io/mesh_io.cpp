@@ -26,6 +26,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/file_names.hpp"
 #include "io/mesh_checks.hpp"
 #include "io/vtk_detail.hpp"
 
@@ -35,16 +36,6 @@ namespace fs = std::filesystem;
 using detail::VtkErrorTrap;
 
 namespace {
-
-std::string lower_name(const fs::path& p) {
-  std::string s = p.filename().string();
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
-bool has_ext(const std::string& name, const std::string& ext) {
-  return name.size() >= ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0;
-}
 
 template <typename Reader>
 vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
@@ -60,11 +51,11 @@ vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
 }
 
 vtkSmartPointer<vtkDataObject> read_any(const fs::path& path, const std::string& name) {
-  if (has_ext(name, ".stl")) return run_reader<vtkSTLReader>(path);
-  if (has_ext(name, ".obj")) return run_reader<vtkOBJReader>(path);
-  if (has_ext(name, ".ply")) return run_reader<vtkPLYReader>(path);
-  if (has_ext(name, ".vtp")) return run_reader<vtkXMLPolyDataReader>(path);
-  if (has_ext(name, ".vtk")) return run_reader<vtkGenericDataObjectReader>(path);
+  if (ends_with(name, ".stl")) return run_reader<vtkSTLReader>(path);
+  if (ends_with(name, ".obj")) return run_reader<vtkOBJReader>(path);
+  if (ends_with(name, ".ply")) return run_reader<vtkPLYReader>(path);
+  if (ends_with(name, ".vtp")) return run_reader<vtkXMLPolyDataReader>(path);
+  if (ends_with(name, ".vtk")) return run_reader<vtkGenericDataObjectReader>(path);
   throw InputError(path.string() + ": unknown mesh format (expected .stl, .obj, .ply, .vtk, .vtp)");
 }
 
@@ -78,18 +69,18 @@ void silence_vtk_output() {
 }
 
 bool is_mesh_path(const fs::path& path) {
-  const std::string name = lower_name(path);
+  const std::string name = lower_file_name(path);
   for (const char* ext : {".stl", ".obj", ".ply", ".vtk", ".vtp"})
-    if (has_ext(name, ext)) return true;
+    if (ends_with(name, ext)) return true;
   return false;
 }
 
 TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params) {
   if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
   if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not a mesh file");
-  const std::string name = lower_name(path);
-  if (has_ext(name, ".ply")) detail::check_ply(path);
-  if (has_ext(name, ".stl")) detail::check_stl(path);
+  const std::string name = lower_file_name(path);
+  if (ends_with(name, ".ply")) detail::check_ply(path);
+  if (ends_with(name, ".stl")) detail::check_stl(path);
   auto data = read_any(path, name);
   detail::check_cell_ids(path, data);
   vtkSmartPointer<vtkPolyData> poly = vtkPolyData::SafeDownCast(data);

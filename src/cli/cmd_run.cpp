@@ -96,6 +96,8 @@ std::vector<PhaseResult> read_inputs(const RunOptions& o, Inputs& in) {
       if (!reads[i].deferred) reads[i].phases = io::read_phases(files[i], o.read);
     } catch (const InputError& e) {
       reads[i].error = e.what();
+    } catch (const std::exception& e) {
+      reads[i].error = files[i].string() + ": cannot read the file (" + e.what() + ")";
     }
     reads[i].seconds =
         clock.seconds() / static_cast<double>(std::max<std::size_t>(1, reads[i].phases.size()));
@@ -248,6 +250,8 @@ void run(const RunOptions& o, int& exit_code) {
         inputs.data[i] = read_deferred(inputs.deferred[i], o.read);
       } catch (const InputError& e) {
         r.error = e.what();
+      } catch (const std::exception& e) {  // out of memory, or a fault of ours: this phase's
+        r.error = r.source + ": cannot read the file (" + e.what() + ")";
       }
       inputs.read_seconds[i] = read_clock.seconds();
     }

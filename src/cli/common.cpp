@@ -222,7 +222,7 @@ void add_curvature_options(CLI::App& cmd, CurvatureParams& p) {
                  "Laplacian smoothing rounds of the medial axis before its curvature is measured "
                  "(rim, seam and junction vertices fixed)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 10000));
   cmd.add_option("--smooth-lambda", p.lambda, "Smoothing step weight, in (0, 1]")
       ->capture_default_str()
       ->check(CLI::Range(1e-6, 1.0));
@@ -245,7 +245,7 @@ void add_partition_options(CLI::App& cmd, PartitionParams& p) {
                  "Rounds of recursive subdivision: pieces cut again from the cuts on their "
                  "boundary (0: off)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 20));
   cmd.add_option("--recursive-min-area", p.recursive_min_area,
                  "Recursion stops at pieces below this fraction of their sheet's area")
       ->capture_default_str()
@@ -288,7 +288,7 @@ void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p) {
   cmd.add_option("--junction-radius", p.junction_radius,
                  "Junction points gather what lies within this many sample spacings")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 100.0));
 }
 
 }  // namespace rvmedial::cli

@@ -36,7 +36,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
 include(${ITK_USE_FILE})
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersGeometry
-  FiltersModeling ImagingStencil IOLegacy IOXML IOGeometry IOPLY)
+  FiltersModeling ImagingStencil IOLegacy IOXML IOGeometry)
 
 set(RVMEDIAL_EXAMPLE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples/biv-me-patient1")
 

@@ -15,7 +15,7 @@ endfunction()
 rvmedial_test(test_io io/test_inputs.cpp io/test_image_io.cpp io/itk_fixtures.cpp io/test_mesh_io.cpp io/test_atomic.cpp
               io/test_fuzz_corpus.cpp)
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(test_io PRIVATE RVMEDIAL_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus")
+target_compile_definitions(test_io PRIVATE RVMEDIAL_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
 rvmedial_test(test_surface surface/test_surface_phantoms.cpp surface/test_mesh_input.cpp surface/test_labels.cpp
               surface/test_inside.cpp surface/test_gaussian_resample.cpp surface/test_relax.cpp
               surface/test_distance.cpp surface/test_edt.cpp)

@@ -6,7 +6,9 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -101,7 +103,7 @@ bool is_index_list(const PlyElement& e, const PlyProperty& p) {
 
 }  // namespace
 
-void check_ply(const fs::path& path) {
+PlyMesh read_ply(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open the file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -109,15 +111,20 @@ void check_ply(const fs::path& path) {
   auto bad = [&](const std::string& what) {
     throw InputError(where + what + "; the PLY file is damaged or truncated: export it again");
   };
-  if (bytes.compare(0, 3, "ply") != 0) bad("it does not start with 'ply'");
-  const std::size_t end = bytes.find("end_header");
+  if (bytes.compare(0, 4, "ply\n") != 0 && bytes.compare(0, 5, "ply\r\n") != 0)
+    bad("it does not start with a 'ply' line");
+  const std::size_t end = bytes.find("\nend_header");
   if (end == std::string::npos || end > (1u << 20)) bad("no 'end_header' line");
-  std::size_t body = bytes.find('\n', end);
+  std::size_t body = bytes.find('\n', end + 1);
   if (body == std::string::npos) bad("nothing after the header");
   ++body;
-  std::istringstream header(bytes.substr(0, end));
+  const std::string head = bytes.substr(0, end);
+  for (unsigned char c : head)
+    if (c < 32 && c != '\n' && c != '\r' && c != '\t') bad("a control character in the header");
+  std::istringstream header(head);
   std::string line, format;
   std::vector<PlyElement> elements;
+  std::getline(header, line);  // "ply"
   while (std::getline(header, line)) {
     std::istringstream words(line);
     std::string key;
@@ -141,15 +148,30 @@ void check_ply(const fs::path& path) {
         p.type = type;
         words >> p.name;
       }
-      if (!words || ply_type_size(p.type) == 0) bad("a property of unknown type '" + type + "'");
+      if (!words || ply_type_size(p.type) == 0)
+        bad("a property of unknown type '" + type.substr(0, 20) + "'");
       elements.back().properties.push_back(p);
+    } else if (!key.empty() && key != "comment" && key != "obj_info") {
+      bad("an unknown header line '" + line.substr(0, 30) + "'");
     }
   }
   if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-    bad("an unknown format '" + format + "'");
-  long long vertices = 0;
+    bad("an unknown format '" + format.substr(0, 30) + "'");
+  // Where the coordinates and the faces are.
+  long long vertices = -1;
+  int xyz[3] = {-1, -1, -1};
   for (const PlyElement& e : elements)
-    if (e.name == "vertex") vertices = e.count;
+    if (e.name == "vertex") {
+      if (vertices >= 0) bad("two 'vertex' elements");
+      vertices = e.count;
+      for (std::size_t k = 0; k < e.properties.size(); ++k)
+        for (int a = 0; a < 3; ++a)
+          if (e.properties[k].count_type.empty() &&
+              e.properties[k].name == "xyz"[a] + std::string())
+            xyz[a] = static_cast<int>(k);
+    }
+  if (vertices < 0 || xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)
+    bad("no 'vertex' element with x, y and z");
   // The body: every element, every property, within the file; face indices among the vertices.
   const bool ascii = format == "ascii";
   std::size_t pos = body;
@@ -170,22 +192,37 @@ void check_ply(const fs::path& path) {
     pos += n;
     return v;
   };
-  for (const PlyElement& e : elements)
-    for (long long i = 0; i < e.count; ++i)
-      for (const PlyProperty& p : e.properties) {
+  PlyMesh mesh;
+  for (const PlyElement& e : elements) {
+    const bool is_vertex = e.name == "vertex";
+    for (long long i = 0; i < e.count; ++i) {
+      std::array<double, 3> point{};
+      for (std::size_t k = 0; k < e.properties.size(); ++k) {
+        const PlyProperty& p = e.properties[k];
         if (p.count_type.empty()) {
-          next(p.type);
+          const double v = next(p.type);
+          for (int a = 0; a < 3; ++a)
+            if (is_vertex && static_cast<int>(k) == xyz[a]) point[static_cast<std::size_t>(a)] = v;
           continue;
         }
         const double n = next(p.count_type);
         if (!(n >= 0) || n > 1e6) bad("a list of " + std::to_string(n) + " items");
-        for (long long k = 0; k < static_cast<long long>(n); ++k) {
+        const bool indices = is_index_list(e, p);
+        std::vector<int> face;
+        for (long long j = 0; j < static_cast<long long>(n); ++j) {
           const double v = next(p.type);
-          if (is_index_list(e, p) && !(v >= 0 && v < static_cast<double>(vertices)))
+          if (!indices) continue;
+          if (!(v >= 0 && v < static_cast<double>(vertices)) || v != std::floor(v))
             bad("face " + std::to_string(i) + " uses vertex " + std::to_string(v) + " of " +
                 std::to_string(vertices));
+          face.push_back(static_cast<int>(v));
         }
+        if (indices) mesh.faces.push_back(std::move(face));
       }
+      if (is_vertex) mesh.points.push_back(point);
+    }
+  }
+  return mesh;
 }
 
 void check_stl(const fs::path& path) {

@@ -12,7 +12,6 @@
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkOutputWindow.h>
-#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
@@ -50,10 +49,29 @@ vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
   return reader->GetOutputDataObject(0);
 }
 
+// PLY through our own reader (io/mesh_checks.hpp), as VTK PolyData for the steps after it.
+vtkSmartPointer<vtkDataObject> ply_polydata(const fs::path& path) {
+  const detail::PlyMesh m = detail::read_ply(path);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(m.points.size()));
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), m.points[i].data());
+  vtkNew<vtkCellArray> polys;
+  for (const auto& f : m.faces) {
+    const std::vector<vtkIdType> ids(f.begin(), f.end());
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(polys);
+  return poly;
+}
+
 vtkSmartPointer<vtkDataObject> read_any(const fs::path& path, const std::string& name) {
   if (ends_with(name, ".stl")) return run_reader<vtkSTLReader>(path);
   if (ends_with(name, ".obj")) return run_reader<vtkOBJReader>(path);
-  if (ends_with(name, ".ply")) return run_reader<vtkPLYReader>(path);
+  if (ends_with(name, ".ply")) return ply_polydata(path);
   if (ends_with(name, ".vtp")) return run_reader<vtkXMLPolyDataReader>(path);
   if (ends_with(name, ".vtk")) return run_reader<vtkGenericDataObjectReader>(path);
   throw InputError(path.string() + ": unknown mesh format (expected .stl, .obj, .ply, .vtk, .vtp)");
@@ -79,7 +97,7 @@ TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params) {
   if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
   if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not a mesh file");
   const std::string name = lower_file_name(path);
-  if (ends_with(name, ".ply")) detail::check_ply(path);
+
   if (ends_with(name, ".stl")) detail::check_stl(path);
   auto data = read_any(path, name);
   detail::check_cell_ids(path, data);

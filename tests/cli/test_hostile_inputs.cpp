@@ -85,6 +85,10 @@ TEST(HostileInputs, MeshesFailCleanly) {
   obj0.replace(obj0.find("\nf "), 3, "\nf 0 ");
   obj0.erase(obj0.find('\n', obj0.find("\nf 0 ") + 1));
   obj0 += "\n";
+  // Headers that crashed VTK's PLY reader (found by the fuzzer): a misspelt element, a NUL.
+  std::string misspelt = ply, nul = ply;
+  misspelt.replace(misspelt.find("element vertex"), 14, "element verte|");
+  nul[nul.find("property float y") + 8] = '\0';
   std::string ply_oob = ascii;
   ply_oob.replace(ply_oob.find("\n3 0 "), 5, "\n3 77777 ");
   const std::vector<Hostile> cases = {
@@ -92,6 +96,8 @@ TEST(HostileInputs, MeshesFailCleanly) {
       {"cut_header.ply", ply.substr(0, 60), "", 1, "end_header"},
       {"cut_ascii.ply", ascii.substr(0, ascii.size() / 2), "", 1, "truncated"},
       {"oob.ply", ply_oob, "", 1, "uses vertex"},
+      {"misspelt.ply", misspelt, "", 1, "no 'vertex' element"},
+      {"nul.ply", nul, "", 1, "control character"},
       {"oob.vtk", vtk, "", 1, "uses point 99999"},
       {"zero.obj", obj0, "", 1, "1-based in OBJ"},
       {"random.stl", random, "", 1, "truncated or not an STL"},

@@ -1,6 +1,7 @@
-// The fuzzers' minimised corpus (fuzz/corpus/, written by scripts/fuzz.sh) replayed as
-// regression tests: every file read as the fuzz drivers read it ends in a result or an
-// rvmedial::Error, never another exception (and, under make test-asan, no sanitizer report).
+// The fuzzers' minimised corpus (fuzz/corpus/, written by scripts/fuzz.sh) and the inputs
+// that once crashed a reader (fuzz/regressions/) replayed as regression tests: every file read as
+// the fuzz drivers read it ends in a result or an rvmedial::Error, never another exception (and,
+// under make test-asan, no sanitizer report).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,12 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The minimised corpus and the inputs that once crashed (fuzz/regressions/, kept by hand).
 std::vector<fs::path> corpus(const char* kind) {
   std::vector<fs::path> files;
-  const fs::path dir = fs::path(RVMEDIAL_FUZZ_CORPUS) / kind;
-  if (fs::is_directory(dir))
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.is_regular_file()) files.push_back(e.path());
+  for (const char* folder : {"corpus", "regressions"}) {
+    const fs::path dir = fs::path(RVMEDIAL_FUZZ_DIR) / folder / kind;
+    if (fs::is_directory(dir))
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_regular_file()) files.push_back(e.path());
+  }
   std::sort(files.begin(), files.end());
   return files;
 }

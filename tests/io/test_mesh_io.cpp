@@ -1,6 +1,8 @@
 // Meshes through VTK: every format, RAS conversion, bad files.
 #include <gtest/gtest.h>
 
+#include "support/hostile_files.hpp"
+
 #include <cmath>
 #include <fstream>
 
@@ -124,6 +126,25 @@ TEST(MeshIO, BadFilesGiveClearErrors) {
   EXPECT_NE(input_error(dir / "nan.vtp").find("non-finite"), std::string::npos);
   std::ofstream(dir / "text.ply") << "hello\n";
   EXPECT_FALSE(input_error(dir / "text.ply").empty());
+}
+
+// Our PLY reader against VTK's OBJ reader on the same mesh: the same points and triangles,
+// from ASCII and from binary PLY.
+TEST(MeshIO, PlyReadsAsTheSameMeshAsObj) {
+  testing::TempDir dir;
+  const testing::SmallMesh m = testing::small_ellipsoid(2);
+  std::ofstream(dir / "m.obj", std::ios::binary) << testing::obj(m);
+  std::ofstream(dir / "a.ply", std::ios::binary) << testing::ply_ascii(m);
+  std::ofstream(dir / "b.ply", std::ios::binary) << testing::ply_binary(m);
+  const TriangleMesh ref = io::read_mesh(dir / "m.obj");
+  ASSERT_EQ(ref.triangles.rows(), static_cast<Eigen::Index>(m.f.size()));
+  for (const char* name : {"a.ply", "b.ply"}) {
+    SCOPED_TRACE(name);
+    const TriangleMesh got = io::read_mesh(dir / name);
+    ASSERT_EQ(got.vertices.rows(), ref.vertices.rows());
+    ASSERT_EQ(got.triangles, ref.triangles);
+    EXPECT_LT((got.vertices - ref.vertices).cwiseAbs().maxCoeff(), 1e-5);  // ASCII: 6 digits
+  }
 }
 
 }  // namespace

@@ -86,3 +86,11 @@ set_target_properties(rvmedial PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 # this file uses it, so the rest of CGAL stays as it is.
 set_source_files_properties(voronoi/delaunay.cpp PROPERTIES COMPILE_DEFINITIONS
                             CGAL_LINKED_WITH_TBB)
+
+# ITK 5.2's neighborhood iterator (instantiated by the connected components in labels.cpp)
+# offsets a null pointer (itkConstNeighborhoodIterator.hxx:705), which UBSan's pointer-overflow
+# check stops at; that check alone is off in the files that instantiate ITK's templates.
+if(RVMEDIAL_SANITIZE)
+  set_source_files_properties(surface/labels.cpp io/image_io.cpp io/dicom_module.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=pointer-overflow)
+endif()

@@ -46,3 +46,7 @@ target_compile_definitions(test_e2e_heart PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDI
 add_dependencies(test_e2e_heart rvmedial)
 gtest_discover_tests(test_e2e_heart DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 1800)
 target_link_libraries(test_voronoi PRIVATE CGAL::CGAL)
+if(RVMEDIAL_SANITIZE)  # as in src/CMakeLists.txt: ITK's templates offset a null pointer
+  set_source_files_properties(io/itk_fixtures.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-sanitize=pointer-overflow)
+endif()

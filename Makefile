@@ -53,6 +53,7 @@ bench: build
 	bash scripts/bench-surface.sh
 	bash scripts/bench-medial.sh
 	bash scripts/bench-sequence.sh
+	bash scripts/bench-stability.sh
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

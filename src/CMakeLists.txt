@@ -37,14 +37,18 @@ add_library(rvmedial_lib STATIC
   scaffold/prune.cpp
   scaffold/curves.cpp
   scaffold/scaffold.cpp
+  scaffold/significance.cpp
   curvature/curvature.cpp
   partition/partition.cpp
   partition/pieces.cpp
+  partition/disks.cpp
+  partition/labels.cpp
   partition/search.cpp
   partition/recursive.cpp
   surfacemap/surfacemap.cpp
   sequence/sequence.cpp
   sequence/nearest_grid.cpp
+  sequence/cycle_partition.cpp
   phantom/phantom.cpp
   phantom/twisted_slab.cpp
 )
@@ -76,6 +80,7 @@ add_executable(rvmedial
   cli/cmd_run.cpp
   cli/run_phase.cpp
   cli/run_series.cpp
+  cli/run_cycle.cpp
   cli/progress.cpp
   cli/messages.cpp
   cli/common.cpp

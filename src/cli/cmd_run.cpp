@@ -9,6 +9,7 @@
 #include "cli/common.hpp"
 #include "cli/messages.hpp"
 #include "cli/progress.hpp"
+#include "cli/run_cycle.hpp"
 #include "cli/run_phase.hpp"
 #include "cli/run_series.hpp"
 #include "core/error.hpp"
@@ -42,17 +43,35 @@ std::string done_line(const PhaseResult& r, double seconds) {
   const nlohmann::json& rep = r.report;
   const auto& m = rep["medial"];
   char buf[512];
+  // A cycle partition's parts that persist over the whole cycle, and their share of this
+  // phase's surface.
+  std::string parts;
+  const nlohmann::json& cycle = rep["partition"].value("cycle", nlohmann::json());
+  if (cycle.is_object() && cycle.contains("parts_in_every_phase")) {
+    const auto& kept = cycle["parts_in_every_phase"];
+    double total = 0, in = 0;
+    for (const auto& d : rep["partition"]["piece_details"]) {
+      total += d["surface_area_mm2"].get<double>();
+      if (std::find(kept.begin(), kept.end(), d["part"]) != kept.end())
+        in += d["surface_area_mm2"].get<double>();
+    }
+    char p[160];
+    std::snprintf(p, sizeof p,
+                  " of %d parts, %zu persisting over the cycle (%.0f %% of the surface)",
+                  cycle["parts"].get<int>(), kept.size(), total > 0 ? 100 * in / total : 0.0);
+    parts = p;
+  }
   std::snprintf(
       buf, sizeof buf,
       "rvmedial: [%s] %s: %d samples, %.2f ml; medial axis %d faces, Euler %d, "
-      "%d component(s), reconstruction error %.2f %%; %d sheets, %d seams, %d pieces "
+      "%d component(s), reconstruction error %.2f %%; %d sheets, %d seams, %d pieces%s "
       "(%s)",
       r.dir.c_str(), r.source.c_str(), rep["surface"]["samples"].get<int>(),
       rep["surface"]["volume_ml"].get<double>(), m["faces"].get<int>(),
       m["euler_characteristic"].get<int>(), m["components"].get<int>(),
       100 * m["reconstruction_error"].get<double>(), rep["scaffold"]["counts"]["sheets"].get<int>(),
       rep["scaffold"]["counts"]["seam_curves"].get<int>(), rep["partition"]["pieces"].get<int>(),
-      r.resumed ? "resumed" : (std::to_string(seconds).substr(0, 4) + " s").c_str());
+      parts.c_str(), r.resumed ? "resumed" : (std::to_string(seconds).substr(0, 4) + " s").c_str());
   return buf + notes;
 }
 
@@ -174,8 +193,12 @@ void run(const RunOptions& o, int& exit_code) {
   // phase's tracked ids depend on the phases before it only, so as soon as a phase and all
   // before it are done it is tracked and its last files are written, while later phases run.
   // Each task takes the next phase in order (not the range split a parallel_for would make).
+  // One partition for the beat, unless asked otherwise or there is one phase only.
+  const bool cycle = params.cycle_partition && results.size() >= 2;
   SeriesTracking tracking;
-  Tracker piece_tracker(params.tracking), sheet_tracker(params.tracking);
+  TrackParams part_tracking = params.tracking;
+  part_tracking.labels_are_ids = cycle;  // the cycle partition's parts are the identities
+  Tracker piece_tracker(part_tracking), sheet_tracker(params.tracking);
   std::mutex frontier_mutex;
   std::size_t frontier = 0;  // phases before it are tracked
   std::vector<char> done(results.size(), 0);
@@ -206,7 +229,7 @@ void run(const RunOptions& o, int& exit_code) {
         const SampleMatches m = first ? SampleMatches{}
                                       : match_samples(last_samples, r.piece_labels.positions,
                                                       params.tracking.max_distance_mm);
-        ids.emplace_back(piece_tracker.add(r.piece_labels, first ? nullptr : &m),
+        ids.emplace_back(ids_per_piece(r, piece_tracker.add(r.piece_labels, first ? nullptr : &m)),
                          sheet_tracker.add(r.sheet_labels, first ? nullptr : &m));
         if (first) first_samples = r.piece_labels.positions;
         last_samples = std::move(r.piece_labels.positions);
@@ -231,55 +254,116 @@ void run(const RunOptions& o, int& exit_code) {
       t_closing = clock.seconds();
     });
   };
+  // A phase's failure is its own: every exception but an unusable output folder ends it.
+  auto guarded = [&](PhaseResult& r, auto&& stage) {
+    try {
+      stage();
+    } catch (const OutputError&) {
+      throw;  // the output folder is unusable: nothing else can succeed either
+    } catch (const ParameterError& e) {
+      r.error = e.what();
+      r.parameter_error = true;
+    } catch (const InternalError& e) {
+      r.error = e.what();
+      r.internal_error = true;
+    } catch (const Error& e) {
+      r.error = e.what();
+    } catch (const std::bad_alloc&) {
+      r.error = r.source +
+                ": out of memory in this phase (run with fewer --threads, or on coarser voxels)";
+    } catch (const std::exception& e) {
+      // A fault of ours, not of the input: the phase fails with it and the others go on.
+      r.error = r.source + ": internal error: " + e.what() + " (please report this with the input)";
+      r.internal_error = true;
+    }
+  };
+  // A phase's input, unless it is resumed or was read with its file (a 4D image).
+  auto read_input = [&](std::size_t i) {
+    PhaseResult& r = results[i];
+    if (!r.error.empty() || r.resumed || inputs.deferred[i].empty()) return;
+    progress.stage(r.index, "reading");
+    Stopwatch read_clock;
+    try {
+      inputs.data[i] = read_deferred(inputs.deferred[i], o.read);
+    } catch (const InputError& e) {
+      r.error = e.what();
+    } catch (const std::exception& e) {  // out of memory, or a fault of ours: this phase's
+      r.error = r.source + ": cannot read the file (" + e.what() + ")";
+    }
+    inputs.read_seconds[i] = read_clock.seconds();
+  };
+  auto try_resume = [&](PhaseResult& r) {
+    try {
+      return load_phase(outdir / r.dir, parameters_json(params, r.index), r);
+    } catch (const Error&) {
+      return false;  // an unreadable earlier output: the phase is computed again
+    }
+  };
+  // One partition for the beat: every phase up to its curvature first (in parallel), then the
+  // cycle's partition from the reference (the largest volume: end-diastole), then the rest of
+  // each phase below. Its phases depend on each other, so --resume reuses them all or none.
+  std::vector<Stopwatch> clocks(results.size());
+  nlohmann::json cycle_json;
+  if (cycle) {
+    bool all = o.resume;
+    std::vector<PhaseResult> loaded(results.size());
+    for (std::size_t i = 0; i < results.size() && all; ++i) {
+      loaded[i].index = results[i].index;
+      loaded[i].dir = results[i].dir;
+      loaded[i].source = results[i].source;
+      loaded[i].time = results[i].time;
+      all = results[i].error.empty() && try_resume(loaded[i]);
+    }
+    if (all) {
+      results = std::move(loaded);
+      cycle_json = results.front().report["partition"].value("cycle", nlohmann::json());
+    } else {
+      tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t) {
+        const std::size_t i = next++;
+        PhaseResult& r = results[i];
+        clocks[i] = Stopwatch();
+        read_input(i);
+        if (r.error.empty())
+          guarded(r, [&] {
+            prepare_phase(
+                std::move(inputs.data[i]), params, inputs.read_seconds[i],
+                [&](const char* stage) { progress.stage(r.index, stage); }, r);
+          });
+      });
+      next = 0;
+      for (PhaseResult& r : results)
+        if (r.error.empty()) progress.stage(r.index, "partition");
+      cycle_json = partition_as_cycle(results, params, [&](PhaseResult& r, std::exception_ptr e) {
+        guarded(r, [&] {
+          try {
+            std::rethrow_exception(e);
+          } catch (const Error& x) {
+            rethrow_with_context(x, r.source);
+          }
+        });
+      });
+    }
+  }
   tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t) {
     const std::size_t i = next++;
     PhaseResult& r = results[i];
-    Stopwatch clock;
-    bool reused = false;
-    if (r.error.empty() && o.resume) {
-      try {
-        reused = load_phase(outdir / r.dir, parameters_json(params, r.index), r);
-      } catch (const Error&) {
-        reused = false;  // an unreadable earlier output: the phase is computed again
-      }
-    }
-    if (r.error.empty() && !reused && !inputs.deferred[i].empty()) {
-      progress.stage(r.index, "reading");
-      Stopwatch read_clock;
-      try {
-        inputs.data[i] = read_deferred(inputs.deferred[i], o.read);
-      } catch (const InputError& e) {
-        r.error = e.what();
-      } catch (const std::exception& e) {  // out of memory, or a fault of ours: this phase's
-        r.error = r.source + ": cannot read the file (" + e.what() + ")";
-      }
-      inputs.read_seconds[i] = read_clock.seconds();
-    }
-    if (r.error.empty()) {
-      if (!reused) {
-        try {
+    if (!cycle) {
+      clocks[i] = Stopwatch();
+      if (r.error.empty() && o.resume) r.resumed = try_resume(r);
+      read_input(i);
+      if (r.error.empty() && !r.resumed)
+        guarded(r, [&] {
           process_phase(
               std::move(inputs.data[i]), params, inputs.read_seconds[i], outdir / r.dir,
               [&](const char* stage) { progress.stage(r.index, stage); }, r);
-        } catch (const OutputError&) {
-          throw;  // the output folder is unusable: nothing else can succeed either
-        } catch (const ParameterError& e) {
-          r.error = e.what();
-          r.parameter_error = true;
-        } catch (const Error& e) {
-          r.error = e.what();
-        } catch (const std::bad_alloc&) {
-          r.error = r.source +
-                    ": out of memory in this phase (run with fewer --threads, or "
-                    "on coarser voxels)";
-        } catch (const std::exception& e) {
-          // A fault of ours, not of the input: the phase fails with it and the others go on.
-          r.error =
-              r.source + ": internal error: " + e.what() + " (please report this with the input)";
-        }
-      }
+        });
+    } else if (r.error.empty() && !r.resumed) {
+      guarded(r, [&] {
+        complete_phase(
+            params, outdir / r.dir, [&](const char* stage) { progress.stage(r.index, stage); }, r);
+      });
     }
-    progress.done(r.index, done_line(r, clock.seconds()), !r.error.empty());
+    progress.done(r.index, done_line(r, clocks[i].seconds()), !r.error.empty());
     track_ready(i);
   });
   {
@@ -288,19 +372,26 @@ void run(const RunOptions& o, int& exit_code) {
     if (closes_cycle && !closed)  // the last phases failed: no files were left to write
       closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
     tbb::parallel_invoke(
-        [&] { tracking.pieces = piece_tracker.finish(closes_cycle ? &closing : nullptr); },
+        [&] {
+          tracking.pieces = piece_tracker.finish(closes_cycle ? &closing : nullptr);
+          for (std::size_t t = 0; t < tracking.phase_of.size(); ++t)  // per part -> per piece
+            tracking.pieces.id[t] = ids_per_piece(
+                results[static_cast<std::size_t>(tracking.phase_of[t])], tracking.pieces.id[t]);
+        },
         [&] { tracking.sheets = sheet_tracker.finish(closes_cycle ? &closing : nullptr); });
     t_track += clock.seconds() + t_closing;
   }
   int failed = 0;
   for (const PhaseResult& r : results) failed += !r.error.empty();
-  const int untracked = write_series(results, tracking, params.tracking,
-                                     {{"version", RVMEDIAL_VERSION},
-                                      {"stale_phase_folders", stale},
-                                      {"threads", threads},
-                                      {"tracking_seconds", t_track},
-                                      {"seconds", total.seconds()}},
-                                     outdir);
+  const int untracked =
+      write_series(results, tracking, params.tracking,
+                   {{"version", RVMEDIAL_VERSION},
+                    {"stale_phase_folders", stale},
+                    {"threads", threads},
+                    {"partition", {{"mode", cycle ? "cycle" : "per-phase"}, {"cycle", cycle_json}}},
+                    {"tracking_seconds", t_track},
+                    {"seconds", total.seconds()}},
+                   outdir);
   progress.finish();
   if (!o.quiet && untracked > 0)
     std::fprintf(user_stderr(),
@@ -315,13 +406,21 @@ void run(const RunOptions& o, int& exit_code) {
   else if (!o.quiet)
     std::fprintf(user_stderr(),
                  "rvmedial: %zu of %zu phases done in %.1f s (%d threads); %d tracked pieces, "
-                 "%zu events; outputs in %s\n",
+                 "%zu in every phase (%.0f %% of the surface), %zu events; outputs in %s\n",
                  results.size() - static_cast<std::size_t>(failed), results.size(), total.seconds(),
-                 threads, tracking.pieces.ids, tracking.pieces.events.size(),
+                 threads, tracking.pieces.ids, persistence(results, tracking).ids.size(),
+                 100 * persistence(results, tracking).surface_share, tracking.pieces.events.size(),
                  outdir.string().c_str());
-  bool parameter_error = false;
-  for (const PhaseResult& r : results) parameter_error |= r.parameter_error;
-  exit_code = parameter_error ? kUsageError : failed ? kInputError : kOk;
+  bool parameter_error = false, internal_error = false;
+  for (const PhaseResult& r : results) {
+    parameter_error |= r.parameter_error;
+    internal_error |= r.internal_error;
+  }
+  // A broken promise of ours outranks the rest: it is a bug to report.
+  exit_code = internal_error    ? kInternalError
+              : parameter_error ? kUsageError
+              : failed          ? kInputError
+                                : kOk;
 }
 
 }  // namespace
@@ -340,6 +439,13 @@ void register_run(CLI::App& app, int& exit_code) {
   add_scaffold_options(*cmd, opts->params.scaffold);
   add_curvature_options(*cmd, opts->params.curvature);
   add_partition_options(*cmd, opts->params.partition);
+  cmd->add_option_function<std::string>(
+         "--partition",
+         [opts](const std::string& mode) { opts->params.cycle_partition = mode == "cycle"; },
+         "cycle (default): one partition for the beat, the reference phase's (largest volume) "
+         "cuts carried to every phase along its own ridges; per-phase: each phase cut on its "
+         "own (the paper's method)")
+      ->check(CLI::IsMember({"cycle", "per-phase"}));
   cmd->add_option("--targets", opts->targets_file,
                   "JSON file of manual cut targets: {\"targets\": [{\"phase\": N (optional), "
                   "\"source\": [x,y,z], \"target\": [x,y,z]}]} (mm); the sheets they name get "

@@ -254,6 +254,16 @@ void add_partition_options(CLI::App& cmd, PartitionParams& p) {
                  "Recursion stops at pieces whose integrated |K| is below this")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--snap-rings", p.snap_hops,
+                 "Cycle partition: a carried border moves onto the phase's own ridge within this "
+                 "many rings of edges (0: where the carried labels put it)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  cmd.add_option("--min-part-share", p.min_part_share,
+                 "Cycle partition: a part's run under this share of the medial axis's area joins "
+                 "its neighbour in that phase (fraction)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.49));
 }
 
 std::vector<std::pair<int, ManualTarget>> read_targets(const std::filesystem::path& path) {
@@ -289,6 +299,11 @@ void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p) {
                  "Junction points gather what lies within this many sample spacings")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
+  cmd.add_option("--min-sheet-share", p.min_sheet_share,
+                 "Sheets under this share of the medial axis's area are collapsed from free "
+                 "rims or absorbed into a neighbour (fraction; 0 keeps every sheet)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.49));
 }
 
 }  // namespace rvmedial::cli

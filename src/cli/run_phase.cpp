@@ -15,13 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<ManualTarget> targets_of(const RunParams& p, int phase_index) {
-  std::vector<ManualTarget> out;
-  for (const auto& [phase, t] : p.targets)
-    if (phase < 0 || phase == phase_index) out.push_back(t);
-  return out;
-}
-
 std::vector<PieceFigures> piece_figures(const Scaffold& sc, const Partition& part,
                                         const SurfaceRegions& regions) {
   std::vector<PieceFigures> out(part.pieces.size());
@@ -47,10 +40,11 @@ std::vector<PieceFigures> piece_figures(const Scaffold& sc, const Partition& par
   return out;
 }
 
-nlohmann::json pieces_json(const std::vector<PieceFigures>& pieces) {
+nlohmann::json pieces_json(const std::vector<PieceFigures>& pieces, const std::vector<int>& part) {
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t k = 0; k < pieces.size(); ++k)
     out.push_back({{"piece", k},
+                   {"part", part.empty() ? static_cast<int>(k) : part[k]},
                    {"sheet", pieces[k].sheet},
                    {"area_mm2", pieces[k].area_mm2},
                    {"mean_radius_mm", pieces[k].mean_radius_mm},
@@ -58,7 +52,8 @@ nlohmann::json pieces_json(const std::vector<PieceFigures>& pieces) {
   return out;
 }
 
-// The tracker's view of a phase: its surface samples labelled by piece, and by sheet.
+// The tracker's view of a phase: its surface samples labelled by part (a piece's part of the
+// cycle; each piece its own outside a cycle partition), and by sheet.
 void set_labels(PhaseResult& r, const TriangleMesh& mesh, const std::vector<double>& area,
                 const std::vector<int>& sample_piece, int sheets) {
   for (PhaseLabels* l : {&r.piece_labels, &r.sheet_labels}) {
@@ -66,8 +61,12 @@ void set_labels(PhaseResult& r, const TriangleMesh& mesh, const std::vector<doub
     l->positions = mesh.vertices;
     l->area = area;
   }
-  r.piece_labels.label = sample_piece;
-  r.piece_labels.labels = static_cast<int>(r.pieces.size());
+  r.piece_labels.label.resize(sample_piece.size());
+  for (std::size_t i = 0; i < sample_piece.size(); ++i)
+    r.piece_labels.label[i] = sample_piece[i] >= 0 ? part_of(r, sample_piece[i]) : -1;
+  r.piece_labels.labels = 0;
+  for (std::size_t k = 0; k < r.pieces.size(); ++k)
+    r.piece_labels.labels = std::max(r.piece_labels.labels, part_of(r, static_cast<int>(k)) + 1);
   r.sheet_labels.labels = sheets;
   r.sheet_labels.label.resize(sample_piece.size());
   for (std::size_t i = 0; i < sample_piece.size(); ++i)
@@ -86,6 +85,13 @@ auto with_context(const std::string& source, F&& stage) {
 
 }  // namespace
 
+std::vector<ManualTarget> targets_of(const RunParams& p, int phase_index) {
+  std::vector<ManualTarget> out;
+  for (const auto& [phase, t] : p.targets)
+    if (phase < 0 || phase == phase_index) out.push_back(t);
+  return out;
+}
+
 nlohmann::json parameters_json(const RunParams& p, int phase_index) {
   nlohmann::json targets = nlohmann::json::array();
   for (const ManualTarget& t : targets_of(p, phase_index))
@@ -97,20 +103,23 @@ nlohmann::json parameters_json(const RunParams& p, int phase_index) {
           {"curvature",
            {{"smooth_iterations", p.curvature.iterations}, {"smooth_lambda", p.curvature.lambda}}},
           {"partition", io::to_json(p.partition)},
+          {"partition_mode", p.cycle_partition ? "cycle" : "per-phase"},
           {"surfacemap", {{"max_fill_rings", p.surfacemap.max_fill_rings}}},
           {"manual_targets", targets}};
 }
 
-void process_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
-                   const fs::path& dir, const StageCallback& on_stage, PhaseResult& out) {
+void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
+                   const StageCallback& on_stage, PhaseResult& out) {
   const std::string& source = phase.source;
-  const char* kind = phase.data.index() == 0 ? "labels" : "mesh";
+  PreparedFigures& f = out.prepared;
+  f.kind = phase.data.index() == 0 ? "labels" : "mesh";
+  f.read_seconds = read_seconds;
   on_stage("surface");
   Stopwatch clock;
   out.surface = surface_of(phase, params.surface);
   phase.data = TriangleMesh{};  // the input is no longer needed; free it early
   out.notes = out.surface.notes;
-  const double t_surface = clock.seconds();
+  f.t_surface = clock.seconds();
   const TriangleMesh& mesh = out.surface.mesh;
   on_stage("medial");
   Stopwatch medial_clock;
@@ -118,19 +127,35 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   // figures are reported), so that the later stages reuse their memory.
   InnerVoronoi vor = with_context(source, [&] { return voronoi(mesh); });
   MedialComplex ma = with_context(source, [&] { return medial(vor, mesh, params.medial); });
-  const double t_voronoi_medial = medial_clock.seconds();
-  const VoronoiStats vor_stats = vor.stats;
+  f.t_voronoi_medial = medial_clock.seconds();
+  f.voronoi = vor.stats;
   vor = {};
   on_stage("scaffold");
   out.scaffold = with_context(source, [&] { return scaffold(ma, mesh, params.scaffold); });
-  const int unpruned_vertices = ma.vertex_count(), unpruned_faces = ma.face_count();
+  f.unpruned_vertices = ma.vertex_count();
+  f.unpruned_faces = ma.face_count();
   ma = {};
   on_stage("curvature");
   out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
+}
+
+void process_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
+                   const fs::path& dir, const StageCallback& on_stage, PhaseResult& out) {
+  const std::string source = phase.source;
+  prepare_phase(std::move(phase), params, read_seconds, on_stage, out);
   on_stage("partition");
-  const std::vector<ManualTarget> manual = targets_of(params, out.index);
-  out.partition = with_context(
-      source, [&] { return partition(out.scaffold, out.field, params.partition, manual); });
+  out.partition = with_context(source, [&] {
+    return partition(out.scaffold, out.field, params.partition, targets_of(params, out.index));
+  });
+  complete_phase(params, dir, on_stage, out);
+}
+
+void complete_phase(const RunParams& params, const fs::path& dir, const StageCallback& on_stage,
+                    PhaseResult& out) {
+  const std::string& source = out.source;
+  const PreparedFigures& f = out.prepared;
+  const TriangleMesh& mesh = out.surface.mesh;
+  const std::size_t manual = targets_of(params, out.index).size();
   on_stage("surface map");
   Stopwatch map_clock;
   out.regions = with_context(source, [&] {
@@ -138,6 +163,7 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   });
   const double t_map = map_clock.seconds();
   out.pieces = piece_figures(out.scaffold, out.partition, out.regions);
+  out.piece_part = out.partition.piece_part;
   set_labels(out, mesh, out.regions.sample_area, out.regions.sample_piece,
              static_cast<int>(out.scaffold.sheets.size()));
   on_stage("reconstruction");
@@ -155,12 +181,12 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
                                {"mean_abs_per_mm2", out.field.sheet_mean_abs[k]}});
   nlohmann::json medial_json =
       io::medial_report(out.scaffold.complex,
-                        topology(out.scaffold.complex, &out.scaffold.face_edges), rec, vor_stats);
+                        topology(out.scaffold.complex, &out.scaffold.face_edges), rec, f.voronoi);
   out.scaffold.face_edges = {};  // its last use: free it while the phase waits to be tracked
-  medial_json["before_pruning"] = {{"vertices", unpruned_vertices}, {"faces", unpruned_faces}};
+  medial_json["before_pruning"] = {{"vertices", f.unpruned_vertices}, {"faces", f.unpruned_faces}};
   out.report = {
       {"version", RVMEDIAL_VERSION},
-      {"input", {{"source", source}, {"kind", kind}}},
+      {"input", {{"source", source}, {"kind", f.kind}}},
       {"phase", out.index},
       {"parameters", parameters_json(params, out.index)},
       {"surface", io::surface_report(out.surface, out.surface.measures)},
@@ -174,19 +200,21 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
       {"partition",
        {{"pieces", out.partition.pieces.size()},
         {"cuts", out.partition.cuts.size()},
-        {"manual_cuts", manual.size()},
+        {"manual_cuts", manual},
+        {"mode", out.cycle.is_null() ? "per-phase" : "cycle"},
+        {"cycle", out.cycle},
         {"non_disk_pieces", non_disk},
-        {"piece_details", pieces_json(out.pieces)}}},
+        {"piece_details", pieces_json(out.pieces, out.piece_part)}}},
       {"regions",
        {{"generated_samples", out.regions.generated},
         {"filled_samples", out.regions.filled},
         {"unlabelled_samples",
          static_cast<int>(mesh.vertices.rows()) - out.regions.generated - out.regions.filled}}},
       {"timings_s",
-       {{"read", read_seconds},
-        {"surface", t_surface},
-        {"delaunay", vor_stats.delaunay_seconds},
-        {"medial", t_voronoi_medial - vor_stats.delaunay_seconds},
+       {{"read", f.read_seconds},
+        {"surface", f.t_surface},
+        {"delaunay", f.voronoi.delaunay_seconds},
+        {"medial", f.t_voronoi_medial - f.voronoi.delaunay_seconds},
         {"scaffold", out.scaffold.stats.seconds},
         {"curvature", out.field.seconds},
         {"partition", out.partition.seconds},
@@ -216,9 +244,13 @@ bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResu
     return false;
   io::VtpMesh surface = io::read_vtp_mesh(dir / "surface.vtp", "piece");
   out.pieces.clear();
-  for (const auto& p : report["partition"]["piece_details"])
+  out.piece_part.clear();
+  for (const auto& p : report["partition"]["piece_details"]) {
     out.pieces.push_back({p["sheet"].get<int>(), p["area_mm2"].get<double>(),
                           p["mean_radius_mm"].get<double>(), p["surface_area_mm2"].get<double>()});
+    out.piece_part.push_back(p.value("part", static_cast<int>(out.piece_part.size())));
+    if (out.piece_part.back() < 0) return false;
+  }
   std::vector<int> sample_piece(surface.values.size());
   for (std::size_t i = 0; i < sample_piece.size(); ++i) {
     sample_piece[i] = static_cast<int>(surface.values[i]);
@@ -232,6 +264,17 @@ bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResu
   out.report = std::move(report);
   out.resumed = true;
   return true;
+}
+
+int part_of(const PhaseResult& r, int piece) {
+  return r.piece_part.empty() ? piece : r.piece_part[static_cast<std::size_t>(piece)];
+}
+
+std::vector<int> ids_per_piece(const PhaseResult& r, const std::vector<int>& part_ids) {
+  std::vector<int> out(r.pieces.size());
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = part_ids[static_cast<std::size_t>(part_of(r, static_cast<int>(k)))];
+  return out;
 }
 
 void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,

@@ -16,6 +16,7 @@
 #include "sequence/sequence.hpp"
 #include "surface/surface.hpp"
 #include "surfacemap/surfacemap.hpp"
+#include "voronoi/voronoi.hpp"
 
 namespace rvmedial::cli {
 
@@ -28,7 +29,12 @@ struct RunParams {
   SurfaceMapParams surfacemap;
   TrackParams tracking;
   std::vector<std::pair<int, ManualTarget>> targets;  // (phase or -1 for all, target)
+  // One partition for the beat (sequence/cycle_partition.hpp), else each phase on its own.
+  bool cycle_partition = true;
 };
+
+// The manual targets that apply to a phase.
+std::vector<ManualTarget> targets_of(const RunParams& p, int phase_index);
 
 // The parameters as report.json records them; `--resume` reuses a phase only if they match.
 nlohmann::json parameters_json(const RunParams& p, int phase_index);
@@ -40,17 +46,29 @@ struct PieceFigures {
   double surface_area_mm2 = 0;  // of the surface region it generates
 };
 
+// What the stages before the partition measured, for the report.
+struct PreparedFigures {
+  const char* kind = "labels";  // of the input: labels or mesh
+  double read_seconds = 0, t_surface = 0, t_voronoi_medial = 0;
+  VoronoiStats voronoi;
+  int unpruned_vertices = 0, unpruned_faces = 0;
+};
+
 struct PhaseResult {
   int index = 0;
   std::string dir, source;
   double time = std::numeric_limits<double>::quiet_NaN();  // as the input states it
   std::string error;                                       // empty on success
   bool parameter_error = false;    // the failure is the parameters' (exit code 2), not the input's
+  bool internal_error = false;     // the failure is a fault of ours (exit code 70)
   std::vector<std::string> notes;  // what the surface stage did to the input, for the user
   bool resumed = false;            // loaded from an earlier run's complete outputs
   nlohmann::json report;
   std::vector<PieceFigures> pieces;
+  std::vector<int> piece_part;             // per piece: its part of the cycle (empty: each its own)
   PhaseLabels piece_labels, sheet_labels;  // what the tracker needs
+  PreparedFigures prepared;
+  nlohmann::json cycle;  // of a cycle partition: its reference phase and parts (report.json)
   // Kept from the stages until the tracked files are written (computed phases only).
   Surface surface;
   Scaffold scaffold;
@@ -62,8 +80,17 @@ struct PhaseResult {
 // Called with the stage's name as each one starts ("surface", "medial", ...).
 using StageCallback = std::function<void(const char* stage)>;
 
-// Runs every stage and writes scaffold.vtp and scaffold.json into `dir`. Throws Error (with
-// the phase's source in the message) on failure.
+// The stages before the partition: surface, Voronoi and medial axis, scaffold, curvature.
+// Throws Error (with the phase's source in the message) on failure.
+void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
+                   const StageCallback& on_stage, PhaseResult& out);
+
+// After the partition (out.partition set): surface map, reconstruction error, the report,
+// and scaffold.vtp and scaffold.json into `dir`.
+void complete_phase(const RunParams& params, const std::filesystem::path& dir,
+                    const StageCallback& on_stage, PhaseResult& out);
+
+// Every stage of one phase on its own (prepare, partition, complete).
 void process_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
                    const std::filesystem::path& dir, const StageCallback& on_stage,
                    PhaseResult& out);
@@ -73,8 +100,14 @@ void process_phase(io::PhaseData&& phase, const RunParams& params, double read_s
 bool load_phase(const std::filesystem::path& dir, const nlohmann::json& parameters,
                 PhaseResult& out);
 
-// After tracking: surface.vtp (region = tracked piece id), medial.vtp (tracked_piece) and, last,
-// report.json with the tracked ids. Releases the stage data kept in `r`.
+// A piece's part of the cycle (the label the tracker follows): itself outside a cycle
+// partition.
+int part_of(const PhaseResult& r, int piece);
+// Tracked ids per piece, from the tracker's ids per part.
+std::vector<int> ids_per_piece(const PhaseResult& r, const std::vector<int>& part_ids);
+
+// After tracking (`piece_ids` per piece): surface.vtp (region = tracked piece id), medial.vtp
+// (tracked_piece) and, last, report.json with the tracked ids. Releases the stage data kept in `r`.
 void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                   const std::vector<int>& sheet_ids, const std::filesystem::path& dir);
 

@@ -60,6 +60,37 @@ nlohmann::json events_json(const Tracking& t) {
   return out;
 }
 
+Persistence persistence(const std::vector<PhaseResult>& results, const SeriesTracking& tr) {
+  Persistence out;
+  out.phases = static_cast<int>(tr.phase_of.size());
+  if (tr.phase_of.empty()) return out;
+  std::vector<int> seen(static_cast<std::size_t>(tr.pieces.ids), 0);
+  for (std::size_t t = 0; t < tr.phase_of.size(); ++t) {
+    std::vector<char> here(seen.size(), 0);
+    for (int id : tr.pieces.id[t])
+      if (id >= 0) here[static_cast<std::size_t>(id)] = 1;
+    for (std::size_t k = 0; k < seen.size(); ++k) seen[k] += here[k];
+  }
+  std::vector<char> kept(seen.size(), 0);
+  for (std::size_t k = 0; k < seen.size(); ++k)
+    if (seen[k] == out.phases) {
+      kept[k] = 1;
+      out.ids.push_back(static_cast<int>(k));
+    }
+  for (std::size_t t = 0; t < tr.phase_of.size(); ++t) {
+    const PhaseResult& r = results[static_cast<std::size_t>(tr.phase_of[t])];
+    double total = 0, in = 0;
+    for (std::size_t k = 0; k < r.pieces.size(); ++k) {
+      total += r.pieces[k].surface_area_mm2;
+      const int id = tr.pieces.id[t][k];
+      if (id >= 0 && kept[static_cast<std::size_t>(id)]) in += r.pieces[k].surface_area_mm2;
+    }
+    out.surface_share += total > 0 ? in / total : 0;
+  }
+  out.surface_share /= out.phases;
+  return out;
+}
+
 namespace {
 
 int write_tracked(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
@@ -183,6 +214,10 @@ void write_tables(const std::vector<PhaseResult>& results, const SeriesTracking&
                          {"sheets", tr.sheets.ids},
                          {"piece_events", tr.pieces.events.size()},
                          {"sheet_events", tr.sheets.events.size()}};
+  const Persistence kept = persistence(results, tr);
+  summary["persistence"] = {{"ids_in_every_phase", kept.ids},
+                            {"surface_share", kept.surface_share},
+                            {"tracked_phases", kept.phases}};
   io::write_json(summary, outdir / "summary.json");
   std::vector<std::string> header{"phase", "dir",       "source",   "ok",     "error",
                                   "time",  "volume_ml", "area_mm2", "samples"};

@@ -25,4 +25,13 @@ int write_series(const std::vector<PhaseResult>& results, const SeriesTracking& 
 
 nlohmann::json events_json(const Tracking& t);
 
+// The tracked parts present in every tracked phase, and the share of the surface their
+// regions cover (mean over the tracked phases).
+struct Persistence {
+  std::vector<int> ids;
+  double surface_share = 0;
+  int phases = 0;  // tracked
+};
+Persistence persistence(const std::vector<PhaseResult>& results, const SeriesTracking& tracking);
+
 }  // namespace rvmedial::cli

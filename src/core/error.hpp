@@ -30,6 +30,13 @@ class OutputError : public Error {
   using Error::Error;
 };
 
+// A promise of ours broke (e.g. a piece that cannot be made a disk): a bug to report, exit
+// code 70, never a silent result.
+class InternalError : public Error {
+ public:
+  using Error::Error;
+};
+
 // Re-raises `e` with `context` (usually the input file) in front of its message, keeping
 // its type, so that stage errors, which do not know file names, still name the file.
 [[noreturn]] inline void rethrow_with_context(const Error& e, const std::string& context) {
@@ -37,6 +44,7 @@ class OutputError : public Error {
   if (dynamic_cast<const InputError*>(&e)) throw InputError(msg);
   if (dynamic_cast<const ParameterError*>(&e)) throw ParameterError(msg);
   if (dynamic_cast<const OutputError*>(&e)) throw OutputError(msg);
+  if (dynamic_cast<const InternalError*>(&e)) throw InternalError(msg);
   throw Error(msg);
 }
 

@@ -85,7 +85,12 @@ nlohmann::json scaffold_report(const Scaffold& s) {
           {"pruned_area_mm2", s.stats.pruned_area_mm2},
           {"pruned_edges", s.stats.pruned_edges},
           {"junction_radius_mm", s.stats.junction_radius_mm},
-          {"seam_ends_off_rim", s.stats.seam_ends_off_rim}};
+          {"seam_ends_off_rim", s.stats.seam_ends_off_rim},
+          // Before the insignificant sheets went (ScaffoldParams::min_sheet_share).
+          {"raw_counts", counts_json(s.stats.raw)},
+          {"collapsed_faces", s.stats.collapsed_faces},
+          {"collapsed_area_mm2", s.stats.collapsed_area_mm2},
+          {"absorbed_sheets", s.stats.absorbed_sheets}};
 }
 
 nlohmann::json scaffold_graph(const Scaffold& s, const Partition* partition) {
@@ -164,11 +169,16 @@ nlohmann::json to_json(const PartitionParams& p) {
           {"min_sheet_area", p.min_sheet_area},
           {"recursive_levels", p.recursive_levels},
           {"recursive_min_area", p.recursive_min_area},
-          {"recursive_min_curvature", p.recursive_min_curvature}};
+          {"recursive_min_curvature", p.recursive_min_curvature},
+          {"label_smoothing", p.label_smoothing},
+          {"min_part_share", p.min_part_share},
+          {"snap_hops", p.snap_hops}};
 }
 
 nlohmann::json to_json(const ScaffoldParams& p) {
-  return {{"prune_angle_deg", p.prune_angle_deg}, {"junction_radius", p.junction_radius}};
+  return {{"prune_angle_deg", p.prune_angle_deg},
+          {"junction_radius", p.junction_radius},
+          {"min_sheet_share", p.min_sheet_share}};
 }
 
 nlohmann::json to_json(const MedialParams& p) {

@@ -20,6 +20,16 @@ using namespace partition_detail;
 
 namespace {
 
+// Non-disk pieces of `sheet` with the cuts of `out` plus `extra` (a trial), if given.
+int sheet_non_disks(const Context& x, const Partition& out, int sheet, const Cut* extra) {
+  Partition q;
+  q.cuts = out.cuts;
+  if (extra) q.cuts.push_back(*extra);
+  detail::build_pieces_of(x.s, x.e, q, &x.sheet_faces[static_cast<std::size_t>(sheet)],
+                          &x.sheet_touch_edges[static_cast<std::size_t>(sheet)], &x.face_area);
+  return non_disks(q, sheet);
+}
+
 void automatic_cuts(Context& x, Partition& out, int sheet) {
   const Scaffold& s = x.s;
   const ScaffoldSheet& sh = s.sheets[static_cast<std::size_t>(sheet)];
@@ -83,15 +93,6 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
     }
     const TrialParts parts_with(x, sheet, std::move(pool));
     const std::size_t parts_before = parts_with({}).size();
-    // Non-disk pieces of this sheet, with the accepted cuts plus `extra` (a trial).
-    auto sheet_non_disks = [&](const Cut* extra) {
-      Partition q;
-      q.cuts = out.cuts;
-      if (extra) q.cuts.push_back(*extra);
-      detail::build_pieces_of(s, x.e, q, &x.sheet_faces[static_cast<std::size_t>(sheet)],
-                              &x.sheet_touch_edges[static_cast<std::size_t>(sheet)], &x.face_area);
-      return non_disks(q, sheet);
-    };
     std::vector<Eigen::Vector3d> rejected;  // targets tried: their neighbours end alike
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       const Eigen::Vector3d at = s.complex.vertices.row(candidates[k].second).transpose();
@@ -104,11 +105,12 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
       if (cut.mean_abs_curvature < x.p.ridge_ratio * k_sheet) continue;
       const std::vector<double> parts = parts_with(edges);
       if (parts.size() <= parts_before) continue;  // does not divide the sheet
-      if (*std::min_element(parts.begin(), parts.end()) < x.p.min_piece_area * sh.area_mm2)
+      if (*std::min_element(parts.begin(), parts.end()) <
+          std::max(x.p.min_piece_area * sh.area_mm2, x.p.min_part_share * x.total_area))
         continue;
       // Nor may a cut leave more of the sheet's pieces that are not disks.
-      if (non_disks_before < 0) non_disks_before = sheet_non_disks(nullptr);
-      const int non_disks_after = sheet_non_disks(&cut);
+      if (non_disks_before < 0) non_disks_before = sheet_non_disks(x, out, sheet, nullptr);
+      const int non_disks_after = sheet_non_disks(x, out, sheet, &cut);
       if (non_disks_after > non_disks_before) continue;
       accept(x, out, std::move(cut), edges);
       non_disks_before = non_disks_after;  // the count with the cuts so far, for the next point
@@ -117,70 +119,22 @@ void automatic_cuts(Context& x, Partition& out, int sheet) {
   }
 }
 
-// A piece that is not a disk (a sheet with holes, or one whose boundary comes in several
-// loops) gets the cheapest ridge path joining two of its boundary loops, until it is one
-// (or no such path exists).
-void disk_cuts(Context& x, Partition& out, int max_cuts) {
-  const Scaffold& s = x.s;
-  for (int round = 0; round < max_cuts; ++round) {
-    build_pieces(s, x.e, out);
-    int piece = -1;
-    for (std::size_t k = 0; k < out.pieces.size() && piece < 0; ++k)
-      if (!out.pieces[k].disk() && out.pieces[k].boundary_loops >= 2) piece = static_cast<int>(k);
-    if (piece < 0) return;
-    const int sheet = out.pieces[static_cast<std::size_t>(piece)].sheet;
-    // The piece's boundary vertices by loop.
-    std::map<int, int> index;
-    std::vector<std::array<int, 2>> bedges;
-    for (std::size_t i = 0; i < x.e.ends.size(); ++i) {
-      int n = 0;
-      for (int f : x.e.faces_of(static_cast<int>(i)))
-        n += out.face_piece[static_cast<std::size_t>(f)] == piece;
-      // The piece's boundary as build_pieces counts it: edges with one face in the piece, or
-      // three or more (a seam within it), or two across a cut.
-      if (n == 1 || n >= 3 || (n == 2 && x.is_cut[i])) {
-        bedges.push_back(x.e.ends[i]);
-        for (int v : x.e.ends[i]) index.emplace(v, static_cast<int>(index.size()));
-      }
-    }
-    std::vector<int> up(index.size());
-    std::iota(up.begin(), up.end(), 0);
-    for (const auto& b : bedges)
-      up[static_cast<std::size_t>(find_root(up, index[b[0]]))] = find_root(up, index[b[1]]);
-    std::vector<int> sources;
-    std::vector<char> is_target(static_cast<std::size_t>(s.complex.vertex_count()), 0);
-    const int first = find_root(up, index.begin()->second);
-    for (const auto& [v, i] : index) {
-      if (find_root(up, i) == first)
-        sources.push_back(v);
-      else
-        is_target[static_cast<std::size_t>(v)] = 1;
-    }
-    const Search r = dijkstra(x, sheet, sources, is_target, {}, {}, 1);  // the cheapest target
-    int best = -1;
-    for (const auto& [v, i] : index)
-      if (is_target[static_cast<std::size_t>(v)] && r.cost[static_cast<std::size_t>(v)] < 1e300 &&
-          (best < 0 ||
-           r.cost[static_cast<std::size_t>(v)] < r.cost[static_cast<std::size_t>(best)]))
-        best = v;
-    if (best < 0) return;
-    std::vector<int> edges;
-    Cut cut = trace(x, r, best, sheet, -1, edges);
-    if (edges.empty()) return;
-    accept(x, out, std::move(cut), edges);
-  }
-  build_pieces(s, x.e, out);
-}
-
 }  // namespace
 
-Partition partition(const Scaffold& s, const CurvatureField& c, const PartitionParams& params,
-                    const std::vector<ManualTarget>& manual) {
+void validate(const PartitionParams& params) {
   if (!(params.flat_cost > 0) || !(params.min_target_distance >= 0) ||
       !(params.min_piece_area >= 0 && params.min_piece_area < 0.5) || !(params.ridge_ratio >= 0) ||
       params.max_candidates < 1 || !(params.min_sheet_area >= 0) || params.recursive_levels < 0 ||
-      !(params.recursive_min_area >= 0) || !(params.recursive_min_curvature >= 0))
+      !(params.recursive_min_area >= 0) || !(params.recursive_min_curvature >= 0) ||
+      params.label_smoothing < 0 || params.label_smoothing > 100 ||
+      !(params.min_part_share >= 0 && params.min_part_share < 0.5) || params.snap_hops < 0 ||
+      params.snap_hops > 1000)
     throw ParameterError("partition parameters out of range");
+}
+
+Partition partition(const Scaffold& s, const CurvatureField& c, const PartitionParams& params,
+                    const std::vector<ManualTarget>& manual) {
+  validate(params);
   const auto start = std::chrono::steady_clock::now();
   Partition out;
   Context x = make_context(s, c, params);
@@ -236,7 +190,7 @@ Partition partition(const Scaffold& s, const CurvatureField& c, const PartitionP
   for (std::size_t k = 0; k < s.sheets.size(); ++k)
     if (!manual_sheet[k] && s.sheets[k].area_mm2 >= params.min_sheet_area * total)
       automatic_cuts(x, out, static_cast<int>(k));
-  disk_cuts(x, out, 16);  // leaves out.pieces built for its cuts
+  make_disks(x, out);  // leaves out.pieces built for its cuts
   bool current = true;
   for (int level = 1; level <= params.recursive_levels; ++level) {
     const std::size_t cuts = out.cuts.size();

@@ -45,6 +45,21 @@ struct PartitionParams {
   int recursive_levels = 0;
   double recursive_min_area = 0.2;       // fraction of the piece's sheet's area
   double recursive_min_curvature = 1.0;  // integrated |K| of the piece, dimensionless
+  // partition_from_labels: rounds of the majority filter that evens the borders between the
+  // carried labels of a sheet's faces (each face takes its own and its neighbours' most
+  // common label). Rounds.
+  int label_smoothing = 2;
+  // No piece smaller than this fraction of the whole medial axis's area: a cut must leave
+  // both sides at least this much (as well as min_piece_area of the sheet), and in
+  // partition_from_labels a run of one label (or a piece, once its border is snapped) below
+  // it joins the neighbour it shares most border with (the reference phase decided the part
+  // exists; another phase keeps it while it is significant there). Fraction.
+  double min_part_share = 0.01;
+  // partition_from_labels: a border between carried labels is moved onto this phase's own
+  // ridge, the cheapest path between its ends (the automatic cuts' edge cost) within this
+  // many rings of edges (about as many sample spacings) of where the labels put it; 0 keeps
+  // the borders where the labels are. Rings.
+  int snap_hops = 5;
 };
 
 struct Cut {
@@ -71,6 +86,9 @@ struct Partition {
   std::vector<Cut> cuts;
   std::vector<int> face_piece;  // per medial-axis polygon
   std::vector<Piece> pieces;
+  // Per piece, the part of the cycle it belongs to (partition_from_labels: the label its faces
+  // carry); empty for a partition of one phase on its own, where each piece is its own part.
+  std::vector<int> piece_part;
   double seconds = 0;
 };
 
@@ -81,11 +99,28 @@ struct ManualTarget {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
 };
 
+// Throws ParameterError for parameters out of range.
+void validate(const PartitionParams& params);
+
 // Automatic cuts, or, for the sheets that `manual` names (through their source points), the
 // manual ones instead. Throws ParameterError for parameters out of range.
 Partition partition(const Scaffold& scaffold, const CurvatureField& curvature,
                     const PartitionParams& params = {},
                     const std::vector<ManualTarget>& manual = {});
+
+// Pieces that follow labels given to the faces (sequence/cycle_partition.hpp: the part of the
+// cycle each face carries from the reference phase; -1 for none). Within each sheet: faces
+// with no label take their neighbours' (breadth first), label_smoothing rounds of a majority
+// filter even the borders, runs of one label under min_part_share of the axis join the
+// neighbouring run they share most edge length with, the
+// borders between runs are cut, and each cut is snapped onto the phase's own ridge within
+// snap_hops rings of edges. A sheet with no label at all gets a label of its own
+// (above every label given). Then every piece is made a disk as partition() does; piece_part
+// is each piece's label. Throws ParameterError for parameters out of range or a label array
+// of the wrong size, InternalError if a piece cannot be made a disk.
+Partition partition_from_labels(const Scaffold& scaffold, const CurvatureField& curvature,
+                                const std::vector<int>& face_label,
+                                const PartitionParams& params = {});
 
 // Pieces: faces joined across interior edges of one sheet that no cut crosses, with their
 // topology (cut open along the cuts).

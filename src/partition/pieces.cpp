@@ -33,6 +33,26 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
       on_cut[static_cast<std::size_t>(c.vertices[i])] = 1;
       if (i > 0) cut_edges.insert(std::minmax(c.vertices[i - 1], c.vertices[i]));
     }
+  // Faces of one sheet on edge i, at most 3 counted (3 means "three or more").
+  auto same_sheet = [&](std::size_t i, int sheet) {
+    int n = 0;
+    for (int f : e.faces_of(static_cast<int>(i)))
+      n += s.face_sheet[static_cast<std::size_t>(f)] == sheet;
+    return std::min(n, 3);
+  };
+  // Vertices where pieces are cut open: on a cut, or on an edge that holds three or more faces
+  // of one sheet (the sheet folds onto itself there; such an edge joins none of them).
+  std::vector<char> split(on_cut);
+  for (std::size_t i = 0; i < e.ends.size(); ++i) {
+    if (e.face_count[i] < 3) continue;
+    std::vector<int> sheets;
+    for (int f : e.faces_of(static_cast<int>(i)))
+      sheets.push_back(s.face_sheet[static_cast<std::size_t>(f)]);
+    std::sort(sheets.begin(), sheets.end());
+    for (std::size_t j = 0; j + 2 < sheets.size(); ++j)
+      if (sheets[j] == sheets[j + 2])
+        for (int v : e.ends[i]) split[static_cast<std::size_t>(v)] = 1;
+  }
   // Asked of the subset's edges only (each call is for one sheet among many).
   auto is_cut = [&](std::size_t i) {
     return on_cut[static_cast<std::size_t>(e.ends[i][0])] &&
@@ -54,14 +74,31 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   };
   std::vector<int> parent(static_cast<std::size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
-  each_edge([&](std::size_t i) {
-    if (e.face_count[i] != 2 || is_cut(i)) return;
-    const auto fs = e.faces_of(static_cast<int>(i));
-    const int a = find_root(parent, *fs.begin()), b = find_root(parent, *(fs.begin() + 1));
-    if (s.face_sheet[static_cast<std::size_t>(*fs.begin())] !=
-        s.face_sheet[static_cast<std::size_t>(*(fs.begin() + 1))])
-      return;
+  // Faces join across an uncut edge that holds exactly two faces of their sheet: an interior
+  // edge, or a seam where a sheet absorbed by its neighbour (ScaffoldParams::min_sheet_share)
+  // meets it with a third sheet on the seam.
+  auto join = [&](int f0, int f1) {
+    const int a = find_root(parent, f0), b = find_root(parent, f1);
     parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  };
+  std::vector<std::pair<int, int>> by_sheet;
+  each_edge([&](std::size_t i) {
+    if (e.face_count[i] < 2 || is_cut(i)) return;
+    const auto fs = e.faces_of(static_cast<int>(i));
+    if (e.face_count[i] == 2) {
+      if (s.face_sheet[static_cast<std::size_t>(*fs.begin())] ==
+          s.face_sheet[static_cast<std::size_t>(*(fs.begin() + 1))])
+        join(*fs.begin(), *(fs.begin() + 1));
+      return;
+    }
+    by_sheet.clear();
+    for (int f : fs) by_sheet.emplace_back(s.face_sheet[static_cast<std::size_t>(f)], f);
+    std::sort(by_sheet.begin(), by_sheet.end());
+    for (std::size_t j = 0; j + 1 < by_sheet.size(); ++j)
+      if (by_sheet[j].first == by_sheet[j + 1].first &&
+          (j == 0 || by_sheet[j - 1].first != by_sheet[j].first) &&
+          (j + 2 == by_sheet.size() || by_sheet[j + 2].first != by_sheet[j].first))
+        join(by_sheet[j].second, by_sheet[j + 1].second);
   });
   std::vector<int> id(static_cast<std::size_t>(nf), -1);
   p.face_piece.assign(static_cast<std::size_t>(nf), -1);
@@ -111,7 +148,7 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
       for (int c = s.complex.face_offsets[static_cast<std::size_t>(f)];
            c < s.complex.face_offsets[static_cast<std::size_t>(f) + 1]; ++c) {
         const int v = s.complex.face_vertices[static_cast<std::size_t>(c)];
-        if (on_cut[static_cast<std::size_t>(v)])
+        if (split[static_cast<std::size_t>(v)])
           cut_corners.emplace_back(key(static_cast<int>(k), v), f);
         if (stamp[static_cast<std::size_t>(v)] == static_cast<int>(k)) continue;
         stamp[static_cast<std::size_t>(v)] = static_cast<int>(k);
@@ -121,12 +158,17 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   std::vector<std::pair<std::uint64_t, std::uint64_t>> boundary;    // per piece, as corner keys
   std::map<std::uint64_t, std::vector<std::pair<int, int>>> joins;  // cut corner -> joined faces
   std::vector<std::pair<int, int>> in_piece;                        // per edge: (piece, face)
-  // An edge's faces in each piece: two (not across a cut) join there, else the edge bounds it.
+  // An edge's faces in each piece: two join there when the union-find above joined them (not
+  // across a cut, the only two of their sheet on the edge); otherwise the piece is cut open
+  // along the edge, one copy per face, and the edge bounds it.
   auto count_edge = [&](std::size_t i, int piece, int faces, int f0, int f1, bool cut) {
-    E[static_cast<std::size_t>(piece)] += faces == 2 && cut ? 2 : 1;
-    if (faces == 2 && !cut) {
+    const bool joined = faces == 2 && !cut &&
+                        (e.face_count[i] == 2 ||
+                         same_sheet(i, p.pieces[static_cast<std::size_t>(piece)].sheet) == 2);
+    E[static_cast<std::size_t>(piece)] += joined ? 1 : faces;
+    if (joined) {
       for (int v : e.ends[i])
-        if (on_cut[static_cast<std::size_t>(v)]) joins[key(piece, v)].emplace_back(f0, f1);
+        if (split[static_cast<std::size_t>(v)]) joins[key(piece, v)].emplace_back(f0, f1);
     } else {
       boundary.emplace_back(key(piece, e.ends[i][0]), key(piece, e.ends[i][1]));
     }

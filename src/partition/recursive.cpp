@@ -135,7 +135,8 @@ void recursive_cuts(Context& x, Partition& out, int level) {
       if (sides.size() < 2) continue;
       double smallest = 1e300;
       for (const auto& [k, a] : sides) smallest = std::min(smallest, a);
-      if (smallest < p.min_piece_area * info.area_mm2) continue;
+      if (smallest < std::max(p.min_piece_area * info.area_mm2, p.min_part_share * x.total_area))
+        continue;
       if (non_disks_before < 0) {
         Partition now;
         now.cuts = out.cuts;

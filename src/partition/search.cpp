@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <queue>
 
@@ -18,7 +19,9 @@ bool passable(const Context& x, int v) {
 Context make_context(const Scaffold& s, const CurvatureField& c, const PartitionParams& p) {
   auto own = std::make_unique<detail::ComplexEdges>();  // stays empty when s has its edges
   const detail::ComplexEdges& e = face_edges(s, *own);
-  Context x{s, c, p, std::move(own), e, face_areas(s), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  Context x{s,  c,  p, std::move(own), e, face_areas(s), 0, {}, {}, {}, {}, {}, {}, {}, {},
+            {}, {}, {}};
+  for (double a : x.face_area) x.total_area += a;
   x.sheet_faces.assign(s.sheets.size(), {});
   x.sheet_edges.assign(s.sheets.size(), {});
   x.face_local.resize(static_cast<std::size_t>(s.complex.face_count()));
@@ -52,6 +55,23 @@ Context make_context(const Scaffold& s, const CurvatureField& c, const Partition
       for (int v : x.e.ends[i])
         x.rim[static_cast<std::size_t>(s.face_sheet[static_cast<std::size_t>(*faces.begin())])]
             .push_back(v);
+    } else {
+      // A seam where exactly two faces are of one sheet (it runs across the sheet: a fin, or
+      // an absorbed sheet, meets it there) joins those two as pieces do (build_pieces), so the
+      // sheet's parts join there too; paths still do not run along it (not in `inner`).
+      for (auto f = faces.begin(); f != faces.end(); ++f) {
+        const int a = s.face_sheet[static_cast<std::size_t>(*f)];
+        int same = 0, other = -1;
+        for (auto g = faces.begin(); g != faces.end(); ++g)
+          if (s.face_sheet[static_cast<std::size_t>(*g)] == a) {
+            ++same;
+            if (g != f) other = *g;
+          }
+        if (same == 2 && *f < other)
+          x.sheet_edges[static_cast<std::size_t>(a)].push_back(
+              {static_cast<int>(i), x.face_local[static_cast<std::size_t>(*f)],
+               x.face_local[static_cast<std::size_t>(other)]});
+      }
     }
   }
   for (auto& r : x.rim) {
@@ -229,6 +249,9 @@ Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
           continue;
       }
       if (!can_pass(w) && !is_target[static_cast<std::size_t>(w)]) continue;
+      if (limit.corridor && !(*limit.corridor)[static_cast<std::size_t>(w)] &&
+          !is_target[static_cast<std::size_t>(w)])
+        continue;
       const double nd = d + x.edge_cost[static_cast<std::size_t>(edge)];
       if (nd < r.cost[static_cast<std::size_t>(w)]) {
         r.cost[static_cast<std::size_t>(w)] = nd;
@@ -253,6 +276,11 @@ Cut trace(const Context& x, const Search& r, int target, int sheet, int point,
       edges.push_back(r.via[static_cast<std::size_t>(v)]);
   }
   std::reverse(cut.vertices.begin(), cut.vertices.end());
+  measure(x, cut);
+  return cut;
+}
+
+void measure(const Context& x, Cut& cut) {
   // Mean |K| over the cut's vertices inside the sheet (not its ends on the boundary, nor
   // the junction it starts from, whose curvature is borrowed from their neighbours).
   double k = 0;
@@ -267,7 +295,6 @@ Cut trace(const Context& x, const Search& r, int target, int sheet, int point,
     ++inner;
   }
   cut.mean_abs_curvature = inner ? k / inner : 0;
-  return cut;
 }
 
 void accept(Context& x, Partition& out, Cut cut, const std::vector<int>& edges) {
@@ -293,6 +320,39 @@ std::vector<int> boundary_members(const Scaffold& s, const std::vector<int>& mem
   for (int v : members)
     if (s.vertex_kind[static_cast<std::size_t>(v)] != PointKind::Interior) out.push_back(v);
   return out.empty() ? members : out;
+}
+
+void cut_along(Context& x, Partition& out, int sheet, const std::vector<int>& edges,
+               const std::vector<char>& is_node) {
+  std::map<int, std::vector<int>> at;  // vertex -> its edges among `edges`
+  for (int i : edges)
+    for (int v : x.e.ends[static_cast<std::size_t>(i)]) at[v].push_back(i);
+  auto node = [&](int v) { return is_node[static_cast<std::size_t>(v)] || at[v].size() != 2; };
+  std::map<int, char> used;
+  auto walk = [&](int from, int first) {
+    Cut cut;
+    cut.sheet = sheet;
+    std::vector<int> path;
+    cut.vertices.push_back(from);
+    for (int v = from, i = first; i >= 0;) {
+      used[i] = 1;
+      path.push_back(i);
+      const auto& ends = x.e.ends[static_cast<std::size_t>(i)];
+      v = ends[0] == v ? ends[1] : ends[0];
+      cut.vertices.push_back(v);
+      if (v == from || node(v)) break;
+      i = -1;
+      for (int j : at[v])
+        if (!used[j]) i = j;
+    }
+    measure(x, cut);
+    accept(x, out, std::move(cut), path);
+  };
+  for (int i : edges)
+    for (int v : x.e.ends[static_cast<std::size_t>(i)])
+      if (!used[i] && node(v)) walk(v, i);
+  for (int i : edges)  // loops with no node on them
+    if (!used[i]) walk(x.e.ends[static_cast<std::size_t>(i)][0], i);
 }
 
 int non_disks(const Partition& p, int sheet) {

@@ -22,6 +22,7 @@ struct Context {
   std::unique_ptr<const detail::ComplexEdges> own_edges;
   const detail::ComplexEdges& e;
   std::vector<double> face_area;
+  double total_area = 0;  // of the whole medial axis, mm^2
   // Interior edges inside one sheet, per vertex: (neighbour, edge).
   std::vector<int> offsets;
   std::vector<std::pair<int, int>> adjacent;
@@ -30,7 +31,8 @@ struct Context {
   std::vector<int> edge_sheet;                // sheet of an interior edge's faces, -1 otherwise
   std::vector<std::vector<int>> rim;          // per sheet: its rim vertices
   std::vector<std::vector<int>> sheet_faces;  // per sheet: its faces
-  // Per sheet: its interior edges with their two faces' indices in sheet_faces.
+  // Per sheet: the edges that hold exactly two of its faces (interior edges, and seams it runs
+  // across) with those faces' indices in sheet_faces.
   std::vector<std::vector<std::array<int, 3>>> sheet_edges;
   std::vector<std::vector<int>> sheet_touch_edges;  // per sheet: every edge on its faces
   std::vector<int> face_local;                      // a face's index in its sheet's list
@@ -52,6 +54,9 @@ struct PieceLimit {
   int piece = -1;
   const std::vector<double>* cut_distance = nullptr;  // per vertex, up to reach
   double reach = 0;
+  // Within a corridor only (a label border snapped to a ridge): per vertex, whether a path
+  // may pass it (targets always may). Null: anywhere.
+  const std::vector<char>* corridor = nullptr;
 };
 
 bool passable(const Context& x, int v);
@@ -88,7 +93,18 @@ Search dijkstra(const Context& x, int sheet, const std::vector<int>& sources,
 // The path to `target` as a cut (its length and mean |K|); `edges` gets its edges.
 Cut trace(const Context& x, const Search& r, int target, int sheet, int point,
           std::vector<int>& edges);
+// A cut's length and mean |K| from its vertices.
+void measure(const Context& x, Cut& cut);
 void accept(Context& x, Partition& out, Cut cut, const std::vector<int>& edges);
+// Cuts along `edges` (inside `sheet`), one per chain between nodes: vertices marked in
+// is_node, or where other than two of the edges meet; closed loops with no node are one cut.
+void cut_along(Context& x, Partition& out, int sheet, const std::vector<int>& edges,
+               const std::vector<char>& is_node);
+// Every piece a disk (partition/disks.cpp): the cheapest ridge path between two boundary
+// loops of a piece while it has several, then a cut graph from a spanning tree of its faces
+// for what is left (a handle, a Moebius band, a closed sheet). Leaves out.pieces built.
+// Throws InternalError if a piece is still not a disk.
+void make_disks(Context& x, Partition& out);
 // The source vertices of a point within a sheet: its members on the sheet's faces.
 std::vector<int> members_in(const Scaffold& s, const ScaffoldPoint& p, int sheet);
 // The members of a junction on rims or seams (where a cut starts or ends to divide a sheet).

@@ -1,4 +1,5 @@
-// Internal to the scaffold stage: rim and seam curves, and the junction points.
+// Internal to the scaffold stage: the classification (edges, vertices, junction points,
+// sheets, curves) of a pruned complex, run again after the significance step collapses.
 #pragma once
 #include "scaffold/scaffold.hpp"
 
@@ -18,5 +19,16 @@ void trace_curves(Scaffold& s);
 
 // An edge with both ends in the same junction.
 bool inside_junction(const Scaffold& s, int edge);
+
+// Everything of `s` but its complex and stats, from s.complex: face edges and areas, edge and
+// vertex kinds, junction points, sheets, curves and the sheets' figures.
+void classify(Scaffold& s, const TriangleMesh& surface, const ScaffoldParams& params);
+
+// From s.face_sheet: the sheets at each vertex (vertex_sheet_offsets, vertex_sheets).
+void vertex_sheet_lists(Scaffold& s);
+
+// From s.face_sheet and s.curves: each sheet's faces, area, mean radius, curves and
+// neighbours, and each curve's sheets. `s.sheets` must hold empty sheets, one per id.
+void sheet_figures(Scaffold& s, const ComplexEdges& e);
 
 }  // namespace rvmedial::detail

@@ -84,7 +84,37 @@ void build_sheets(Scaffold& s, const detail::ComplexEdges& e) {
     s.face_sheet[static_cast<std::size_t>(f)] = r;
   }
   s.sheets.assign(static_cast<std::size_t>(sheets), {});
+}
 
+// Vertex kinds from the rim and seam edges at each vertex.
+void vertex_kinds(Scaffold& s) {
+  const auto nv = static_cast<std::size_t>(s.complex.vertex_count());
+  std::vector<int> rim(nv, 0), seam(nv, 0);
+  for (std::size_t i = 0; i < s.edges.size(); ++i)
+    for (int v : s.edges[i]) {
+      if (s.edge_kind[i] == EdgeKind::Rim) ++rim[static_cast<std::size_t>(v)];
+      if (s.edge_kind[i] == EdgeKind::Seam) ++seam[static_cast<std::size_t>(v)];
+    }
+  s.vertex_kind.assign(nv, PointKind::Interior);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (seam[v] >= 3)
+      s.vertex_kind[v] = PointKind::A14;  // seams meet
+    else if (seam[v] >= 1 && (rim[v] >= 1 || seam[v] == 1))
+      s.vertex_kind[v] = PointKind::A1A3;  // a seam ends (on a rim, or, rarely, off any)
+    else if (seam[v] == 2)
+      s.vertex_kind[v] = PointKind::Seam;
+    else if (rim[v] >= 1)
+      s.vertex_kind[v] = PointKind::Rim;
+  }
+}
+
+}  // namespace
+
+namespace detail {
+
+void vertex_sheet_lists(Scaffold& s) {
+  const MedialComplex& c = s.complex;
+  const int nf = c.face_count();
   // Sheets per vertex: the sheets of its face corners, bucketed by vertex, then each small
   // bucket sorted and deduplicated.
   const auto nv = static_cast<std::size_t>(c.vertex_count());
@@ -112,31 +142,9 @@ void build_sheets(Scaffold& s, const detail::ComplexEdges& e) {
   }
 }
 
-// Vertex kinds from the rim and seam edges at each vertex.
-void vertex_kinds(Scaffold& s) {
-  const auto nv = static_cast<std::size_t>(s.complex.vertex_count());
-  std::vector<int> rim(nv, 0), seam(nv, 0);
-  for (std::size_t i = 0; i < s.edges.size(); ++i)
-    for (int v : s.edges[i]) {
-      if (s.edge_kind[i] == EdgeKind::Rim) ++rim[static_cast<std::size_t>(v)];
-      if (s.edge_kind[i] == EdgeKind::Seam) ++seam[static_cast<std::size_t>(v)];
-    }
-  s.vertex_kind.assign(nv, PointKind::Interior);
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (seam[v] >= 3)
-      s.vertex_kind[v] = PointKind::A14;  // seams meet
-    else if (seam[v] >= 1 && (rim[v] >= 1 || seam[v] == 1))
-      s.vertex_kind[v] = PointKind::A1A3;  // a seam ends (on a rim, or, rarely, off any)
-    else if (seam[v] == 2)
-      s.vertex_kind[v] = PointKind::Seam;
-    else if (rim[v] >= 1)
-      s.vertex_kind[v] = PointKind::Rim;
-  }
-}
-
-// Areas, mean radii, and the links between sheets and curves.
 void sheet_figures(Scaffold& s, const detail::ComplexEdges& e) {
   const MedialComplex& c = s.complex;
+  for (ScaffoldCurve& curve : s.curves) curve.sheets.clear();
   const std::vector<double>& area = s.face_area;
   std::vector<double> weighted(s.sheets.size(), 0.0);
   for (int f = 0; f < c.face_count(); ++f) {
@@ -178,7 +186,33 @@ void sheet_figures(Scaffold& s, const detail::ComplexEdges& e) {
   }
 }
 
-}  // namespace
+void classify(Scaffold& s, const TriangleMesh& surface, const ScaffoldParams& params) {
+  s.face_edges = complex_edges(s.complex.face_offsets, s.complex.face_vertices);
+  s.face_area = face_areas(s.complex);
+  s.points.clear();
+  s.curves.clear();
+  classify_edges(s, s.face_edges);
+  vertex_kinds(s);
+  s.stats.junction_radius_mm = params.junction_radius * sample_spacing(surface);
+  find_junctions(s, s.stats.junction_radius_mm);
+  s.stats.seam_ends_off_rim = 0;
+  {
+    std::vector<char> on_rim(s.points.size(), 0);
+    for (std::size_t i = 0; i < s.edges.size(); ++i)
+      if (s.edge_kind[i] == EdgeKind::Rim)
+        for (int v : s.edges[i])
+          if (s.vertex_point[static_cast<std::size_t>(v)] >= 0)
+            on_rim[static_cast<std::size_t>(s.vertex_point[static_cast<std::size_t>(v)])] = 1;
+    for (std::size_t p = 0; p < s.points.size(); ++p)
+      s.stats.seam_ends_off_rim += s.points[p].kind == PointKind::A1A3 && !on_rim[p];
+  }
+  build_sheets(s, s.face_edges);
+  vertex_sheet_lists(s);
+  trace_curves(s);
+  sheet_figures(s, s.face_edges);
+}
+
+}  // namespace detail
 
 ScaffoldCounts Scaffold::counts() const {
   ScaffoldCounts n;
@@ -201,25 +235,9 @@ Scaffold scaffold(const MedialComplex& medial_axis, const TriangleMesh& surface,
   Scaffold s;
   s.complex = prune(medial_axis, surface, params, &s.stats);
   if (!(params.junction_radius >= 0)) throw ParameterError("the junction radius must be >= 0");
-  s.face_edges = detail::complex_edges(s.complex.face_offsets, s.complex.face_vertices);
-  s.face_area = face_areas(s.complex);
-  classify_edges(s, s.face_edges);
-  vertex_kinds(s);
-  s.stats.junction_radius_mm = params.junction_radius * sample_spacing(surface);
-  detail::find_junctions(s, s.stats.junction_radius_mm);
-  {
-    std::vector<char> on_rim(s.points.size(), 0);
-    for (std::size_t i = 0; i < s.edges.size(); ++i)
-      if (s.edge_kind[i] == EdgeKind::Rim)
-        for (int v : s.edges[i])
-          if (s.vertex_point[static_cast<std::size_t>(v)] >= 0)
-            on_rim[static_cast<std::size_t>(s.vertex_point[static_cast<std::size_t>(v)])] = 1;
-    for (std::size_t p = 0; p < s.points.size(); ++p)
-      s.stats.seam_ends_off_rim += s.points[p].kind == PointKind::A1A3 && !on_rim[p];
-  }
-  build_sheets(s, s.face_edges);
-  detail::trace_curves(s);
-  sheet_figures(s, s.face_edges);
+  detail::classify(s, surface, params);
+  s.stats.raw = s.counts();
+  significant_sheets(s, surface, params);
   s.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

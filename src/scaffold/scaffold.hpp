@@ -25,6 +25,16 @@ struct ScaffoldParams {
   // one seam) the Voronoi axis resolves it into a tiny generic A1A3 point plus a fold a
   // fraction of a spacing across; without this the fold joins two sheets. Spacings.
   double junction_radius = 1.0;
+  // Significance: a sheet smaller than this fraction of the whole medial axis's area is not
+  // a part of its own (a fin of a face or two from a bump of the sampling, a sliver between
+  // seams). Such sheets are first collapsed from their free rims (elementary collapses, so the
+  // Euler characteristic and the components stay), the scaffold is classified again (a seam
+  // that only held a fin becomes interior, and the sheets it split join), and what cannot
+  // be collapsed (a sheet bounded by seams alone) is absorbed into the neighbouring sheet it
+  // shares most edges with. A share of the axis is scale-free, so one value serves a small
+  // and a dilated ventricle, and every sheet and piece reported is at least this share. 0
+  // keeps every sheet. Fraction.
+  double min_sheet_share = 0.01;
 };
 
 enum class EdgeKind : int { Bare = 0, Rim = 1, Interior = 2, Seam = 3 };
@@ -66,6 +76,10 @@ struct ScaffoldStats {
   int pruned_edges = 0;           // edges on no face removed with them (hairs)
   int seam_ends_off_rim = 0;      // A1A3 points that are a seam's end away from any rim
   double junction_radius_mm = 0;  // junction_radius in mm
+  ScaffoldCounts raw;             // counts before the insignificant sheets went
+  int collapsed_faces = 0;        // faces of insignificant sheets collapsed from free rims
+  double collapsed_area_mm2 = 0;  // their area
+  int absorbed_sheets = 0;        // insignificant sheets absorbed into a neighbour
   double seconds = 0;             // time of the stage
 };
 
@@ -110,6 +124,11 @@ std::vector<double> spoke_angles(const MedialComplex& medial_axis, const Triangl
 
 // Median edge length of the surface: its sample spacing, mm.
 double sample_spacing(const TriangleMesh& surface);
+
+// The significance step alone (part of scaffold()): collapses, then absorbs, the sheets of a
+// classified scaffold below params.min_sheet_share of its area, classifying it again as
+// needed. `surface` as for scaffold().
+void significant_sheets(Scaffold& s, const TriangleMesh& surface, const ScaffoldParams& params);
 
 // Area of each face (fan triangulation), mm^2.
 std::vector<double> face_areas(const MedialComplex& medial_axis);

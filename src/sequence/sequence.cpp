@@ -194,8 +194,15 @@ const std::vector<int>& Tracker::add(const PhaseLabels& p, const SampleMatches* 
     return seen->area[static_cast<std::size_t>(label)] > 0 ? out_.ids++ : -1;
   };
   std::vector<int> ids(static_cast<std::size_t>(p.labels), -1);
+  if (params_.labels_are_ids)
+    for (int l = 0; l < p.labels; ++l)
+      if (seen->area[static_cast<std::size_t>(l)] > 0) {
+        ids[static_cast<std::size_t>(l)] = l;
+        out_.ids = std::max(out_.ids, l + 1);
+      }
   if (!first_) {
-    for (int l = 0; l < p.labels; ++l) ids[static_cast<std::size_t>(l)] = fresh(l);
+    if (!params_.labels_are_ids)
+      for (int l = 0; l < p.labels; ++l) ids[static_cast<std::size_t>(l)] = fresh(l);
     first_ = std::make_unique<Seen>(*seen);
   } else {
     const std::vector<int>& before = out_.id.back();
@@ -204,7 +211,7 @@ const std::vector<int>& Tracker::add(const PhaseLabels& p, const SampleMatches* 
                   : match_samples(last_->labels.positions, p.positions, params_.max_distance_mm);
     const Links l =
         link(last_->labels, p, last_->area, seen->area, with_last ? *with_last : m, params_);
-    for (int b = 0; b < l.nb; ++b) {
+    for (int b = 0; b < l.nb && !params_.labels_are_ids; ++b) {
       const int a = best_parent(l, b);
       if (a >= 0 && best_child(l, a) == b && before[static_cast<std::size_t>(a)] >= 0)
         ids[static_cast<std::size_t>(b)] = before[static_cast<std::size_t>(a)];

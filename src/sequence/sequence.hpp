@@ -28,6 +28,11 @@ struct TrackParams {
   // The last phase is matched to the first (a cardiac cycle is periodic); its events are
   // reported with `closing` set and do not renumber anything.
   bool closed_cycle = true;
+  // The labels are identities over the phases already (the parts of a cycle-consistent
+  // partition, sequence/cycle_partition.hpp): a label's id is the label itself, and the links
+  // name only the events (a part one phase cannot hold merges into its neighbour there, and
+  // splits from it where it comes back).
+  bool labels_are_ids = false;
 };
 
 // One phase as the tracker sees it: its surface samples, each with a label (piece or sheet).

@@ -1,6 +1,7 @@
 #include "surfacemap/surfacemap.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/mesh_vertices.hpp"
@@ -30,6 +31,34 @@ SurfaceRegions surface_regions(const Scaffold& s, const Partition& part,
         out.sample_piece[i] = part.face_piece[static_cast<std::size_t>(f)];
       }
     }
+  // Every piece owns a region: one whose faces all lost their samples to larger faces of other
+  // pieces takes the generator of its largest face whose piece keeps another sample.
+  std::vector<int> count(part.pieces.size(), 0);
+  for (int piece : out.sample_piece)
+    if (piece >= 0) ++count[static_cast<std::size_t>(piece)];
+  std::vector<std::pair<double, int>> claim(part.pieces.size(), {-1.0, -1});  // (area, sample)
+  for (int f = 0; f < s.complex.face_count(); ++f) {
+    const auto piece = static_cast<std::size_t>(part.face_piece[static_cast<std::size_t>(f)]);
+    if (count[piece] > 0) continue;
+    for (int sample : s.complex.generators[static_cast<std::size_t>(f)]) {
+      const int owner = out.sample_piece[static_cast<std::size_t>(sample)];
+      if ((owner < 0 || count[static_cast<std::size_t>(owner)] >= 2) &&
+          area[static_cast<std::size_t>(f)] > claim[piece].first)
+        claim[piece] = {area[static_cast<std::size_t>(f)], sample};
+    }
+  }
+  for (std::size_t piece = 0; piece < claim.size(); ++piece) {
+    if (count[piece] > 0) continue;
+    const int sample = claim[piece].second;
+    const int owner = sample >= 0 ? out.sample_piece[static_cast<std::size_t>(sample)] : -1;
+    if (sample < 0 || (owner >= 0 && count[static_cast<std::size_t>(owner)] < 2))
+      throw InternalError("surface map: piece " + std::to_string(piece) +
+                          " can own no surface sample (every generator of its faces is the last "
+                          "sample of another piece): please report this with the input");
+    if (owner >= 0) --count[static_cast<std::size_t>(owner)];
+    out.sample_piece[static_cast<std::size_t>(sample)] = static_cast<int>(piece);
+    ++count[piece];
+  }
   // The rest: breadth-first from the labelled samples, in sample order, over the surface's
   // edges (an unlabelled sample takes the label of the neighbour that reaches it first).
   std::vector<int> offsets, adjacent;

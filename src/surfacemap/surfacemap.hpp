@@ -27,8 +27,10 @@ struct SurfaceRegions {
 };
 
 // Each surface sample gets the piece of the medial-axis faces it generates (ties between
-// pieces: the larger face); samples generating none (their faces were pruned) take their
-// nearest labelled neighbour's along the surface, so the regions cover the surface.
+// pieces: the larger face); a piece left with no sample takes the generator of its largest
+// face whose piece keeps another, so every piece owns a region (InternalError if none can
+// be had); samples generating none (their faces were pruned) take their nearest labelled
+// neighbour's along the surface, so the regions cover the surface.
 // `surface` holds the samples the medial axis was built from.
 SurfaceRegions surface_regions(const Scaffold& scaffold, const Partition& partition,
                                const TriangleMesh& surface, const SurfaceMapParams& params = {});

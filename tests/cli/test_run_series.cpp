@@ -135,37 +135,59 @@ TEST(CliSeries, OutputsOfACycleAndTheSameWithOneOrTwoThreads) {
             summary["phases"][2]["volume_ml"].get<double>());
 }
 
+std::size_t resumed_phases(const std::string& output) {
+  std::size_t n = 0;
+  for (auto at = output.find("(resumed)"); at != std::string::npos;
+       at = output.find("(resumed)", at + 1))
+    ++n;
+  return n;
+}
+
+// Each phase cut on its own (--partition per-phase): a phase is resumed when its own outputs
+// are complete.
 TEST(CliSeries, ResumeSkipsCompletePhasesOnly) {
   TempDir dir;
   write_cycle(dir / "in");
   const fs::path out = dir / "out", fresh = dir / "fresh";
-  const std::string run = "run " + quote((dir / "in").string()) + " -o ";
+  const std::string run = "run " + quote((dir / "in").string()) + " --partition per-phase -o ";
   ASSERT_EQ(run_cli(run + quote(out.string())).exit_code, 0);
   ASSERT_EQ(run_cli(run + quote(fresh.string())).exit_code, 0);
   // A phase whose report is gone is incomplete; the others are reused as they are.
   fs::remove(out / "phase_002" / "report.json");
   auto r = run_cli(run + quote(out.string()) + " --resume");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::size_t resumed = 0;
-  for (auto at = r.output.find("(resumed)"); at != std::string::npos;
-       at = r.output.find("(resumed)", at + 1))
-    ++resumed;
-  EXPECT_EQ(resumed, 3u) << r.output;
+  EXPECT_EQ(resumed_phases(r.output), 3u) << r.output;
   expect_same_outputs(fresh, out);
   // An unreadable earlier output is computed again, not an error.
   std::ofstream(out / "phase_001" / "surface.vtp") << "garbage";
   r = run_cli(run + quote(out.string()) + " --resume");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  resumed = 0;
-  for (auto at = r.output.find("(resumed)"); at != std::string::npos;
-       at = r.output.find("(resumed)", at + 1))
-    ++resumed;
-  EXPECT_EQ(resumed, 3u) << r.output;
+  EXPECT_EQ(resumed_phases(r.output), 3u) << r.output;
   expect_same_outputs(fresh, out);
   // Other parameters: nothing can be reused.
   r = run_cli(run + quote(out.string()) + " --resume --rho 7");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("(resumed)"), std::string::npos) << r.output;
+}
+
+// One partition for the beat (the default): its phases depend on each other, so a run is
+// resumed whole or computed whole, and either way the outputs are those of a fresh run.
+TEST(CliSeries, CyclePartitionResumesAllOrNothing) {
+  TempDir dir;
+  write_cycle(dir / "in");
+  const fs::path out = dir / "out", fresh = dir / "fresh";
+  const std::string run = "run " + quote((dir / "in").string()) + " -o ";
+  ASSERT_EQ(run_cli(run + quote(out.string())).exit_code, 0);
+  ASSERT_EQ(run_cli(run + quote(fresh.string())).exit_code, 0);
+  auto r = run_cli(run + quote(out.string()) + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(resumed_phases(r.output), 4u) << r.output;
+  expect_same_outputs(fresh, out);
+  fs::remove(out / "phase_002" / "report.json");
+  r = run_cli(run + quote(out.string()) + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(resumed_phases(r.output), 0u) << r.output;
+  expect_same_outputs(fresh, out);
 }
 
 // A 4D image (3 time points, 40 ms apart): one phase per time point, and series.pvd uses the

@@ -2,6 +2,8 @@
 // of curvature laid on a known sheet; manual targets replace the automatic choice.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "partition/partition.hpp"
 #include "partition/search.hpp"
 #include "phantom/phantom.hpp"
@@ -86,7 +88,12 @@ TEST(Partition, CutFollowsARidge) {
     r.curvature.gaussian[static_cast<std::size_t>(v)] =
         ridge(r.scaffold.complex.vertices.row(v).transpose()) < 0.8 ? 0.5 : 0.001;
   r.curvature.sheet_mean_abs[static_cast<std::size_t>(sheet)] = 0.01;
-  const Partition part = partition(r.scaffold, r.curvature);
+  // The 1/3 side is about 1 % of the box's whole medial axis (the edge sheet is a triangle of
+  // about 200 mm^2 on an axis of about 6,500): half the usual floor lets the test be about
+  // the ridge, not the floor.
+  PartitionParams params;
+  params.min_part_share = 0.005;
+  const Partition part = partition(r.scaffold, r.curvature, params);
   int on_sheet = 0;
   for (const Cut& c : part.cuts) {
     if (c.sheet != sheet) continue;
@@ -171,9 +178,11 @@ TEST(Partition, RecursiveSubdivisionFindsARidgeThatStartsOnACut) {
     for (const Piece& piece : part.pieces) n += piece.sheet == sheet;
     return n;
   };
-  const Partition flat = partition(r.scaffold, r.curvature, {}, {m});
+  PartitionParams fp;
+  fp.min_part_share = 0.002;  // the pieces are 0.3-1 % of the axis (CutFollowsARidge)
+  const Partition flat = partition(r.scaffold, r.curvature, fp, {m});
   EXPECT_EQ(pieces_on_sheet(flat), 2);
-  PartitionParams rp;
+  PartitionParams rp = fp;
   rp.recursive_levels = 3;
   const Partition deep = partition(r.scaffold, r.curvature, rp, {m});
   EXPECT_EQ(pieces_on_sheet(deep), 3);
@@ -390,6 +399,65 @@ TEST(Partition, SearchStoppedEarlyAgreesOnTheCheapestTargets) {
   for (const auto& [cost, v] : reached)
     unreached += early.cost[static_cast<std::size_t>(v)] >= 1e300;
   EXPECT_GT(unreached, 0);
+}
+
+// A sheet with a hole that no ridge cut reaches: the twisted slab with its curvature made flat
+// (the same |K| everywhere, so no path follows a ridge and no automatic cut passes the ridge
+// rule). The disk-making cut must still join the hole to the outer rim: one piece, a disk.
+TEST(Partition, HoleWithNoRidgeIsStillCutToADisk) {
+  PhantomParams p;
+  p.shape = PhantomShape::TwistedSlab;
+  StageRun r = run(p);
+  for (double& k : r.curvature.gaussian) k = 0.001;
+  for (double& k : r.curvature.sheet_mean_abs) k = 0.001;
+  const Partition part = partition(r.scaffold, r.curvature);
+  EXPECT_EQ(part.pieces.size(), 1u);
+  EXPECT_GE(part.cuts.size(), 1u);
+  expect_pieces_cover(r.scaffold, part);
+}
+
+// A solid Moebius band: the torus (major radius 24 mm) whose elliptic cross-section (semi-axes
+// 7 and 2.5 mm) turns by half a turn around the loop. The medial axis of each cross-section is
+// its major axis (from -(a - b^2/a) to a - b^2/a), so the solid's is a Moebius band: Euler
+// characteristic 0 with one boundary loop, which no path between two loops can open. The cut
+// graph of a spanning tree must: every piece a disk.
+LabelImage moebius_solid() {
+  const double R = 24, a = 7, b = 2.5, h = 0.5, half = R + a + 4;
+  LabelImage img;
+  const int n = static_cast<int>(std::ceil(2 * half / h)) + 1,
+            nz = static_cast<int>(std::ceil(2 * (a + 4) / h)) + 1;
+  img.size = {n, n, nz};
+  img.spacing = {h, h, h};
+  img.origin = {-half, -half, -(a + 4)};
+  img.voxels.assign(img.voxel_count(), 0);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double x = img.origin[0] + i * h, y = img.origin[1] + j * h,
+                     z = img.origin[2] + k * h;
+        const double theta = std::atan2(y, x), rho = std::hypot(x, y) - R;
+        const double c = std::cos(theta / 2), s = std::sin(theta / 2);
+        const double u = c * rho + s * z, w = -s * rho + c * z;
+        if ((u / a) * (u / a) + (w / b) * (w / b) <= 1) img.voxels[img.index(i, j, k)] = 1;
+      }
+  return img;
+}
+
+TEST(Partition, MoebiusBandIsCutToDisks) {
+  const StageRun r = testing::run_stages(moebius_solid());
+  const ComplexTopology t = topology(r.scaffold.complex);
+  EXPECT_EQ(t.euler_characteristic, 0);
+  EXPECT_EQ(t.components, 1);
+  Partition whole;  // the sheets uncut
+  build_pieces(r.scaffold, whole);
+  int moebius = 0;
+  for (const Piece& piece : whole.pieces)
+    moebius += piece.euler_characteristic == 0 && piece.boundary_loops == 1;
+  EXPECT_EQ(moebius, 1) << "the band should be one sheet with one boundary loop";
+  const Partition part = partition(r.scaffold, r.curvature);
+  expect_pieces_cover(r.scaffold, part);
+  std::printf("Moebius band: %zu sheets, %zu pieces, %zu cuts\n", r.scaffold.sheets.size(),
+              part.pieces.size(), part.cuts.size());
 }
 
 }  // namespace

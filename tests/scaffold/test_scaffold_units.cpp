@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "partition/partition.hpp"
 #include "scaffold/scaffold.hpp"
 #include "support/scaffold_checks.hpp"
 
@@ -163,6 +164,96 @@ TEST(ScaffoldUnits, RejectsBadParameters) {
   p = {};
   p.junction_radius = -1;
   EXPECT_THROW(scaffold(c, kFarSamples, p), ParameterError);
+}
+
+// A planar n x n grid of unit squares in z = 0 (vertex (i, j) is i + (n + 1) j): its faces in
+// row order.
+std::vector<Eigen::Vector3d> grid_vertices(int n) {
+  std::vector<Eigen::Vector3d> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) v.emplace_back(i, j, 0);
+  return v;
+}
+std::vector<std::vector<int>> grid_faces(int n) {
+  std::vector<std::vector<int>> f;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = i + (n + 1) * j;
+      f.push_back({a, a + 1, a + n + 2, a + n + 1});
+    }
+  return f;
+}
+
+// A 10 x 10 sheet (100 mm^2) with a fin of 0.5 mm^2 (0.5 % of the axis) standing on one of its
+// inner edges: raw, two sheets, a seam and its two A1A3 ends; significant (1 %), the fin is
+// collapsed from its free rim, the seam is interior again, and one sheet with one rim loop is
+// left, with the Euler characteristic and components unchanged.
+TEST(ScaffoldSignificance, SmallFinIsCollapsedFromItsRim) {
+  std::vector<Eigen::Vector3d> v = grid_vertices(10);
+  std::vector<std::vector<int>> f = grid_faces(10);
+  const int a = 5 + 11 * 5, b = a + 1;  // the inner edge (5,5)-(6,5)
+  v.emplace_back(5.5, 5, 1);
+  f.push_back({a, b, static_cast<int>(v.size()) - 1});
+  const MedialComplex c = make_complex(v, f);
+  ScaffoldParams p;
+  p.junction_radius = 0;
+  p.min_sheet_share = 0;
+  const Scaffold raw = scaffold(c, kFarSamples, p);
+  EXPECT_EQ(raw.counts().sheets, 2);
+  EXPECT_EQ(raw.counts().seam_curves, 1);
+  EXPECT_EQ(raw.counts().a1a3_points, 2);
+  p.min_sheet_share = 0.01;
+  const Scaffold s = scaffold(c, kFarSamples, p);
+  testing::expect_consistent(s);
+  EXPECT_EQ(s.counts().sheets, 1);
+  EXPECT_EQ(s.counts().seam_curves, 0);
+  EXPECT_EQ(s.counts().a1a3_points, 0);
+  EXPECT_EQ(s.counts().rim_curves, 1);
+  EXPECT_EQ(s.stats.collapsed_faces, 1);
+  EXPECT_NEAR(s.stats.collapsed_area_mm2, 0.5, 1e-12);
+  EXPECT_EQ(s.stats.raw.sheets, 2);
+  EXPECT_EQ(s.complex.face_count(), 100);
+  EXPECT_EQ(topology(s.complex).euler_characteristic, topology(c).euler_characteristic);
+  EXPECT_EQ(topology(s.complex).components, topology(c).components);
+}
+
+// The grid's middle square bounded by four fins of 5 mm^2 (one on each of its edges): a sheet
+// of 1 mm^2 (0.8 % of the axis) with seams all round, which no collapse can remove. It is
+// absorbed into the grid (four edges shared, against one with each fin): five sheets, every
+// face in exactly one, and the grid with its middle square one piece, a disk.
+TEST(ScaffoldSignificance, SheetBoundedBySeamsIsAbsorbed) {
+  std::vector<Eigen::Vector3d> v = grid_vertices(10);
+  std::vector<std::vector<int>> f = grid_faces(10);
+  const int a = 5 + 11 * 5;
+  const std::array<int, 4> corner{a, a + 1, a + 12, a + 11};
+  const Eigen::Vector3d centre(5.5, 5.5, 0);
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d mid = 0.5 * (v[static_cast<std::size_t>(corner[k])] +
+                                       v[static_cast<std::size_t>(corner[(k + 1) % 4])]);
+    v.push_back(mid + 3 * (mid - centre).normalized() + Eigen::Vector3d(0, 0, 10));
+    f.push_back({corner[k], corner[(k + 1) % 4], static_cast<int>(v.size()) - 1});
+  }
+  const MedialComplex c = make_complex(v, f);
+  ScaffoldParams p;
+  p.junction_radius = 0;
+  p.min_sheet_share = 0;
+  EXPECT_EQ(scaffold(c, kFarSamples, p).counts().sheets, 6);
+  p.min_sheet_share = 0.01;
+  const Scaffold s = scaffold(c, kFarSamples, p);
+  testing::expect_consistent(s);
+  EXPECT_EQ(s.stats.absorbed_sheets, 1);
+  EXPECT_EQ(s.stats.collapsed_faces, 0);
+  ASSERT_EQ(s.counts().sheets, 5);
+  double total = 0;
+  for (const ScaffoldSheet& sh : s.sheets) total += sh.area_mm2;
+  for (const ScaffoldSheet& sh : s.sheets) EXPECT_GE(sh.area_mm2, 0.01 * total);
+  EXPECT_EQ(s.face_sheet[static_cast<std::size_t>(5 + 10 * 5)], s.face_sheet[0]);
+  Partition part;
+  build_pieces(s, part);
+  ASSERT_EQ(part.pieces.size(), 5u);
+  const Piece& grid = part.pieces[static_cast<std::size_t>(part.face_piece[0])];
+  EXPECT_EQ(grid.faces, 100);
+  EXPECT_TRUE(grid.disk()) << grid.euler_characteristic << " " << grid.boundary_loops;
 }
 
 }  // namespace

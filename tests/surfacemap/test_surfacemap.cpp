@@ -3,6 +3,8 @@
 // central sheet, the face's ends by other sheets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/mesh_measures.hpp"
 #include "phantom/phantom.hpp"
 #include "support/pipeline.hpp"
@@ -78,6 +80,28 @@ TEST(SurfaceMap, BoxFacesFollowTheMedialSheets) {
   ASSERT_GT(ends, 50);
   EXPECT_GE(middle_central, 0.98 * middle);
   EXPECT_LE(ends_central, 0.02 * ends);
+}
+
+// A piece whose faces all lose their samples to larger faces elsewhere still owns a region:
+// the box's smallest face made a piece of its own.
+TEST(SurfaceMap, EveryPieceOwnsARegion) {
+  PhantomParams p;
+  p.shape = PhantomShape::RoundedBox;
+  const testing::StageRun r = testing::run_stages(make_phantom(p));
+  Partition part = partition(r.scaffold, r.curvature);
+  const std::vector<double> area = face_areas(r.scaffold);
+  const auto smallest =
+      static_cast<std::size_t>(std::min_element(area.begin(), area.end()) - area.begin());
+  Piece own;
+  own.sheet = r.scaffold.face_sheet[smallest];
+  own.faces = 1;
+  own.area_mm2 = area[smallest];
+  part.face_piece[smallest] = static_cast<int>(part.pieces.size());
+  part.pieces.push_back(own);
+  const SurfaceRegions regions = surface_regions(r.scaffold, part, r.medial.surface);
+  expect_cover(regions, r.medial.surface, part);
+  for (std::size_t k = 0; k < part.pieces.size(); ++k)
+    EXPECT_GT(regions.piece_area[k], 0) << "piece " << k;
 }
 
 }  // namespace

@@ -1,0 +1,284 @@
+// Pieces that follow labels carried onto the faces (a cycle-consistent partition's phases
+// other than its reference): fill, even, absorb small runs, cut the borders, make disks.
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "core/merge_small.hpp"
+#include "core/union_find.hpp"
+#include "partition/search.hpp"
+
+namespace rvmedial {
+
+using namespace partition_detail;
+
+namespace {
+
+// Faces with no label take the label of the labelled face that reaches them first, breadth
+// first over the sheet's interior edges, in face order.
+void fill_unlabelled(const Context& x, int sheet, std::vector<int>& label) {
+  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
+  std::vector<std::vector<int>> next(faces.size());
+  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
+    next[static_cast<std::size_t>(a)].push_back(b);
+    next[static_cast<std::size_t>(b)].push_back(a);
+  }
+  std::vector<int> queue;
+  for (std::size_t k = 0; k < faces.size(); ++k)
+    if (label[static_cast<std::size_t>(faces[k])] >= 0) queue.push_back(static_cast<int>(k));
+  for (std::size_t q = 0; q < queue.size(); ++q)
+    for (int n : next[static_cast<std::size_t>(queue[q])]) {
+      int& l = label[static_cast<std::size_t>(faces[static_cast<std::size_t>(n)])];
+      if (l >= 0) continue;
+      l = label[static_cast<std::size_t>(faces[static_cast<std::size_t>(queue[q])])];
+      queue.push_back(n);
+    }
+}
+
+// Rounds of the majority filter over the sheet's faces (all faces updated at once).
+void smooth(const Context& x, int sheet, int rounds, std::vector<int>& label) {
+  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
+  std::vector<std::vector<int>> next(faces.size());
+  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
+    next[static_cast<std::size_t>(a)].push_back(b);
+    next[static_cast<std::size_t>(b)].push_back(a);
+  }
+  std::vector<int> out(faces.size()), seen;
+  for (int r = 0; r < rounds; ++r) {
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      const int own = label[static_cast<std::size_t>(faces[k])];
+      seen.assign(1, own);
+      for (int n : next[k])
+        seen.push_back(label[static_cast<std::size_t>(faces[static_cast<std::size_t>(n)])]);
+      std::sort(seen.begin(), seen.end());
+      int best = own, best_n = static_cast<int>(std::count(seen.begin(), seen.end(), own));
+      for (std::size_t j = 0; j < seen.size();) {
+        std::size_t e = j;
+        while (e < seen.size() && seen[e] == seen[j]) ++e;
+        if (static_cast<int>(e - j) > best_n) {  // a strict majority over the own label
+          best = seen[j];
+          best_n = static_cast<int>(e - j);
+        }
+        j = e;
+      }
+      out[k] = best;
+    }
+    for (std::size_t k = 0; k < faces.size(); ++k)
+      label[static_cast<std::size_t>(faces[k])] = out[k];
+  }
+}
+
+// Runs of one label under `min_area` join the neighbouring run with the longest shared border,
+// smallest first (ties: the lower run), until none is left that has a neighbour.
+void absorb_runs(const Context& x, int sheet, double min_area, std::vector<int>& label) {
+  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
+  const auto& edges = x.sheet_edges[static_cast<std::size_t>(sheet)];
+  std::vector<int> run(faces.size());
+  std::iota(run.begin(), run.end(), 0);
+  for (const auto& [i, a, b] : edges)
+    if (label[static_cast<std::size_t>(faces[static_cast<std::size_t>(a)])] ==
+        label[static_cast<std::size_t>(faces[static_cast<std::size_t>(b)])]) {
+      const int ra = find_root(run, a), rb = find_root(run, b);
+      run[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    }
+  std::vector<double> area(faces.size(), 0.0);
+  for (std::size_t k = 0; k < faces.size(); ++k)
+    area[static_cast<std::size_t>(find_root(run, static_cast<int>(k)))] +=
+        x.face_area[static_cast<std::size_t>(faces[k])];
+  std::map<std::pair<int, int>, double> border;
+  for (const auto& [i, a, b] : edges) {
+    const int ra = find_root(run, a), rb = find_root(run, b);
+    if (ra == rb) continue;
+    const auto& ends = x.e.ends[static_cast<std::size_t>(i)];
+    border[std::minmax(ra, rb)] +=
+        (x.s.complex.vertices.row(ends[0]) - x.s.complex.vertices.row(ends[1])).norm();
+  }
+  std::vector<int> run_label(faces.size(), -1);
+  std::vector<char> root(faces.size(), 0);
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const int r = find_root(run, static_cast<int>(k));
+    run_label[static_cast<std::size_t>(r)] = label[static_cast<std::size_t>(faces[k])];
+    root[static_cast<std::size_t>(r)] = 1;
+  }
+  std::vector<int> into = merge_small(area, border, min_area, &root);
+  for (std::size_t k = 0; k < faces.size(); ++k)
+    label[static_cast<std::size_t>(faces[k])] =
+        run_label[static_cast<std::size_t>(find_root(into, find_root(run, static_cast<int>(k))))];
+}
+
+// Each border cut from `first` on is moved onto the cheapest ridge path (the automatic cuts'
+// edge cost) between its ends within `hops` edges of where it ran, unless it is a loop or no
+// such path exists; paths never cross another cut, so the pieces keep their adjacency.
+void snap_to_ridges(Context& x, Partition& out, std::size_t first, int hops) {
+  const auto nv = static_cast<std::size_t>(x.s.complex.vertex_count());
+  std::vector<char> corridor(nv, 0), is_target(nv, 0);
+  std::vector<int> touched, frontier, next;
+  for (std::size_t c = first; c < out.cuts.size(); ++c) {
+    Cut& cut = out.cuts[c];
+    const int a = cut.vertices.front(), b = cut.vertices.back();
+    if (a == b || cut.vertices.size() < 3) continue;
+    std::vector<int> edges;  // the cut's edges, to free and, if no path, to restore
+    for (std::size_t j = 1; j < cut.vertices.size(); ++j)
+      for (int k = x.offsets[static_cast<std::size_t>(cut.vertices[j - 1])];
+           k < x.offsets[static_cast<std::size_t>(cut.vertices[j - 1]) + 1]; ++k)
+        if (x.adjacent[static_cast<std::size_t>(k)].first == cut.vertices[j] &&
+            x.edge_sheet[static_cast<std::size_t>(
+                x.adjacent[static_cast<std::size_t>(k)].second)] == cut.sheet)
+          edges.push_back(x.adjacent[static_cast<std::size_t>(k)].second);
+    if (edges.size() + 1 != cut.vertices.size()) continue;  // it runs across a seam: keep it
+    for (int e : edges) x.is_cut[static_cast<std::size_t>(e)] = 0;
+    for (std::size_t j = 1; j + 1 < cut.vertices.size(); ++j)
+      x.on_cut[static_cast<std::size_t>(cut.vertices[j])] = 0;
+    // The corridor: `hops` rings of edges around the cut.
+    frontier.assign(cut.vertices.begin(), cut.vertices.end());
+    for (int v : frontier) {
+      corridor[static_cast<std::size_t>(v)] = 1;
+      touched.push_back(v);
+    }
+    for (int h = 0; h < hops; ++h) {
+      next.clear();
+      for (int v : frontier)
+        for (int k = x.offsets[static_cast<std::size_t>(v)];
+             k < x.offsets[static_cast<std::size_t>(v) + 1]; ++k) {
+          const int w = x.adjacent[static_cast<std::size_t>(k)].first;
+          if (corridor[static_cast<std::size_t>(w)]) continue;
+          corridor[static_cast<std::size_t>(w)] = 1;
+          touched.push_back(w);
+          next.push_back(w);
+        }
+      frontier.swap(next);
+    }
+    is_target[static_cast<std::size_t>(b)] = 1;
+    PieceLimit limit;
+    limit.corridor = &corridor;
+    const Search r = dijkstra(x, cut.sheet, {a}, is_target, {}, limit);
+    is_target[static_cast<std::size_t>(b)] = 0;
+    for (int v : touched) corridor[static_cast<std::size_t>(v)] = 0;
+    touched.clear();
+    std::vector<int> path;
+    if (r.cost[static_cast<std::size_t>(b)] < 1e300) {
+      Cut snapped = trace(x, r, b, cut.sheet, -1, path);
+      cut.vertices = std::move(snapped.vertices);
+      cut.length_mm = snapped.length_mm;
+      cut.mean_abs_curvature = snapped.mean_abs_curvature;
+      edges = path;
+    }
+    for (int e : edges) x.is_cut[static_cast<std::size_t>(e)] = 1;
+    for (int v : cut.vertices) x.on_cut[static_cast<std::size_t>(v)] = 1;
+  }
+}
+
+// Each piece's label: the one holding most of its area (ties: the lower label).
+std::vector<int> majority_labels(const Context& x, const Partition& out,
+                                 const std::vector<int>& label) {
+  std::vector<std::map<int, double>> held(out.pieces.size());
+  for (std::size_t f = 0; f < out.face_piece.size(); ++f)
+    held[static_cast<std::size_t>(out.face_piece[f])][label[f]] += x.face_area[f];
+  std::vector<int> out_label(out.pieces.size(), -1);
+  for (std::size_t k = 0; k < held.size(); ++k) {
+    double most = -1;
+    for (const auto& [l, a] : held[k])
+      if (a > most) {
+        most = a;
+        out_label[k] = l;
+      }
+  }
+  return out_label;
+}
+
+// Pieces under `min_area` give their faces the label of the neighbouring piece of their sheet
+// they share most border with. Returns whether any did.
+bool give_small_pieces_away(const Context& x, const Partition& out, double min_area,
+                            std::vector<int>& label) {
+  std::map<std::pair<int, int>, double> border;  // (small piece, neighbour) -> length
+  for (std::size_t k = 0; k < x.sheet_edges.size(); ++k)
+    for (const auto& [i, a, b] : x.sheet_edges[k]) {
+      const int pa = out.face_piece[static_cast<std::size_t>(
+                    x.sheet_faces[k][static_cast<std::size_t>(a)])],
+                pb = out.face_piece[static_cast<std::size_t>(
+                    x.sheet_faces[k][static_cast<std::size_t>(b)])];
+      if (pa == pb) continue;
+      const auto& ends = x.e.ends[static_cast<std::size_t>(i)];
+      const double len =
+          (x.s.complex.vertices.row(ends[0]) - x.s.complex.vertices.row(ends[1])).norm();
+      if (out.pieces[static_cast<std::size_t>(pa)].area_mm2 < min_area) border[{pa, pb}] += len;
+      if (out.pieces[static_cast<std::size_t>(pb)].area_mm2 < min_area) border[{pb, pa}] += len;
+    }
+  std::vector<int> to(out.pieces.size(), -1);
+  std::vector<double> best(out.pieces.size(), 0.0);
+  for (const auto& [pair, len] : border)
+    if (len > best[static_cast<std::size_t>(pair.first)] &&
+        out.pieces[static_cast<std::size_t>(pair.second)].area_mm2 >= min_area) {
+      best[static_cast<std::size_t>(pair.first)] = len;
+      to[static_cast<std::size_t>(pair.first)] = pair.second;
+    }
+  const std::vector<int> piece_label = majority_labels(x, out, label);
+  bool any = false;
+  for (std::size_t f = 0; f < out.face_piece.size(); ++f) {
+    const int t = to[static_cast<std::size_t>(out.face_piece[f])];
+    if (t < 0) continue;
+    label[f] = piece_label[static_cast<std::size_t>(t)];
+    any = true;
+  }
+  return any;
+}
+
+}  // namespace
+
+Partition partition_from_labels(const Scaffold& s, const CurvatureField& c,
+                                const std::vector<int>& face_label, const PartitionParams& params) {
+  validate(params);
+  if (face_label.size() != static_cast<std::size_t>(s.complex.face_count()))
+    throw ParameterError("partition_from_labels: one label per medial-axis face is needed");
+  const auto start = std::chrono::steady_clock::now();
+  Context x = make_context(s, c, params);
+  std::vector<int> label = face_label;
+  int fresh = 0;
+  for (int l : label) fresh = std::max(fresh, l + 1);
+  double total = 0;
+  for (const ScaffoldSheet& sh : s.sheets) total += sh.area_mm2;
+  std::vector<char> is_node(static_cast<std::size_t>(s.complex.vertex_count()), 0);
+  for (std::size_t v = 0; v < is_node.size(); ++v)
+    is_node[v] = s.vertex_kind[v] != PointKind::Interior || s.vertex_point[v] >= 0;
+  for (std::size_t k = 0; k < s.sheets.size(); ++k) {
+    const int sheet = static_cast<int>(k);
+    const std::vector<int>& faces = x.sheet_faces[k];
+    if (std::none_of(faces.begin(), faces.end(),
+                     [&](int f) { return label[static_cast<std::size_t>(f)] >= 0; })) {
+      for (int f : faces) label[static_cast<std::size_t>(f)] = fresh;
+      ++fresh;
+      continue;
+    }
+    fill_unlabelled(x, sheet, label);
+    smooth(x, sheet, params.label_smoothing, label);
+    absorb_runs(x, sheet, params.min_part_share * total, label);
+  }
+  // Cut the borders and snap them; a piece the snapping left under min_part_share gives its
+  // faces to the neighbour it shares most border with, and the borders are cut again (each
+  // round removes a run, so this ends; a few rounds at most in practice).
+  Partition out;
+  for (int round = 0;; ++round) {
+    out = {};
+    std::fill(x.is_cut.begin(), x.is_cut.end(), 0);
+    std::fill(x.on_cut.begin(), x.on_cut.end(), 0);
+    for (std::size_t k = 0; k < s.sheets.size(); ++k) {
+      std::vector<int> border;
+      for (const auto& [i, a, b] : x.sheet_edges[k])
+        if (label[static_cast<std::size_t>(x.sheet_faces[k][static_cast<std::size_t>(a)])] !=
+            label[static_cast<std::size_t>(x.sheet_faces[k][static_cast<std::size_t>(b)])])
+          border.push_back(i);
+      cut_along(x, out, static_cast<int>(k), border, is_node);
+    }
+    snap_to_ridges(x, out, 0, params.snap_hops);
+    build_pieces(s, x.e, out);
+    if (round == 8 || !give_small_pieces_away(x, out, params.min_part_share * total, label)) break;
+  }
+  make_disks(x, out);
+  out.piece_part = majority_labels(x, out, label);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace rvmedial

@@ -1,0 +1,127 @@
+#include "sequence/cycle_partition.hpp"
+
+#include <tbb/parallel_invoke.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "sequence/nearest_grid.hpp"
+
+namespace rvmedial {
+
+std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& from_part,
+                             const RowMatrix3d& to) {
+  std::vector<int> out(static_cast<std::size_t>(to.rows()), -1);
+  if (from.rows() == 0) return out;
+  const NearestGrid grid(from);
+  const double any = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < to.rows(); ++i)
+    out[static_cast<std::size_t>(i)] =
+        from_part[static_cast<std::size_t>(grid.nearest(to.row(i), any))];
+  return out;
+}
+
+namespace {
+
+// Each face's part: the one its two generating samples carry, -1 where they differ (the
+// partition fills those from their neighbours).
+std::vector<int> face_parts(const Scaffold& s, const std::vector<int>& sample_part) {
+  std::vector<int> out(static_cast<std::size_t>(s.complex.face_count()), -1);
+  for (std::size_t f = 0; f < out.size(); ++f) {
+    const auto [p, q] = s.complex.generators[f];
+    const int a = sample_part[static_cast<std::size_t>(p)],
+              b = sample_part[static_cast<std::size_t>(q)];
+    if (a == b) out[f] = a;
+  }
+  return out;
+}
+
+// What a phase hands on: each sample's part as the phase's own pieces hold it (their borders
+// snapped to its ridges, so the next phase starts near its own ridges), except where a part
+// the phase could not hold was carried: there the carried part goes on, so that it comes back
+// in a later phase where the anatomy allows.
+std::vector<int> handed_on(const Partition& p, const SurfaceRegions& regions,
+                           const std::vector<int>& carried) {
+  std::vector<char> held;
+  for (int part : p.piece_part) {
+    if (part >= static_cast<int>(held.size())) held.resize(static_cast<std::size_t>(part) + 1, 0);
+    held[static_cast<std::size_t>(part)] = 1;
+  }
+  std::vector<int> out(carried);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const int c = carried[i];
+    const bool lost =
+        c >= 0 && (c >= static_cast<int>(held.size()) || !held[static_cast<std::size_t>(c)]);
+    if (!lost && regions.sample_piece[i] >= 0)
+      out[i] = p.piece_part[static_cast<std::size_t>(regions.sample_piece[i])];
+  }
+  return out;
+}
+
+// From the reference outward along `order`: each phase carries what the phase before it
+// hands on.
+void walk(const std::vector<CyclePhaseInput>& phases, const std::vector<int>& order,
+          const RowMatrix3d* from, std::vector<int> parts, const PartitionParams& params,
+          const SurfaceMapParams& map_params, CyclePartition& out) {
+  for (int t : order) {
+    const CyclePhaseInput& in = phases[static_cast<std::size_t>(t)];
+    parts = carry_parts(*from, parts, in.surface->vertices);
+    from = &in.surface->vertices;
+    try {
+      Partition& p = out.phases[static_cast<std::size_t>(t)];
+      p = partition_from_labels(*in.scaffold, *in.curvature, face_parts(*in.scaffold, parts),
+                                params);
+      parts = handed_on(p, surface_regions(*in.scaffold, p, *in.surface, map_params), parts);
+    } catch (...) {
+      out.errors[static_cast<std::size_t>(t)] = std::current_exception();
+    }
+  }
+}
+
+}  // namespace
+
+CyclePartition partition_cycle(const std::vector<CyclePhaseInput>& phases, int reference,
+                               const PartitionParams& params,
+                               const std::vector<ManualTarget>& manual,
+                               const SurfaceMapParams& map_params, bool periodic) {
+  const int n = static_cast<int>(phases.size());
+  if (reference < 0 || reference >= n)
+    throw ParameterError("the reference phase of a cycle partition must be one of its phases");
+  for (const CyclePhaseInput& p : phases)
+    if (!p.scaffold || !p.curvature || !p.surface)
+      throw ParameterError(
+          "partition_cycle: every phase needs its scaffold, curvature and surface");
+  CyclePartition out;
+  out.reference = reference;
+  out.phases.resize(phases.size());
+  out.errors.resize(phases.size());
+  const CyclePhaseInput& ref = phases[static_cast<std::size_t>(reference)];
+  Partition& first = out.phases[static_cast<std::size_t>(reference)];
+  first = partition(*ref.scaffold, *ref.curvature, params, manual);
+  first.piece_part.resize(first.pieces.size());
+  std::iota(first.piece_part.begin(), first.piece_part.end(), 0);
+  out.parts = static_cast<int>(first.pieces.size());
+  const SurfaceRegions regions = surface_regions(*ref.scaffold, first, *ref.surface, map_params);
+  const std::vector<int>& parts = regions.sample_piece;
+  // The two ways out of the reference: to the last phase and to the first; around a periodic
+  // cycle, each way goes halfway round (the last phase is next to the first), which halves
+  // the longer chain.
+  std::vector<int> up, down;
+  if (periodic) {
+    for (int k = 1; k < n; ++k) (k <= (n - 1) / 2 ? up : down).push_back(k);
+    for (int& t : up) t = (reference + t) % n;
+    std::reverse(down.begin(), down.end());
+    for (int& t : down) t = (reference + t) % n;
+  } else {
+    for (int t = reference + 1; t < n; ++t) up.push_back(t);
+    for (int t = reference - 1; t >= 0; --t) down.push_back(t);
+  }
+  const RowMatrix3d* from = &ref.surface->vertices;
+  tbb::parallel_invoke([&] { walk(phases, up, from, parts, params, map_params, out); },
+                       [&] { walk(phases, down, from, parts, params, map_params, out); });
+  return out;
+}
+
+}  // namespace rvmedial

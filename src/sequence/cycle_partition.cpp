@@ -26,15 +26,24 @@ std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& fr
 namespace {
 
 // Each face's part: the one its two generating samples carry, -1 where they differ (the
-// partition fills those from their neighbours).
+// partition fills those from their neighbours). A sheet none of whose faces' generators
+// agree (a thin sheet along a border) takes, face by face, the part of the first generator,
+// so that it belongs to a carried part rather than to none.
 std::vector<int> face_parts(const Scaffold& s, const std::vector<int>& sample_part) {
   std::vector<int> out(static_cast<std::size_t>(s.complex.face_count()), -1);
+  std::vector<char> agreed(s.sheets.size(), 0);
   for (std::size_t f = 0; f < out.size(); ++f) {
     const auto [p, q] = s.complex.generators[f];
-    const int a = sample_part[static_cast<std::size_t>(p)],
-              b = sample_part[static_cast<std::size_t>(q)];
-    if (a == b) out[f] = a;
+    const int a = sample_part[static_cast<std::size_t>(p)];
+    const int b = sample_part[static_cast<std::size_t>(q)];
+    if (a == b && a >= 0) {
+      out[f] = a;
+      agreed[static_cast<std::size_t>(s.face_sheet[f])] = 1;
+    }
   }
+  for (std::size_t f = 0; f < out.size(); ++f)
+    if (!agreed[static_cast<std::size_t>(s.face_sheet[f])])
+      out[f] = sample_part[static_cast<std::size_t>(s.complex.generators[f][0])];
   return out;
 }
 

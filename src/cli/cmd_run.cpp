@@ -442,9 +442,9 @@ void register_run(CLI::App& app, int& exit_code) {
   cmd->add_option_function<std::string>(
          "--partition",
          [opts](const std::string& mode) { opts->params.cycle_partition = mode == "cycle"; },
-         "cycle (default): one partition for the beat, the reference phase's (largest volume) "
-         "cuts carried to every phase along its own ridges; per-phase: each phase cut on its "
-         "own (the paper's method)")
+         "cycle (default): one partition for the beat, the pieces of the reference phase "
+         "(largest volume) carried to every phase as parts, along its own sheets and ridges; "
+         "per-phase: each phase cut on its own (the paper's method)")
       ->check(CLI::IsMember({"cycle", "per-phase"}));
   cmd->add_option("--targets", opts->targets_file,
                   "JSON file of manual cut targets: {\"targets\": [{\"phase\": N (optional), "

@@ -260,8 +260,8 @@ void add_partition_options(CLI::App& cmd, PartitionParams& p) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
   cmd.add_option("--min-part-share", p.min_part_share,
-                 "Cycle partition: a part's run under this share of the medial axis's area joins "
-                 "its neighbour in that phase (fraction)")
+                 "No piece under this share of the medial axis's area: a cut leaves both sides "
+                 "at least this, and a cycle partition's smaller runs join a neighbour (fraction)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.49));
 }

@@ -108,65 +108,82 @@ void absorb_runs(const Context& x, int sheet, double min_area, std::vector<int>&
         run_label[static_cast<std::size_t>(find_root(into, find_root(run, static_cast<int>(k))))];
 }
 
-// Each border cut from `first` on is moved onto the cheapest ridge path (the automatic cuts'
-// edge cost) between its ends within `hops` edges of where it ran, unless it is a loop or no
-// such path exists; paths never cross another cut, so the pieces keep their adjacency.
-void snap_to_ridges(Context& x, Partition& out, std::size_t first, int hops) {
+// The interior edge of `sheet` between v and w, -1 if none (a seam the sheet runs across).
+int inner_edge(const Context& x, int v, int w, int sheet) {
+  for (int k = x.offsets[static_cast<std::size_t>(v)];
+       k < x.offsets[static_cast<std::size_t>(v) + 1]; ++k) {
+    const auto [n, e] = x.adjacent[static_cast<std::size_t>(k)];
+    if (n == w && x.edge_sheet[static_cast<std::size_t>(e)] == sheet) return e;
+  }
+  return -1;
+}
+
+// The stretch vertices[from..to] of a cut moved onto the cheapest ridge path (the automatic
+// cuts' edge cost) between its ends within `hops` rings of edges of where it ran, never
+// across another cut. Returns the new stretch, or the old one if it runs across a seam or no
+// such path exists. Keeps is_cut and on_cut up to date.
+std::vector<int> snap_stretch(Context& x, const std::vector<int>& vertices, std::size_t from,
+                              std::size_t to, int sheet, int hops) {
+  const std::vector<int> old(vertices.begin() + static_cast<std::ptrdiff_t>(from),
+                             vertices.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+  if (old.size() < 3) return old;
+  std::vector<int> edges;  // to free and, if no path, to restore
+  for (std::size_t j = 1; j < old.size(); ++j) {
+    const int e = inner_edge(x, old[j - 1], old[j], sheet);
+    if (e < 0) return old;
+    edges.push_back(e);
+  }
+  for (int e : edges) x.is_cut[static_cast<std::size_t>(e)] = 0;
+  for (std::size_t j = 1; j + 1 < old.size(); ++j) x.on_cut[static_cast<std::size_t>(old[j])] = 0;
   const auto nv = static_cast<std::size_t>(x.s.complex.vertex_count());
   std::vector<char> corridor(nv, 0), is_target(nv, 0);
-  std::vector<int> touched, frontier, next;
+  std::vector<int> frontier(old), next;
+  for (int v : frontier) corridor[static_cast<std::size_t>(v)] = 1;
+  for (int h = 0; h < hops; ++h) {
+    next.clear();
+    for (int v : frontier)
+      for (int k = x.offsets[static_cast<std::size_t>(v)];
+           k < x.offsets[static_cast<std::size_t>(v) + 1]; ++k) {
+        const int w = x.adjacent[static_cast<std::size_t>(k)].first;
+        if (corridor[static_cast<std::size_t>(w)]) continue;
+        corridor[static_cast<std::size_t>(w)] = 1;
+        next.push_back(w);
+      }
+    frontier.swap(next);
+  }
+  is_target[static_cast<std::size_t>(old.back())] = 1;
+  PieceLimit limit;
+  limit.corridor = &corridor;
+  const Search r = dijkstra(x, sheet, {old.front()}, is_target, {}, limit);
+  std::vector<int> stretch = old;
+  if (r.cost[static_cast<std::size_t>(old.back())] < 1e300) {
+    stretch = trace(x, r, old.back(), sheet, -1, edges).vertices;
+  }
+  for (int e : edges) x.is_cut[static_cast<std::size_t>(e)] = 1;
+  for (int v : stretch) x.on_cut[static_cast<std::size_t>(v)] = 1;
+  return stretch;
+}
+
+// Each border cut from `first` on, stretch by stretch between the vertices a path cannot pass
+// (its ends, junction members, rim and seam vertices), is moved onto the phase's ridge
+// (snap_stretch); loops are kept.
+void snap_to_ridges(Context& x, Partition& out, std::size_t first, int hops) {
   for (std::size_t c = first; c < out.cuts.size(); ++c) {
     Cut& cut = out.cuts[c];
-    const int a = cut.vertices.front(), b = cut.vertices.back();
-    if (a == b || cut.vertices.size() < 3) continue;
-    std::vector<int> edges;  // the cut's edges, to free and, if no path, to restore
-    for (std::size_t j = 1; j < cut.vertices.size(); ++j)
-      for (int k = x.offsets[static_cast<std::size_t>(cut.vertices[j - 1])];
-           k < x.offsets[static_cast<std::size_t>(cut.vertices[j - 1]) + 1]; ++k)
-        if (x.adjacent[static_cast<std::size_t>(k)].first == cut.vertices[j] &&
-            x.edge_sheet[static_cast<std::size_t>(
-                x.adjacent[static_cast<std::size_t>(k)].second)] == cut.sheet)
-          edges.push_back(x.adjacent[static_cast<std::size_t>(k)].second);
-    if (edges.size() + 1 != cut.vertices.size()) continue;  // it runs across a seam: keep it
-    for (int e : edges) x.is_cut[static_cast<std::size_t>(e)] = 0;
-    for (std::size_t j = 1; j + 1 < cut.vertices.size(); ++j)
-      x.on_cut[static_cast<std::size_t>(cut.vertices[j])] = 0;
-    // The corridor: `hops` rings of edges around the cut.
-    frontier.assign(cut.vertices.begin(), cut.vertices.end());
-    for (int v : frontier) {
-      corridor[static_cast<std::size_t>(v)] = 1;
-      touched.push_back(v);
+    if (cut.vertices.front() == cut.vertices.back() || cut.vertices.size() < 3) continue;
+    std::vector<int> snapped{cut.vertices.front()};
+    std::size_t from = 0;
+    for (std::size_t j = 1; j < cut.vertices.size(); ++j) {
+      const auto v = static_cast<std::size_t>(cut.vertices[j]);
+      const bool anchor = j + 1 == cut.vertices.size() ||
+                          x.s.vertex_kind[v] != PointKind::Interior || x.s.vertex_point[v] >= 0;
+      if (!anchor) continue;
+      const std::vector<int> stretch = snap_stretch(x, cut.vertices, from, j, cut.sheet, hops);
+      snapped.insert(snapped.end(), stretch.begin() + 1, stretch.end());
+      from = j;
     }
-    for (int h = 0; h < hops; ++h) {
-      next.clear();
-      for (int v : frontier)
-        for (int k = x.offsets[static_cast<std::size_t>(v)];
-             k < x.offsets[static_cast<std::size_t>(v) + 1]; ++k) {
-          const int w = x.adjacent[static_cast<std::size_t>(k)].first;
-          if (corridor[static_cast<std::size_t>(w)]) continue;
-          corridor[static_cast<std::size_t>(w)] = 1;
-          touched.push_back(w);
-          next.push_back(w);
-        }
-      frontier.swap(next);
-    }
-    is_target[static_cast<std::size_t>(b)] = 1;
-    PieceLimit limit;
-    limit.corridor = &corridor;
-    const Search r = dijkstra(x, cut.sheet, {a}, is_target, {}, limit);
-    is_target[static_cast<std::size_t>(b)] = 0;
-    for (int v : touched) corridor[static_cast<std::size_t>(v)] = 0;
-    touched.clear();
-    std::vector<int> path;
-    if (r.cost[static_cast<std::size_t>(b)] < 1e300) {
-      Cut snapped = trace(x, r, b, cut.sheet, -1, path);
-      cut.vertices = std::move(snapped.vertices);
-      cut.length_mm = snapped.length_mm;
-      cut.mean_abs_curvature = snapped.mean_abs_curvature;
-      edges = path;
-    }
-    for (int e : edges) x.is_cut[static_cast<std::size_t>(e)] = 1;
-    for (int v : cut.vertices) x.on_cut[static_cast<std::size_t>(v)] = 1;
+    cut.vertices = std::move(snapped);
+    measure(x, cut);
   }
 }
 
@@ -239,9 +256,10 @@ Partition partition_from_labels(const Scaffold& s, const CurvatureField& c,
   for (int l : label) fresh = std::max(fresh, l + 1);
   double total = 0;
   for (const ScaffoldSheet& sh : s.sheets) total += sh.area_mm2;
-  std::vector<char> is_node(static_cast<std::size_t>(s.complex.vertex_count()), 0);
-  for (std::size_t v = 0; v < is_node.size(); ++v)
-    is_node[v] = s.vertex_kind[v] != PointKind::Interior || s.vertex_point[v] >= 0;
+  // A border's chains end where it does (on the sheet's boundary) and where three labels
+  // meet: where other than two border edges meet. Through a junction's members or across a
+  // seam the sheet runs over, a border goes on as one cut.
+  const std::vector<char> is_node(static_cast<std::size_t>(s.complex.vertex_count()), 0);
   for (std::size_t k = 0; k < s.sheets.size(); ++k) {
     const int sheet = static_cast<int>(k);
     const std::vector<int>& faces = x.sheet_faces[k];

@@ -161,5 +161,35 @@ TEST(Track, RejectsInconsistentInput) {
   EXPECT_THROW(track({halves(0, 20)}, bad), ParameterError);
 }
 
+// Labels that are identities already (a cycle partition's parts): every label keeps its own
+// id whatever the links; a part one phase cannot hold (label 1 absorbed into 0 in phase 1)
+// merges into its neighbour there and splits from it where it comes back, and nothing else
+// is an event.
+TEST(Track, LabelsThatAreIdsKeepThem) {
+  std::vector<PhaseLabels> phases;
+  phases.push_back(halves(0, 20));
+  PhaseLabels held;  // part 1's half taken by part 0
+  held.phase = 1;
+  add_sphere(held, Eigen::Vector3d::Zero(), 20, 3000, [](const Eigen::Vector3d&) { return 0; });
+  held.labels = 2;
+  phases.push_back(held);
+  phases.push_back(halves(2, 20));
+  TrackParams params;
+  params.labels_are_ids = true;
+  params.closed_cycle = false;
+  const Tracking t = track(phases, params);
+  EXPECT_EQ(t.ids, 2);
+  EXPECT_EQ(t.id[0], (std::vector<int>{0, 1}));
+  EXPECT_EQ(t.id[1], (std::vector<int>{0, -1}));  // no area: no id in that phase
+  EXPECT_EQ(t.id[2], (std::vector<int>{0, 1}));
+  ASSERT_EQ(t.events.size(), 2u);
+  EXPECT_EQ(t.events[0].kind, TrackEventKind::Merge);
+  EXPECT_EQ(t.events[0].phase, 1);
+  EXPECT_EQ(t.events[0].to, (std::vector<int>{0}));
+  EXPECT_EQ(t.events[1].kind, TrackEventKind::Split);
+  EXPECT_EQ(t.events[1].phase, 2);
+  EXPECT_EQ(t.events[1].from, (std::vector<int>{0}));
+}
+
 }  // namespace
 }  // namespace rvmedial

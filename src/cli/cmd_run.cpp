@@ -302,7 +302,10 @@ void run(const RunOptions& o, int& exit_code) {
   // One partition for the beat: every phase up to its curvature first (in parallel), then the
   // cycle's partition from the reference (the largest volume: end-diastole), then the rest of
   // each phase below. Its phases depend on each other, so --resume reuses them all or none.
+  // A phase's own time: its stages (with a cycle partition, the passes before and after the
+  // cycle's partition, not the wait between them).
   std::vector<Stopwatch> clocks(results.size());
+  std::vector<double> earlier_seconds(results.size(), 0.0);
   nlohmann::json cycle_json;
   if (cycle) {
     bool all = o.resume;
@@ -329,6 +332,7 @@ void run(const RunOptions& o, int& exit_code) {
                 std::move(inputs.data[i]), params, inputs.read_seconds[i],
                 [&](const char* stage) { progress.stage(r.index, stage); }, r);
           });
+        earlier_seconds[i] = clocks[i].seconds();
       });
       next = 0;
       for (PhaseResult& r : results)
@@ -358,12 +362,14 @@ void run(const RunOptions& o, int& exit_code) {
               [&](const char* stage) { progress.stage(r.index, stage); }, r);
         });
     } else if (r.error.empty() && !r.resumed) {
+      clocks[i] = Stopwatch();
       guarded(r, [&] {
         complete_phase(
             params, outdir / r.dir, [&](const char* stage) { progress.stage(r.index, stage); }, r);
       });
     }
-    progress.done(r.index, done_line(r, clocks[i].seconds()), !r.error.empty());
+    progress.done(r.index, done_line(r, earlier_seconds[i] + clocks[i].seconds()),
+                  !r.error.empty());
     track_ready(i);
   });
   {

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/union_find.hpp"
+#include "partition/pieces_detail.hpp"
 #include "partition/search.hpp"
 
 namespace rvmedial::partition_detail {
@@ -34,10 +35,9 @@ void disk_cuts(Context& x, Partition& out, int max_cuts) {
       // The piece's boundary as build_pieces counts it: edges with one face in the piece, or
       // three or more (a seam within it), or two not joined (across a cut, or with a third
       // face of the sheet on the edge).
-      int of_sheet = 0;
-      for (int f : x.e.faces_of(static_cast<int>(i)))
-        of_sheet += s.face_sheet[static_cast<std::size_t>(f)] == sheet;
-      if (n == 1 || n >= 3 || (n == 2 && (x.is_cut[i] || of_sheet != 2))) {
+      if (n == 1 || n >= 3 ||
+          (n == 2 &&
+           (x.is_cut[i] || detail::sheet_faces_on(s, x.e, static_cast<int>(i), sheet) != 2))) {
         bedges.push_back(x.e.ends[i]);
         for (int v : x.e.ends[i]) index.emplace(v, static_cast<int>(index.size()));
       }
@@ -97,9 +97,8 @@ void tree_cotree_cuts(Context& x, Partition& out, int piece) {
       if (out.face_piece[static_cast<std::size_t>(f)] == piece) in.push_back(f);
     if (in.empty()) continue;
     // Joined as build_pieces joins: not cut, and the only two faces of the sheet on the edge.
-    int of_sheet = 0;
-    for (int f : x.e.faces_of(i)) of_sheet += x.s.face_sheet[static_cast<std::size_t>(f)] == sheet;
-    if (in.size() == 2 && of_sheet == 2 && !x.is_cut[static_cast<std::size_t>(i)]) {
+    if (in.size() == 2 && detail::sheet_faces_on(s, x.e, i, sheet) == 2 &&
+        !x.is_cut[static_cast<std::size_t>(i)]) {
       // Edges that are not interior (a seam an absorbed sheet meets) stay in the tree.
       const double w = x.edge_sheet[static_cast<std::size_t>(i)] >= 0
                            ? x.edge_cost[static_cast<std::size_t>(i)]

@@ -16,15 +16,22 @@ using namespace partition_detail;
 
 namespace {
 
-// Faces with no label take the label of the labelled face that reaches them first, breadth
-// first over the sheet's interior edges, in face order.
-void fill_unlabelled(const Context& x, int sheet, std::vector<int>& label) {
-  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
-  std::vector<std::vector<int>> next(faces.size());
+// Per face of the sheet (by its index in the sheet's list), its neighbours across the edges
+// that join them.
+std::vector<std::vector<int>> face_neighbours(const Context& x, int sheet) {
+  std::vector<std::vector<int>> next(x.sheet_faces[static_cast<std::size_t>(sheet)].size());
   for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
     next[static_cast<std::size_t>(a)].push_back(b);
     next[static_cast<std::size_t>(b)].push_back(a);
   }
+  return next;
+}
+
+// Faces with no label take the label of the labelled face that reaches them first, breadth
+// first over the sheet's interior edges, in face order.
+void fill_unlabelled(const Context& x, int sheet, const std::vector<std::vector<int>>& next,
+                     std::vector<int>& label) {
+  const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
   std::vector<int> queue;
   for (std::size_t k = 0; k < faces.size(); ++k)
     if (label[static_cast<std::size_t>(faces[k])] >= 0) queue.push_back(static_cast<int>(k));
@@ -38,13 +45,9 @@ void fill_unlabelled(const Context& x, int sheet, std::vector<int>& label) {
 }
 
 // Rounds of the majority filter over the sheet's faces (all faces updated at once).
-void smooth(const Context& x, int sheet, int rounds, std::vector<int>& label) {
+void smooth(const Context& x, int sheet, const std::vector<std::vector<int>>& next, int rounds,
+            std::vector<int>& label) {
   const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
-  std::vector<std::vector<int>> next(faces.size());
-  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
-    next[static_cast<std::size_t>(a)].push_back(b);
-    next[static_cast<std::size_t>(b)].push_back(a);
-  }
   std::vector<int> out(faces.size()), seen;
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t k = 0; k < faces.size(); ++k) {
@@ -164,12 +167,11 @@ std::vector<int> snap_stretch(Context& x, const std::vector<int>& vertices, std:
   return stretch;
 }
 
-// Each border cut from `first` on, stretch by stretch between the vertices a path cannot pass
+// Each cut, stretch by stretch between the vertices a path cannot pass
 // (its ends, junction members, rim and seam vertices), is moved onto the phase's ridge
 // (snap_stretch); loops are kept.
-void snap_to_ridges(Context& x, Partition& out, std::size_t first, int hops) {
-  for (std::size_t c = first; c < out.cuts.size(); ++c) {
-    Cut& cut = out.cuts[c];
+void snap_to_ridges(Context& x, Partition& out, int hops) {
+  for (Cut& cut : out.cuts) {
     if (cut.vertices.front() == cut.vertices.back() || cut.vertices.size() < 3) continue;
     std::vector<int> snapped{cut.vertices.front()};
     std::size_t from = 0;
@@ -269,8 +271,9 @@ Partition partition_from_labels(const Scaffold& s, const CurvatureField& c,
       ++fresh;
       continue;
     }
-    fill_unlabelled(x, sheet, label);
-    smooth(x, sheet, params.label_smoothing, label);
+    const std::vector<std::vector<int>> next = face_neighbours(x, sheet);
+    fill_unlabelled(x, sheet, next, label);
+    smooth(x, sheet, next, params.label_smoothing, label);
     absorb_runs(x, sheet, params.min_part_share * total, label);
   }
   // Cut the borders and snap them; a piece the snapping left under min_part_share gives its
@@ -289,7 +292,7 @@ Partition partition_from_labels(const Scaffold& s, const CurvatureField& c,
           border.push_back(i);
       cut_along(x, out, static_cast<int>(k), border, is_node);
     }
-    snap_to_ridges(x, out, 0, params.snap_hops);
+    snap_to_ridges(x, out, params.snap_hops);
     build_pieces(s, x.e, out);
     if (round == 8 || !give_small_pieces_away(x, out, params.min_part_share * total, label)) break;
   }

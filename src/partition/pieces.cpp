@@ -33,26 +33,6 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
       on_cut[static_cast<std::size_t>(c.vertices[i])] = 1;
       if (i > 0) cut_edges.insert(std::minmax(c.vertices[i - 1], c.vertices[i]));
     }
-  // Faces of one sheet on edge i, at most 3 counted (3 means "three or more").
-  auto same_sheet = [&](std::size_t i, int sheet) {
-    int n = 0;
-    for (int f : e.faces_of(static_cast<int>(i)))
-      n += s.face_sheet[static_cast<std::size_t>(f)] == sheet;
-    return std::min(n, 3);
-  };
-  // Vertices where pieces are cut open: on a cut, or on an edge that holds three or more faces
-  // of one sheet (the sheet folds onto itself there; such an edge joins none of them).
-  std::vector<char> split(on_cut);
-  for (std::size_t i = 0; i < e.ends.size(); ++i) {
-    if (e.face_count[i] < 3) continue;
-    std::vector<int> sheets;
-    for (int f : e.faces_of(static_cast<int>(i)))
-      sheets.push_back(s.face_sheet[static_cast<std::size_t>(f)]);
-    std::sort(sheets.begin(), sheets.end());
-    for (std::size_t j = 0; j + 2 < sheets.size(); ++j)
-      if (sheets[j] == sheets[j + 2])
-        for (int v : e.ends[i]) split[static_cast<std::size_t>(v)] = 1;
-  }
   // Asked of the subset's edges only (each call is for one sheet among many).
   auto is_cut = [&](std::size_t i) {
     return on_cut[static_cast<std::size_t>(e.ends[i][0])] &&
@@ -72,6 +52,18 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
     else
       for (std::size_t i = 0; i < e.ends.size(); ++i) fn(i);
   };
+  // Vertices where pieces are cut open: on a cut, or on an edge that holds three or more faces
+  // of one sheet (the sheet folds onto itself there; such an edge joins none of them).
+  std::vector<char> split(on_cut);
+  each_edge([&](std::size_t i) {
+    if (e.face_count[i] < 3) return;
+    for (int f : e.faces_of(static_cast<int>(i)))
+      if (detail::sheet_faces_on(s, e, static_cast<int>(i),
+                                 s.face_sheet[static_cast<std::size_t>(f)]) == 3) {
+        for (int v : e.ends[i]) split[static_cast<std::size_t>(v)] = 1;
+        return;
+      }
+  });
   std::vector<int> parent(static_cast<std::size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
   // Faces join across an uncut edge that holds exactly two faces of their sheet: an interior
@@ -162,9 +154,11 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   // across a cut, the only two of their sheet on the edge); otherwise the piece is cut open
   // along the edge, one copy per face, and the edge bounds it.
   auto count_edge = [&](std::size_t i, int piece, int faces, int f0, int f1, bool cut) {
-    const bool joined = faces == 2 && !cut &&
-                        (e.face_count[i] == 2 ||
-                         same_sheet(i, p.pieces[static_cast<std::size_t>(piece)].sheet) == 2);
+    const bool joined =
+        faces == 2 && !cut &&
+        (e.face_count[i] == 2 ||
+         detail::sheet_faces_on(s, e, static_cast<int>(i),
+                                p.pieces[static_cast<std::size_t>(piece)].sheet) == 2);
     E[static_cast<std::size_t>(piece)] += joined ? 1 : faces;
     if (joined) {
       for (int v : e.ends[i])

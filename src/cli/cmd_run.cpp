@@ -409,14 +409,15 @@ void run(const RunOptions& o, int& exit_code) {
                  "rvmedial: no phase succeeded: only summary.json and phases.csv (with each "
                  "phase's reason) were written to %s\n",
                  outdir.string().c_str());
-  else if (!o.quiet)
+  else if (!o.quiet) {
+    const Persistence kept = persistence(results, tracking);
     std::fprintf(user_stderr(),
                  "rvmedial: %zu of %zu phases done in %.1f s (%d threads); %d tracked pieces, "
                  "%zu in every phase (%.0f %% of the surface), %zu events; outputs in %s\n",
                  results.size() - static_cast<std::size_t>(failed), results.size(), total.seconds(),
-                 threads, tracking.pieces.ids, persistence(results, tracking).ids.size(),
-                 100 * persistence(results, tracking).surface_share, tracking.pieces.events.size(),
-                 outdir.string().c_str());
+                 threads, tracking.pieces.ids, kept.ids.size(), 100 * kept.surface_share,
+                 tracking.pieces.events.size(), outdir.string().c_str());
+  }
   bool parameter_error = false, internal_error = false;
   for (const PhaseResult& r : results) {
     parameter_error |= r.parameter_error;

@@ -2,10 +2,11 @@
 // from meshes, the parts persist (90 % of the surface in ids present in every phase, ids at
 // most 1.5 x the median pieces per phase, at most one event per 5 transitions), every piece a
 // disk with a region and every sheet and piece at least 1 % of the medial axis; the same heart
-// from labels and from meshes gives regions that agree; a phase rotated by 10 degrees gives
-// the same counts and regions. Measured and printed, not asserted (issue 19's figures that do
-// not hold yet, README "Known limits"): the sheet counts from labels against meshes, and a
-// phase jittered by 0.1 mm. Slow: CTest label "e2e".
+// from labels and from meshes gives regions that agree; a phase resampled with 0.1 mm of
+// jitter along its surface, or rotated by 10 degrees, gives the same counts and regions.
+// Measured and printed, not asserted (issue 19's figures that do not hold yet, README "Known
+// limits"): the sheet counts from labels against meshes, and 0.1 mm of noise off the surface.
+// Slow: CTest label "e2e".
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -199,22 +200,35 @@ PhaseParts parts_of(const TriangleMesh& samples) {
           surface_regions(s, p, m.surface).sample_piece};
 }
 
-// A phase's label volume's direction matrix turned by 10 degrees: the same significant counts,
-// and regions that agree (Dice >= 0.9). Its samples moved by 0.1 mm of random jitter: measured
-// and printed (the sheet count can change, README "Known limits"); every piece still a disk.
+// A phase resampled: its samples moved by 0.1 mm of random jitter along the surface (each
+// sample in its tangent plane, so the shape stays and only the sampling changes), and its
+// label volume's direction matrix turned by 10 degrees: the same significant counts, and
+// regions that agree (Dice >= 0.9); every piece still a disk. The same jitter off the surface
+// as well (3D noise of 0.1 mm per axis: a rougher shape, not a resampling) is measured and
+// printed, not asserted (README "Known limits").
 TEST(HeartRobustness, JitterAndRotationKeepTheParts) {
   for (int phase : {0, 8, 16}) {
     SCOPED_TRACE("phase " + std::to_string(phase));
     LabelImage img =
         io::read_label_phases(testing::phase_file("labels_0p39x0p39x5mm", phase, "nii.gz")).front();
-    const TriangleMesh samples = surface(img).mesh;
+    const Surface original = surface(img);
+    const TriangleMesh& samples = original.mesh;
     const PhaseParts base = parts_of(samples);
-    TriangleMesh jittered = samples;
+    TriangleMesh jittered = samples, roughened = samples;
     std::mt19937 rng(static_cast<unsigned>(phase) + 1);
     std::normal_distribution<double> noise(0.0, 0.1);
-    for (Eigen::Index i = 0; i < jittered.vertices.rows(); ++i)
-      for (int k = 0; k < 3; ++k) jittered.vertices(i, k) += noise(rng);
+    for (Eigen::Index i = 0; i < samples.vertices.rows(); ++i) {
+      const Eigen::RowVector3d n = original.normals.row(i);
+      const Eigen::RowVector3d d(noise(rng), noise(rng), noise(rng));
+      roughened.vertices.row(i) += d;
+      jittered.vertices.row(i) += d - d.dot(n) * n;
+    }
     const PhaseParts jitter = parts_of(jittered);
+    const PhaseParts rough = parts_of(roughened);
+    std::printf("phase %d roughened: %d sheets, %d pieces (original %d, %d); region Dice %.3f\n",
+                phase, rough.counts.sheets, rough.pieces, base.counts.sheets, base.pieces,
+                agreement(base.surface.vertices, base.sample_piece, rough.surface.vertices,
+                          rough.sample_piece));
     // Rotated about the image's origin: turn the direction matrix.
     const Eigen::Matrix3d turn =
         Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d(1, 2, 3).normalized())
@@ -238,7 +252,6 @@ TEST(HeartRobustness, JitterAndRotationKeepTheParts) {
                   turned ? "rotated" : "jittered", other->counts.sheets, other->pieces,
                   base.counts.sheets, base.pieces, d);
       EXPECT_EQ(other->non_disks, 0);
-      if (!turned) continue;
       EXPECT_EQ(other->counts.sheets, base.counts.sheets);
       EXPECT_EQ(other->pieces, base.pieces);
       EXPECT_GE(d, 0.9);

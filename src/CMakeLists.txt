@@ -11,6 +11,7 @@ add_library(rvmedial_lib STATIC
   io/mesh_checks.cpp
   io/inputs.cpp
   io/json_io.cpp
+  io/markups.cpp
   io/phases.cpp
   io/report.cpp
   io/series.cpp
@@ -49,6 +50,9 @@ add_library(rvmedial_lib STATIC
   sequence/sequence.cpp
   sequence/nearest_grid.cpp
   sequence/cycle_partition.cpp
+  regions/volumes.cpp
+  regions/function.cpp
+  regions/anatomy.cpp
   phantom/phantom.cpp
   phantom/twisted_slab.cpp
 )

@@ -13,7 +13,7 @@ function(rvmedial_test name)
 endfunction()
 
 rvmedial_test(test_io io/test_inputs.cpp io/test_image_io.cpp io/itk_fixtures.cpp io/test_mesh_io.cpp io/test_atomic.cpp
-              io/test_fuzz_corpus.cpp)
+              io/test_fuzz_corpus.cpp io/test_markups.cpp)
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_io PRIVATE RVMEDIAL_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
 rvmedial_test(test_surface surface/test_surface_phantoms.cpp surface/test_mesh_input.cpp surface/test_labels.cpp
@@ -34,6 +34,7 @@ rvmedial_test(test_scaffold scaffold/test_scaffold_shapes.cpp scaffold/test_scaf
 rvmedial_test(test_curvature curvature/test_curvature.cpp)
 rvmedial_test(test_partition partition/test_partition.cpp)
 rvmedial_test(test_surfacemap surfacemap/test_surfacemap.cpp)
+rvmedial_test(test_regions regions/test_volumes.cpp regions/test_function.cpp regions/test_anatomy.cpp)
 rvmedial_test(test_sequence sequence/test_track.cpp sequence/test_nearest_grid.cpp)
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).

@@ -85,6 +85,8 @@ add_executable(rvmedial
   cli/run_phase.cpp
   cli/run_series.cpp
   cli/run_cycle.cpp
+  cli/run_regions.cpp
+  cli/series_regions.cpp
   cli/progress.cpp
   cli/messages.cpp
   cli/common.cpp

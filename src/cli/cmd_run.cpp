@@ -10,6 +10,8 @@
 #include "cli/messages.hpp"
 #include "cli/progress.hpp"
 #include "cli/run_cycle.hpp"
+#include "cli/run_regions.hpp"
+#include "cli/series_regions.hpp"
 #include "cli/run_phase.hpp"
 #include "cli/run_series.hpp"
 #include "core/error.hpp"
@@ -84,6 +86,7 @@ struct RunOptions {
   RunParams params;
   io::PhaseReadParams read;
   std::string targets_file;
+  RegionOptions regions;
 };
 
 // What the phases start from: data already read, or the file a phase reads when it starts.
@@ -165,9 +168,12 @@ void run(const RunOptions& o, int& exit_code) {
                               static_cast<std::size_t>(threads));
   RunParams params = o.params;
   if (!o.targets_file.empty()) params.targets = read_targets(o.targets_file);
+  if (!o.regions.landmarks_file.empty())
+    params.landmark_points = read_landmarks(o.regions.landmarks_file);
   const fs::path outdir(o.outdir);
   Inputs inputs;
   std::vector<PhaseResult> results = read_inputs(o, inputs);
+  assign_times(results, o.regions);
   // Phases in parallel keep every thread busy; ITK's own pool on top of them would only
   // oversubscribe the cores (measured: 3 % slower on 10 heart phases with 2 threads).
   io::set_itk_threads(results.size() >= static_cast<std::size_t>(threads) ? 1 : threads);
@@ -315,6 +321,7 @@ void run(const RunOptions& o, int& exit_code) {
       loaded[i].dir = results[i].dir;
       loaded[i].source = results[i].source;
       loaded[i].time = results[i].time;
+      loaded[i].time_ms = results[i].time_ms;
       all = results[i].error.empty() && try_resume(loaded[i]);
     }
     if (all) {
@@ -389,8 +396,9 @@ void run(const RunOptions& o, int& exit_code) {
   }
   int failed = 0;
   for (const PhaseResult& r : results) failed += !r.error.empty();
+  const RegionTable regions = region_table(results, tracking);
   const int untracked =
-      write_series(results, tracking, params.tracking,
+      write_series(results, tracking, regions, params.tracking,
                    {{"version", RVMEDIAL_VERSION},
                     {"stale_phase_folders", stale},
                     {"threads", threads},
@@ -417,6 +425,12 @@ void run(const RunOptions& o, int& exit_code) {
                  results.size() - static_cast<std::size_t>(failed), results.size(), total.seconds(),
                  threads, tracking.pieces.ids, kept.ids.size(), 100 * kept.surface_share,
                  tracking.pieces.events.size(), outdir.string().c_str());
+    if (regions.cycle.ed >= 0)
+      std::fprintf(user_stderr(),
+                   "rvmedial: end-diastole phase %d (%.1f ml), end-systole phase %d (%.1f ml): "
+                   "stroke volume %.1f ml, ejection fraction %.1f %%\n",
+                   regions.ed_phase, regions.cycle.edv_ml, regions.es_phase, regions.cycle.esv_ml,
+                   regions.cycle.sv_ml, 100 * regions.cycle.ef);
   }
   bool parameter_error = false, internal_error = false;
   for (const PhaseResult& r : results) {
@@ -458,6 +472,7 @@ void register_run(CLI::App& app, int& exit_code) {
                   "\"source\": [x,y,z], \"target\": [x,y,z]}]} (mm); the sheets they name get "
                   "these cuts instead of the automatic ones");
   add_read_options(*cmd, opts->read);
+  add_region_options(*cmd, opts->params, opts->regions, opts->read);
   cmd->add_flag("--resume", opts->resume,
                 "Skip phases whose outputs in OUTDIR are complete and were made from the same "
                 "input with the same parameters (tracking and series files are redone)");

@@ -96,7 +96,8 @@ double curve_kind(EdgeKind k) {
 }  // namespace
 
 void write_medial(const Scaffold& s, const CurvatureField& field, const Partition* partition,
-                  const std::filesystem::path& path, const std::vector<int>* tracked) {
+                  const std::filesystem::path& path, const std::vector<int>* tracked,
+                  const TriangleMesh* samples) {
   const MedialComplex& c = s.complex;
   const std::vector<int>& triangle_face = field.triangle_face;
   // The points are the ball centres, so that the file's (centre, radius) pairs are the medial
@@ -155,6 +156,22 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
   cell_face.insert(cell_face.end(), triangle_face.begin(), triangle_face.end());
   content.cell_data.push_back({"face", cell_face, 1, true});
   content.cell_data.push_back({"sheet", cell_sheet, 1, true});
+  if (samples) {
+    std::vector<double> spoke[2];
+    for (auto& sp : spoke) sp.assign(3 * extra_cells, 0.0);
+    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+      const Eigen::RowVector3d centre = (c.vertices.row(mesh.triangles(t, 0)) +
+                                         c.vertices.row(mesh.triangles(t, 1)) +
+                                         c.vertices.row(mesh.triangles(t, 2))) / 3;
+      const auto& g = c.generators[static_cast<std::size_t>(triangle_face[static_cast<std::size_t>(t)])];
+      for (int k = 0; k < 2; ++k) {
+        const Eigen::RowVector3d d = samples->vertices.row(g[static_cast<std::size_t>(k)]) - centre;
+        spoke[k].insert(spoke[k].end(), {d.x(), d.y(), d.z()});
+      }
+    }
+    content.cell_data.push_back({"spoke_0", std::move(spoke[0]), 3, false, true});
+    content.cell_data.push_back({"spoke_1", std::move(spoke[1]), 3, false, true});
+  }
   io::write_vtp(content, path);
 }
 

@@ -44,9 +44,13 @@ void write_surface(const Surface& s, const std::filesystem::path& path,
 // gaussian_curvature (1/mm^2, measured at the smoothed positions), smoothed_position (mm, 3
 // components); cell data face (polygon, -1 on vertex and line cells) and sheet (-1 there).
 // With a partition: point data piece (one of the vertex's pieces, -1 none), cell data piece;
-// with `tracked` (tracked id per piece) also tracked_piece, point and cell data.
+// with `tracked` (tracked id per piece) also tracked_piece, point and cell data. With the
+// surface `samples` the axis was built from, the spokes of each cell (float32, mm, 3
+// components): spoke_0 and spoke_1 from the triangle's centroid (a point of its medial face,
+// equidistant from the face's two generating samples) to those two samples.
 void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* partition,
-                  const std::filesystem::path& path, const std::vector<int>* tracked = nullptr);
+                  const std::filesystem::path& path, const std::vector<int>* tracked = nullptr,
+                  const TriangleMesh* samples = nullptr);
 
 // scaffold.vtp: the junction points as vertex cells (kind 3 A1A3 or 4 A1^4, point id), then
 // the rim and seam curves as polylines (kind 1 rim or 2 seam, curve id), over the medial-axis

@@ -1,6 +1,7 @@
 #include "cli/run_phase.hpp"
 
 #include "cli/common.hpp"
+#include "cli/run_regions.hpp"
 #include "core/error.hpp"
 #include "core/mesh_measures.hpp"
 #include "io/json_io.hpp"
@@ -23,11 +24,14 @@ std::vector<PieceFigures> piece_figures(const Scaffold& sc, const Partition& par
   for (int f = 0; f < sc.complex.face_count(); ++f) {
     const int begin = sc.complex.face_offsets[static_cast<std::size_t>(f)],
               end = sc.complex.face_offsets[static_cast<std::size_t>(f) + 1];
-    double r = 0;
-    for (int k = begin; k < end; ++k)
-      r += sc.complex.radius[static_cast<std::size_t>(
-          sc.complex.face_vertices[static_cast<std::size_t>(k)])];
     const auto piece = static_cast<std::size_t>(part.face_piece[static_cast<std::size_t>(f)]);
+    double r = 0;
+    for (int k = begin; k < end; ++k) {
+      const double rk = sc.complex.radius[static_cast<std::size_t>(
+          sc.complex.face_vertices[static_cast<std::size_t>(k)])];
+      r += rk;
+      out[piece].max_radius_mm = std::max(out[piece].max_radius_mm, rk);
+    }
     weighted[piece] += area[static_cast<std::size_t>(f)] * r / (end - begin);
     weight[piece] += area[static_cast<std::size_t>(f)];
   }
@@ -42,14 +46,35 @@ std::vector<PieceFigures> piece_figures(const Scaffold& sc, const Partition& par
 
 nlohmann::json pieces_json(const std::vector<PieceFigures>& pieces, const std::vector<int>& part) {
   nlohmann::json out = nlohmann::json::array();
-  for (std::size_t k = 0; k < pieces.size(); ++k)
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    nlohmann::json touches = nlohmann::json::object();
+    for (int a = 1; a < kAnatomyKinds; ++a)
+      if (pieces[k].anatomy[static_cast<std::size_t>(a)] > 0)
+        touches[to_string(static_cast<Anatomy>(a))] = pieces[k].anatomy[static_cast<std::size_t>(a)];
     out.push_back({{"piece", k},
                    {"part", part.empty() ? static_cast<int>(k) : part[k]},
                    {"sheet", pieces[k].sheet},
                    {"area_mm2", pieces[k].area_mm2},
                    {"mean_radius_mm", pieces[k].mean_radius_mm},
-                   {"surface_area_mm2", pieces[k].surface_area_mm2}});
+                   {"max_radius_mm", pieces[k].max_radius_mm},
+                   {"surface_area_mm2", pieces[k].surface_area_mm2},
+                   {"volume_ml", pieces[k].volume_ml},
+                   {"touches_mm2", touches}});
+  }
   return out;
+}
+
+PieceFigures piece_from_json(const nlohmann::json& p) {
+  PieceFigures f;
+  f.sheet = p["sheet"].get<int>();
+  f.area_mm2 = p["area_mm2"].get<double>();
+  f.mean_radius_mm = p["mean_radius_mm"].get<double>();
+  f.max_radius_mm = p.value("max_radius_mm", 0.0);
+  f.surface_area_mm2 = p["surface_area_mm2"].get<double>();
+  f.volume_ml = p.value("volume_ml", 0.0);
+  for (const auto& [name, area] : p.value("touches_mm2", nlohmann::json::object()).items())
+    f.anatomy[static_cast<std::size_t>(parse_anatomy(name))] = area.get<double>();
+  return f;
 }
 
 // The tracker's view of a phase: its surface samples labelled by part (a piece's part of the
@@ -83,6 +108,19 @@ auto with_context(const std::string& source, F&& stage) {
   }
 }
 
+nlohmann::json regions_parameters(const RunParams& p) {
+  nlohmann::json codes = nlohmann::json::object(), points = nlohmann::json::array();
+  for (const auto& [code, a] : p.mesh_codes) codes[std::to_string(code)] = to_string(a);
+  for (const auto& [a, x] : p.landmark_points)
+    points.push_back({{"name", to_string(a)}, {"position", {x.x(), x.y(), x.z()}}});
+  return {{"label_tolerance", p.volumes.tolerance},
+          {"patch_distance_mm", p.anatomy.patch_distance_mm},
+          {"septum_distance_mm", p.anatomy.septum_distance_mm},
+          {"lv_labels", p.lv_labels},
+          {"mesh_codes", codes},
+          {"landmarks", points}};
+}
+
 }  // namespace
 
 std::vector<ManualTarget> targets_of(const RunParams& p, int phase_index) {
@@ -105,6 +143,7 @@ nlohmann::json parameters_json(const RunParams& p, int phase_index) {
           {"partition", io::to_json(p.partition)},
           {"partition_mode", p.cycle_partition ? "cycle" : "per-phase"},
           {"surfacemap", {{"max_fill_rings", p.surfacemap.max_fill_rings}}},
+          {"regions", regions_parameters(p)},
           {"manual_targets", targets}};
 }
 
@@ -117,6 +156,7 @@ void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   on_stage("surface");
   Stopwatch clock;
   out.surface = surface_of(phase, params.surface);
+  keep_landmarks(phase, params, out);
   phase.data = TriangleMesh{};  // the input is no longer needed; free it early
   out.notes = out.surface.notes;
   f.t_surface = clock.seconds();
@@ -171,6 +211,11 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
   // The report's medial axis is the pruned one, as written to medial.vtp.
   const ReconstructionError rec = reconstruction_error(out.scaffold.complex, mesh);
   const double t_reconstruction = rec_clock.seconds();
+  on_stage("regions");
+  Stopwatch regions_clock;
+  const nlohmann::json regions_json =
+      with_context(source, [&] { return measure_regions(params, dir, out); });
+  const double t_regions = regions_clock.seconds();
 
   int non_disk = 0;
   for (const Piece& piece : out.partition.pieces) non_disk += !piece.disk();
@@ -209,7 +254,10 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
        {{"generated_samples", out.regions.generated},
         {"filled_samples", out.regions.filled},
         {"unlabelled_samples",
-         static_cast<int>(mesh.vertices.rows()) - out.regions.generated - out.regions.filled}}},
+         static_cast<int>(mesh.vertices.rows()) - out.regions.generated - out.regions.filled},
+        {"image", regions_json["image"]},
+        {"image_voxels", regions_json["image_voxels"]},
+        {"image_voxel_ml", regions_json["image_voxel_ml"]}}},
       {"timings_s",
        {{"read", f.read_seconds},
         {"surface", f.t_surface},
@@ -219,9 +267,11 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
         {"curvature", out.field.seconds},
         {"partition", out.partition.seconds},
         {"surface_map", t_map},
-        {"reconstruction", t_reconstruction}}},
+        {"reconstruction", t_reconstruction},
+        {"regions", t_regions}}},
   };
-  if (!std::isnan(out.time)) out.report["time"] = out.time;
+  if (!std::isnan(out.time)) out.report["file_time"] = out.time;
+  if (!std::isnan(out.time_ms)) out.report["time_ms"] = out.time_ms;
   out.report["scaffold"]["counts"]["pieces"] = out.partition.pieces.size();  // as scaffold.json
   on_stage("writing");
   write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp");
@@ -229,8 +279,11 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
 }
 
 bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResult& out) {
-  for (const char* name :
-       {"report.json", "surface.vtp", "medial.vtp", "scaffold.vtp", "scaffold.json"})
+  out.region_image = region_image_name(out.source);
+  for (const std::string& name : {std::string("report.json"), std::string("surface.vtp"),
+                                  std::string("medial.vtp"), std::string("scaffold.vtp"),
+                                  std::string("scaffold.json"), std::string("junctions.mrk.json"),
+                                  out.region_image})
     if (!fs::exists(dir / name)) return false;
   nlohmann::json report;
   try {
@@ -246,8 +299,8 @@ bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResu
   out.pieces.clear();
   out.piece_part.clear();
   for (const auto& p : report["partition"]["piece_details"]) {
-    out.pieces.push_back({p["sheet"].get<int>(), p["area_mm2"].get<double>(),
-                          p["mean_radius_mm"].get<double>(), p["surface_area_mm2"].get<double>()});
+    if (!p.contains("volume_ml")) return false;  // from a version before the regional figures
+    out.pieces.push_back(piece_from_json(p));
     out.piece_part.push_back(p.value("part", static_cast<int>(out.piece_part.size())));
     if (out.piece_part.back() < 0) return false;
   }
@@ -298,13 +351,24 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
           std::vector<double>(r.regions.sample_sheet.begin(), r.regions.sample_sheet.end()), 1,
           true},
          {"tracked_sheet", map(r.regions.sample_sheet, sheet_ids), 1, true}});
-    write_medial(r.scaffold, r.field, &r.partition, dir / "medial.vtp", &piece_ids);
+    write_medial(r.scaffold, r.field, &r.partition, dir / "medial.vtp", &piece_ids,
+                 &r.surface.mesh);
+    write_region_image(r, piece_ids, {}, dir);
   } else if (!same_ids) {
     io::map_vtp_array(dir / "surface.vtp", "piece", "region", piece_ids);
     io::map_vtp_array(dir / "surface.vtp", "sheet", "tracked_sheet", sheet_ids);
     io::map_vtp_array(dir / "medial.vtp", "piece", "tracked_piece", piece_ids);
+    write_region_image(r, piece_ids,
+                       r.report.contains("tracking")
+                           ? r.report["tracking"]["piece_ids"].get<std::vector<int>>()
+                           : piece_ids,
+                       dir);
   }
   r.report["tracking"] = {{"piece_ids", piece_ids}, {"sheet_ids", sheet_ids}};
+  if (std::isnan(r.time_ms))
+    r.report.erase("time_ms");
+  else
+    r.report["time_ms"] = r.time_ms;
   auto& details = r.report["partition"]["piece_details"];
   for (std::size_t k = 0; k < details.size(); ++k) {
     details[k]["tracked_id"] = piece_ids[k];
@@ -317,6 +381,8 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
   r.field = {};
   r.partition = {};
   r.regions = {};
+  r.sample_tags = {};
+  r.region_runs = {};
 }
 
 }  // namespace rvmedial::cli

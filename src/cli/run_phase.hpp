@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "io/phases.hpp"
 #include "medial/medial.hpp"
 #include "partition/partition.hpp"
+#include "regions/anatomy.hpp"
+#include "regions/volumes.hpp"
 #include "scaffold/scaffold.hpp"
 #include "sequence/sequence.hpp"
 #include "surface/surface.hpp"
@@ -31,6 +34,17 @@ struct RunParams {
   std::vector<std::pair<int, ManualTarget>> targets;  // (phase or -1 for all, target)
   // One partition for the beat (sequence/cycle_partition.hpp), else each phase on its own.
   bool cycle_partition = true;
+  RegionVolumeParams volumes;  // the tolerance of the region image's labelling
+  AnatomyParams anatomy;
+  // Landmarks (README, "Anatomical names"): a mesh's cell array values (io::MeshReadParams::
+  // cell_array) and what they mean (the example heart's meshes by default); label values of
+  // the left ventricle beside the RV in a label volume (septum); named points (every phase).
+  std::map<int, Anatomy> mesh_codes{{1, Anatomy::FreeWall},
+                                    {2, Anatomy::Septum},
+                                    {3, Anatomy::Tricuspid},
+                                    {4, Anatomy::Pulmonary}};
+  std::vector<int> lv_labels;
+  std::vector<std::pair<Anatomy, Eigen::Vector3d>> landmark_points;
 };
 
 // The manual targets that apply to a phase.
@@ -44,6 +58,9 @@ struct PieceFigures {
   double area_mm2 = 0;          // on the medial axis
   double mean_radius_mm = 0;    // area-weighted over its faces
   double surface_area_mm2 = 0;  // of the surface region it generates
+  double max_radius_mm = 0;     // over its faces' vertices
+  double volume_ml = 0;         // of the solid its spokes sweep: its voxels in the region image
+  AnatomyAreas anatomy{};       // surface area of its region per landmark tag, mm^2
 };
 
 // What the stages before the partition measured, for the report.
@@ -58,6 +75,7 @@ struct PhaseResult {
   int index = 0;
   std::string dir, source;
   double time = std::numeric_limits<double>::quiet_NaN();  // as the input states it
+  double time_ms = std::numeric_limits<double>::quiet_NaN();  // ms from the first phase
   std::string error;                                       // empty on success
   bool parameter_error = false;    // the failure is the parameters' (exit code 2), not the input's
   bool internal_error = false;     // the failure is a fault of ours (exit code 70)
@@ -75,6 +93,11 @@ struct PhaseResult {
   CurvatureField field;
   Partition partition;
   SurfaceRegions regions;
+  std::vector<Anatomy> sample_tags;  // per surface sample, from the input's landmarks
+  GridGeometry input_grid;           // label input: its grid, and its RV voxels
+  std::vector<std::uint8_t> input_rv;
+  LabelRuns region_runs;  // the region image by piece, until the tracked ids are known
+  std::string region_image;  // its file name in the phase folder
 };
 
 // Called with the stage's name as each one starts ("surface", "medial", ...).

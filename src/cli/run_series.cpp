@@ -28,7 +28,7 @@ const char* const kTimings[] = {"read",      "surface",     "delaunay",
 nlohmann::json phase_summary(const PhaseResult& r) {
   nlohmann::json p{
       {"phase", r.index}, {"dir", r.dir}, {"source", r.source}, {"ok", r.error.empty()}};
-  if (!std::isnan(r.time)) p["time"] = r.time;
+  if (!std::isnan(r.time_ms)) p["time_ms"] = r.time_ms;
   if (!r.error.empty()) {
     p["error"] = r.error;
     return p;
@@ -94,18 +94,36 @@ Persistence persistence(const std::vector<PhaseResult>& results, const SeriesTra
 namespace {
 
 int write_tracked(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
-                  const TrackParams& params, const fs::path& outdir) {
+                  const RegionTable& regions, const TrackParams& params, const fs::path& outdir) {
   int untracked = 0;
   // tracking.json: every tracked piece with its figures per phase, then the events.
   nlohmann::json pieces = nlohmann::json::array();
   for (int id = 0; id < tr.pieces.ids; ++id)
     pieces.push_back({{"id", id},
+                      {"name", regions.name[static_cast<std::size_t>(id)]},
+                      {"touches", regions.touches[static_cast<std::size_t>(id)]},
                       {"phases", nlohmann::json::array()},
                       {"piece", nlohmann::json::array()},
                       {"sheet", nlohmann::json::array()},
                       {"area_mm2", nlohmann::json::array()},
                       {"mean_radius_mm", nlohmann::json::array()},
-                      {"surface_area_mm2", nlohmann::json::array()}});
+                      {"surface_area_mm2", nlohmann::json::array()},
+                      {"region", nlohmann::json::array()}});
+  // The region's figures per phase it is present in (several pieces of one part add up).
+  auto or_null = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
+  for (int id = 0; id < tr.pieces.ids; ++id)
+    for (std::size_t t = 0; t < tr.phase_of.size(); ++t) {
+      const RegionRow& row = regions.rows[static_cast<std::size_t>(id)][t];
+      if (std::isnan(row.volume_ml)) continue;
+      pieces[static_cast<std::size_t>(id)]["region"].push_back(
+          {{"phase", tr.phase_of[t]},
+           {"volume_ml", row.volume_ml},
+           {"surface_area_mm2", row.surface_area_mm2},
+           {"mean_radius_mm", or_null(row.mean_radius_mm)},
+           {"max_radius_mm", row.max_radius_mm},
+           {"regional_ef", or_null(row.regional_ef)},
+           {"area_strain", or_null(row.area_strain)}});
+    }
   std::vector<std::vector<std::string>> piece_rows;
   for (std::size_t t = 0; t < tr.phase_of.size(); ++t) {
     const PhaseResult& r = results[static_cast<std::size_t>(tr.phase_of[t])];
@@ -164,15 +182,16 @@ int write_tracked(const std::vector<PhaseResult>& results, const SeriesTracking&
   io::write_csv({"id", "phase", "piece", "sheet", "tracked_sheet", "area_mm2", "mean_radius_mm",
                  "surface_area_mm2"},
                 piece_rows, outdir / "pieces.csv");
+  write_region_tables(regions, results, tr, outdir);
 
   // series.pvd: the phases that succeeded, surface / medial / scaffold as three blocks.
   bool stated_times = !tr.phase_of.empty();
   for (int i : tr.phase_of)
-    stated_times = stated_times && !std::isnan(results[static_cast<std::size_t>(i)].time);
+    stated_times = stated_times && !std::isnan(results[static_cast<std::size_t>(i)].time_ms);
   std::vector<io::PvdEntry> entries;
   for (int i : tr.phase_of) {
     const PhaseResult& r = results[static_cast<std::size_t>(i)];
-    const double time = stated_times ? r.time : r.index;
+    const double time = stated_times ? r.time_ms : r.index;  // ms where known
     int part = 0;
     for (const char* name : {"surface", "medial", "scaffold"})
       entries.push_back({time, part++, name, r.dir + "/" + name + ".vtp"});
@@ -182,7 +201,8 @@ int write_tracked(const std::vector<PhaseResult>& results, const SeriesTracking&
 }
 
 void write_tables(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
-                  const nlohmann::json& extra, const fs::path& outdir) {
+                  const RegionTable& regions, const nlohmann::json& extra,
+                  const fs::path& outdir) {
   // summary.json and phases.csv: one entry per phase, failed ones with their reason.
   nlohmann::json summary = extra;
   summary["phases"] = nlohmann::json::array();
@@ -194,7 +214,7 @@ void write_tables(const std::vector<PhaseResult>& results, const SeriesTracking&
     failed += !r.error.empty();
     std::vector<std::string> row{
         std::to_string(r.index),     r.dir,   r.source,
-        r.error.empty() ? "1" : "0", r.error, std::isnan(r.time) ? "" : number(r.time)};
+        r.error.empty() ? "1" : "0", r.error, std::isnan(r.time_ms) ? "" : number(r.time_ms)};
     auto field = [&](const nlohmann::json& j) {
       row.push_back(j.is_null() ? "" : number(j.get<double>()));
     };
@@ -218,9 +238,10 @@ void write_tables(const std::vector<PhaseResult>& results, const SeriesTracking&
   summary["persistence"] = {{"ids_in_every_phase", kept.ids},
                             {"surface_share", kept.surface_share},
                             {"tracked_phases", kept.phases}};
+  summary["cycle"] = cycle_json(regions);
   io::write_json(summary, outdir / "summary.json");
-  std::vector<std::string> header{"phase", "dir",       "source",   "ok",     "error",
-                                  "time",  "volume_ml", "area_mm2", "samples"};
+  std::vector<std::string> header{"phase",   "dir",       "source",   "ok",     "error",
+                                  "time_ms", "volume_ml", "area_mm2", "samples"};
   for (const char* c : kCounts) header.push_back(c);
   for (const char* k : {"cuts", "euler_characteristic", "components", "reconstruction_error"})
     header.push_back(k);
@@ -231,20 +252,22 @@ void write_tables(const std::vector<PhaseResult>& results, const SeriesTracking&
 }  // namespace
 
 int write_series(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
-                 const TrackParams& params, const nlohmann::json& extra, const fs::path& outdir) {
+                 const RegionTable& regions, const TrackParams& params,
+                 const nlohmann::json& extra, const fs::path& outdir) {
   int untracked = 0;
   if (tr.phase_of.empty()) {
     // No phase succeeded: nothing to track or show. Only summary.json and phases.csv (with
     // every phase's reason) are written; series files of an earlier run would describe
     // phases this run does not have, so they go.
-    for (const char* name : {"series.pvd", "tracking.json", "pieces.csv"}) {
+    for (const char* name :
+         {"series.pvd", "tracking.json", "pieces.csv", "regions.csv", "regions_labels.txt"}) {
       std::error_code ec;
       fs::remove(outdir / name, ec);
     }
   } else {
-    untracked = write_tracked(results, tr, params, outdir);
+    untracked = write_tracked(results, tr, regions, params, outdir);
   }
-  write_tables(results, tr, extra, outdir);
+  write_tables(results, tr, regions, extra, outdir);
   return untracked;
 }
 

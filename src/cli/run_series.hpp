@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/run_phase.hpp"
+#include "cli/series_regions.hpp"
 #include "sequence/sequence.hpp"
 
 namespace rvmedial::cli {
@@ -19,9 +20,11 @@ struct SeriesTracking {
 // failed) only summary.json and phases.csv are written, and an earlier run's series.pvd,
 // tracking.json and pieces.csv are removed. Returns the number of pieces (over all phases)
 // that own no surface region and so have no tracked id (pieces.csv lists them with id -1).
+// `regions`: the run's regional figures (series_regions.hpp), for tracking.json, regions.csv,
+// regions_labels.txt and summary.json's "cycle".
 int write_series(const std::vector<PhaseResult>& results, const SeriesTracking& tracking,
-                 const TrackParams& params, const nlohmann::json& extra,
-                 const std::filesystem::path& outdir);
+                 const RegionTable& regions, const TrackParams& params,
+                 const nlohmann::json& extra, const std::filesystem::path& outdir);
 
 nlohmann::json events_json(const Tracking& t);
 

@@ -6,6 +6,7 @@
 #include <vtkCleanPolyData.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkGenericDataObjectReader.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
@@ -93,7 +94,8 @@ bool is_mesh_path(const fs::path& path) {
   return false;
 }
 
-TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params) {
+TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params,
+                       std::vector<int>* cell_values) {
   if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
   if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not a mesh file");
   const std::string name = lower_file_name(path);
@@ -141,12 +143,23 @@ TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params) {
   std::vector<std::array<int, 3>> tris;
   vtkCellArray* polys = out->GetPolys();
   vtkNew<vtkIdList> ids;
+  // Cell data run over verts and lines before the polygons.
+  vtkDataArray* values = params.cell_array.empty()
+                             ? nullptr
+                             : out->GetCellData()->GetArray(params.cell_array.c_str());
+  vtkIdType cell = out->GetNumberOfVerts() + out->GetNumberOfLines() - 1;
+  if (cell_values) cell_values->clear();
   for (polys->InitTraversal(); polys->GetNextCell(ids);) {
+    ++cell;
     if (ids->GetNumberOfIds() != 3) continue;
     const int a = static_cast<int>(ids->GetId(0)), b = static_cast<int>(ids->GetId(1)),
               c = static_cast<int>(ids->GetId(2));
     if (a == b || b == c || a == c) continue;  // collapsed by point merging
     tris.push_back({a, b, c});
+    if (cell_values && values) {
+      const double v = values->GetComponent(cell, 0);
+      cell_values->push_back(std::isfinite(v) ? static_cast<int>(std::lround(v)) : -1);
+    }
   }
   mesh.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
   for (std::size_t t = 0; t < tris.size(); ++t)
@@ -166,6 +179,7 @@ vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
     return vtkSmartPointer<vtkDataArray>(arr);
   };
   if (a.integer) return fill(vtkSmartPointer<vtkIntArray>::New());
+  if (a.single) return fill(vtkSmartPointer<vtkFloatArray>::New());
   return fill(vtkSmartPointer<vtkDoubleArray>::New());
 }
 

@@ -14,6 +14,10 @@ struct MeshReadParams {
   // The space the file's coordinates are in. rvmedial works in LPS (ITK's physical space);
   // RAS coordinates (older 3D Slicer exports) are converted by negating x and y.
   CoordinateSpace space = CoordinateSpace::LPS;
+  // A cell array read along with the triangles, when the file has it (read_mesh's
+  // `cell_values`): by default "surface", the parts of a ventricle mesh (the example heart's
+  // meshes: 1 free wall, 2 septum, 3 tricuspid cap, 4 pulmonary cap). Empty: none.
+  std::string cell_array = "surface";
 };
 
 // True when the name ends like a mesh file this module reads.
@@ -22,7 +26,11 @@ bool is_mesh_path(const std::filesystem::path& path);
 // Reads a surface mesh, triangulating polygons and merging coincident points exactly.
 // Throws InputError naming the file when it is missing, unreadable, holds no triangles or
 // has non-finite coordinates.
-TriangleMesh read_mesh(const std::filesystem::path& path, const MeshReadParams& params = {});
+// `cell_values`, if given, receives params.cell_array's first component per triangle (a
+// polygon's value goes to each of its triangles), or is left empty when the file has no such
+// cell array.
+TriangleMesh read_mesh(const std::filesystem::path& path, const MeshReadParams& params = {},
+                       std::vector<int>* cell_values = nullptr);
 
 // Stops VTK printing warnings and errors on stderr; readers and writers here turn VTK
 // errors into exceptions instead.
@@ -34,6 +42,7 @@ struct NamedArray {
   std::vector<double> values;  // size = tuples * components
   int components = 1;
   bool integer = false;  // written as Int32 instead of Float64
+  bool single = false;   // written as Float32 (directions and lengths to a few um)
 };
 
 // Points with triangles, polylines and vertex cells. Cell data run over the vertex cells

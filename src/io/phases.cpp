@@ -8,7 +8,10 @@ std::vector<PhaseData> read_phases(const std::filesystem::path& path,
                                    const PhaseReadParams& params) {
   std::vector<PhaseData> out;
   if (is_mesh_path(path)) {
-    out.push_back({path.string(), read_mesh(path, params.mesh)});
+    PhaseData phase;
+    phase.source = path.string();
+    phase.data = read_mesh(path, params.mesh, &phase.triangle_values);
+    out.push_back(std::move(phase));
     return out;
   }
   // Anything else goes to ITK's factories, which recognise images by content as well.

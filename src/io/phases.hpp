@@ -19,6 +19,8 @@ struct PhaseData {
   // The time point's time as the file states it (a 4D image's 4th axis: origin + t x
   // spacing, in the file's unit); NaN when the file states none.
   double time = std::numeric_limits<double>::quiet_NaN();
+  // Mesh input: PhaseReadParams::mesh.cell_array per triangle, empty when the file lacks it.
+  std::vector<int> triangle_values;
 };
 
 struct PhaseReadParams {

@@ -15,6 +15,9 @@ struct RegionVolumeParams {
   // the surface stands for its voxel's volume (midpoint rule). On the example heart 0.5 mm
   // puts the total within 0.05 % of the surface's enclosed volume. mm, in (0, 10].
   double grid_mm = 0.5;
+  // Voxels take the label of a sample at most 2 x this x the sample spacing (median surface
+  // edge) farther than their nearest one (nearest_sample_labels). Fraction, in [0, 1].
+  double tolerance = 0.05;
 };
 
 // Which region each voxel of a mask belongs to: the label of the sample nearest its centre.
@@ -22,11 +25,32 @@ struct RegionVolumeParams {
 // the union of the medial balls, and each of its points lies on the spoke from its ball's
 // centre to its nearest surface point), so a voxel goes to the region that the medial part
 // its spoke comes from generates. Per voxel: -1 where `mask` is 0 (or the sample has no
-// label), else the label. Runs in parallel; the result does not depend on the thread count.
+// label), else the label. With a tolerance t > 0 a voxel may take the label of a sample up to
+// 2t farther than its nearest: deep inside, where the spokes to two neighbouring samples on
+// either side of a region's border are nearly parallel, their distances differ by little
+// over millimetres, and settling that band exactly costs most of the time (on a heart phase
+// 17 % of the voxels) for a border no better placed than the sampling. Runs in parallel; the
+// result does not depend on the thread count.
 std::vector<int> nearest_sample_labels(const GridGeometry& grid,
-                                       const std::vector<std::int32_t>& mask,
+                                       const std::vector<std::uint8_t>& mask,
                                        const RowMatrix3d& samples,
-                                       const std::vector<int>& sample_label);
+                                       const std::vector<int>& sample_label,
+                                       double tolerance_mm = 0);
+
+// A labelling of a grid held as runs along the voxel order (a phase's regions kept until its
+// tracked ids are known: a few hundred kB instead of a full volume).
+struct LabelRuns {
+  GridGeometry grid;
+  std::vector<std::int64_t> start;  // first voxel of each run
+  std::vector<std::int32_t> length, label;
+  bool empty() const { return start.empty(); }
+};
+// Runs of equal labels >= 0 (negative labels are background).
+LabelRuns encode_runs(const GridGeometry& grid, const std::vector<int>& voxel_label);
+// The volume: each run's voxels get value_of[label] (0 for a label beyond it), others 0.
+LabelImage decode_runs(const LabelRuns& runs, const std::vector<int>& value_of);
+// Voxels per label (labels 0 .. labels-1).
+std::vector<long long> run_counts(const LabelRuns& runs, int labels);
 
 struct RegionVolumes {
   std::vector<double> volume_ml;  // per label 0 .. labels-1

@@ -124,4 +124,23 @@ int NearestGrid::nearest(const Eigen::RowVector3d& q, double max_distance) const
   return found;
 }
 
+void NearestGrid::within(const Eigen::RowVector3d& q, double radius, std::vector<int>& out) const {
+  if (index_.empty() || !(radius >= 0)) return;
+  const double r2 = radius * radius;
+  const int x0 = cube_coord(q[0] - radius, 0), x1 = cube_coord(q[0] + radius, 0);
+  const int y0 = cube_coord(q[1] - radius, 1), y1 = cube_coord(q[1] + radius, 1);
+  const int z0 = cube_coord(q[2] - radius, 2), z1 = cube_coord(q[2] + radius, 2);
+  for (int z = z0; z <= z1; ++z)
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const int c = cube(x, y, z);
+        for (int e = start_[static_cast<std::size_t>(c)]; e < start_[static_cast<std::size_t>(c) + 1];
+             ++e) {
+          const auto k = static_cast<std::size_t>(e);
+          const double dx = x_[k] - q[0], dy = y_[k] - q[1], dz = z_[k] - q[2];
+          if (dx * dx + dy * dy + dz * dz <= r2) out.push_back(index_[k]);
+        }
+      }
+}
+
 }  // namespace rvmedial

@@ -18,6 +18,8 @@ class NearestGrid {
   // The point nearest to q within max_distance (mm), the lowest index among equally near
   // ones; -1 when none is that near.
   int nearest(const Eigen::RowVector3d& q, double max_distance) const;
+  // Every point within `radius` of q (mm), appended to `out` in no particular order.
+  void within(const Eigen::RowVector3d& q, double radius, std::vector<int>& out) const;
   double cube_mm() const { return h_; }
 
  private:

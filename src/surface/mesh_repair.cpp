@@ -2,12 +2,14 @@
 
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
+#include <algorithm>
 #include <array>
 #include <iterator>
 
@@ -55,15 +57,31 @@ ClosedMesh close_mesh(const TriangleMesh& mesh) {
   ClosedMesh out;
   std::vector<SurfaceMesh::Halfedge_index> borders;
   PMP::extract_boundary_cycles(sm, std::back_inserter(borders));
+  std::vector<std::vector<SurfaceMesh::Face_index>> caps;
   for (auto h : borders) {
-    std::vector<SurfaceMesh::Face_index> patch;
-    PMP::triangulate_hole(sm, h, std::back_inserter(patch));
+    caps.emplace_back();
+    PMP::triangulate_hole(sm, h, std::back_inserter(caps.back()));
     ++out.capped_holes;
   }
   if (!CGAL::is_closed(sm)) throw InputError("the mesh has holes that could not be capped");
   auto fcc = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:cc", 0).first;
   out.components = static_cast<int>(PMP::connected_components(sm, fcc));
   PMP::orient_to_bound_a_volume(sm);
+  // Faces are only added after the garbage was collected, so a face's index is its row in
+  // out.mesh: the input's triangles first, in their order, then the caps.
+  std::vector<double> cap_area;
+  for (const auto& cap : caps) {
+    double a = 0;
+    for (auto f : cap) a += PMP::face_area(f, sm);
+    cap_area.push_back(a);
+  }
+  std::vector<std::size_t> order(caps.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cap_area[a] > cap_area[b]; });
+  out.triangle_hole.assign(sm.number_of_faces(), -1);
+  for (std::size_t rank = 0; rank < order.size(); ++rank)
+    for (auto f : caps[order[rank]]) out.triangle_hole[f.idx()] = static_cast<int>(rank);
   out.mesh = detail::from_surface_mesh(std::move(sm));
   return out;
 }

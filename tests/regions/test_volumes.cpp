@@ -4,11 +4,14 @@
 
 #include <Eigen/Geometry>
 #include <cstdio>
+#include <limits>
 #include <map>
+#include <random>
 
 #include "core/error.hpp"
 #include "core/mesh_measures.hpp"
 #include "regions/volumes.hpp"
+#include "sequence/nearest_grid.hpp"
 
 namespace rvmedial {
 namespace {
@@ -90,7 +93,9 @@ TEST(RegionVolumes, BoxSplitsByNearestFace) {
   const Eigen::Matrix3d turn =
       Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const BoxSurface box = box_surface(size, 0.5, turn, Eigen::Vector3d(3.1, -2.3, 7.7));
-  const RegionVolumes v = region_volumes(box.mesh, box.face, 6);
+  RegionVolumeParams vp;
+  if (getenv("VG")) vp.grid_mm = atof(getenv("VG"));
+  const RegionVolumes v = region_volumes(box.mesh, box.face, 6, vp);
   const double a = size.x(), b = size.y(), c = size.z();
   const double truth[6] = {nearest_face_volume(b, c, a), nearest_face_volume(b, c, a),
                            nearest_face_volume(c, a, b), nearest_face_volume(c, a, b),
@@ -115,7 +120,7 @@ TEST(RegionVolumes, BoxSplitsByNearestFace) {
 TEST(RegionVolumes, NearestSampleLabelsFollowTheMask) {
   GridGeometry g;
   g.size = {4, 3, 2};
-  std::vector<std::int32_t> mask(g.voxel_count(), 0);
+  std::vector<std::uint8_t> mask(g.voxel_count(), 0);
   mask[g.index(0, 0, 0)] = 1;
   mask[g.index(3, 2, 1)] = 7;
   RowMatrix3d samples(2, 3);
@@ -127,6 +132,54 @@ TEST(RegionVolumes, NearestSampleLabelsFollowTheMask) {
   for (int x : l) labelled += x >= 0;
   EXPECT_EQ(labelled, 2);
   EXPECT_THROW(nearest_sample_labels(g, mask, samples, {5}), ParameterError);
+  // Kept as runs and back: the same voxels, the labels mapped.
+  const LabelRuns runs = encode_runs(g, l);
+  EXPECT_EQ(run_counts(runs, 10)[5], 1);
+  const LabelImage back = decode_runs(runs, {0, 0, 0, 0, 0, 12, 0, 0, 0, 0});
+  EXPECT_EQ(back.voxels[g.index(0, 0, 0)], 12);
+  EXPECT_EQ(back.voxels[g.index(3, 2, 1)], 0);  // value_of[9] is 0
+  EXPECT_EQ(back.size, g.size);
+}
+
+// The box-by-box labelling against a nearest-point query per voxel: the same label for every
+// voxel of an oblique, anisotropic grid with random samples and labels.
+TEST(RegionVolumes, NearestSampleLabelsEqualBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-10, 10);
+  RowMatrix3d samples(400, 3);
+  std::vector<int> label(400);
+  for (Eigen::Index i = 0; i < samples.rows(); ++i) {
+    samples.row(i) << u(rng), u(rng), 0.3 * u(rng);
+    label[static_cast<std::size_t>(i)] = static_cast<int>(i % 5);
+  }
+  GridGeometry g;
+  g.size = {41, 37, 9};
+  g.spacing = {0.5, 0.6, 2.5};
+  g.origin = {-10, -11, -9};
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) g.direction[static_cast<std::size_t>(3 * r + c)] = turn(r, c);
+  std::vector<std::uint8_t> mask(g.voxel_count());
+  for (std::size_t v = 0; v < mask.size(); ++v) mask[v] = rng() % 4 != 0;
+  const std::vector<int> fast = nearest_sample_labels(g, mask, samples, label);
+  const NearestGrid brute(samples);
+  int checked = 0;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const std::size_t v = g.index(i, j, k);
+        if (!mask[v]) {
+          EXPECT_EQ(fast[v], -1);
+          continue;
+        }
+        const Vec3 p = g.point(i, j, k);
+        const int s = brute.nearest(Eigen::RowVector3d(p[0], p[1], p[2]),
+                                    std::numeric_limits<double>::infinity());
+        ASSERT_EQ(fast[v], label[static_cast<std::size_t>(s)]) << i << " " << j << " " << k;
+        ++checked;
+      }
+  EXPECT_GT(checked, 10000);
 }
 
 TEST(RegionVolumes, RefusesABadGrid) {

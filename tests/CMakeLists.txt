@@ -39,7 +39,8 @@ rvmedial_test(test_sequence sequence/test_track.cpp sequence/test_nearest_grid.c
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
 add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp
-  e2e/test_heart_series.cpp e2e/test_heart_stability.cpp sequence/test_cycles.cpp
+  e2e/test_heart_series.cpp e2e/test_heart_stability.cpp e2e/test_heart_regions.cpp
+  sequence/test_cycles.cpp
   sequence/test_cycle_partition.cpp)
 target_link_libraries(test_e2e_heart PRIVATE rvmedial_lib GTest::gtest GTest::gtest_main)
 target_include_directories(test_e2e_heart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -160,10 +160,12 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
     std::vector<double> spoke[2];
     for (auto& sp : spoke) sp.assign(3 * extra_cells, 0.0);
     for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-      const Eigen::RowVector3d centre = (c.vertices.row(mesh.triangles(t, 0)) +
-                                         c.vertices.row(mesh.triangles(t, 1)) +
-                                         c.vertices.row(mesh.triangles(t, 2))) / 3;
-      const auto& g = c.generators[static_cast<std::size_t>(triangle_face[static_cast<std::size_t>(t)])];
+      const Eigen::RowVector3d centre =
+          (c.vertices.row(mesh.triangles(t, 0)) + c.vertices.row(mesh.triangles(t, 1)) +
+           c.vertices.row(mesh.triangles(t, 2))) /
+          3;
+      const auto& g =
+          c.generators[static_cast<std::size_t>(triangle_face[static_cast<std::size_t>(t)])];
       for (int k = 0; k < 2; ++k) {
         const Eigen::RowVector3d d = samples->vertices.row(g[static_cast<std::size_t>(k)]) - centre;
         spoke[k].insert(spoke[k].end(), {d.x(), d.y(), d.z()});

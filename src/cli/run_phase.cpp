@@ -50,7 +50,8 @@ nlohmann::json pieces_json(const std::vector<PieceFigures>& pieces, const std::v
     nlohmann::json touches = nlohmann::json::object();
     for (int a = 1; a < kAnatomyKinds; ++a)
       if (pieces[k].anatomy[static_cast<std::size_t>(a)] > 0)
-        touches[to_string(static_cast<Anatomy>(a))] = pieces[k].anatomy[static_cast<std::size_t>(a)];
+        touches[to_string(static_cast<Anatomy>(a))] =
+            pieces[k].anatomy[static_cast<std::size_t>(a)];
     out.push_back({{"piece", k},
                    {"part", part.empty() ? static_cast<int>(k) : part[k]},
                    {"sheet", pieces[k].sheet},
@@ -280,10 +281,10 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
 
 bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResult& out) {
   out.region_image = region_image_name(out.source);
-  for (const std::string& name : {std::string("report.json"), std::string("surface.vtp"),
-                                  std::string("medial.vtp"), std::string("scaffold.vtp"),
-                                  std::string("scaffold.json"), std::string("junctions.mrk.json"),
-                                  out.region_image})
+  for (const std::string& name :
+       {std::string("report.json"), std::string("surface.vtp"), std::string("medial.vtp"),
+        std::string("scaffold.vtp"), std::string("scaffold.json"),
+        std::string("junctions.mrk.json"), out.region_image})
     if (!fs::exists(dir / name)) return false;
   nlohmann::json report;
   try {

@@ -201,8 +201,7 @@ int write_tracked(const std::vector<PhaseResult>& results, const SeriesTracking&
 }
 
 void write_tables(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
-                  const RegionTable& regions, const nlohmann::json& extra,
-                  const fs::path& outdir) {
+                  const RegionTable& regions, const nlohmann::json& extra, const fs::path& outdir) {
   // summary.json and phases.csv: one entry per phase, failed ones with their reason.
   nlohmann::json summary = extra;
   summary["phases"] = nlohmann::json::array();
@@ -252,8 +251,8 @@ void write_tables(const std::vector<PhaseResult>& results, const SeriesTracking&
 }  // namespace
 
 int write_series(const std::vector<PhaseResult>& results, const SeriesTracking& tr,
-                 const RegionTable& regions, const TrackParams& params,
-                 const nlohmann::json& extra, const fs::path& outdir) {
+                 const RegionTable& regions, const TrackParams& params, const nlohmann::json& extra,
+                 const fs::path& outdir) {
   int untracked = 0;
   if (tr.phase_of.empty()) {
     // No phase succeeded: nothing to track or show. Only summary.json and phases.csv (with

@@ -144,9 +144,8 @@ TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params,
   vtkCellArray* polys = out->GetPolys();
   vtkNew<vtkIdList> ids;
   // Cell data run over verts and lines before the polygons.
-  vtkDataArray* values = params.cell_array.empty()
-                             ? nullptr
-                             : out->GetCellData()->GetArray(params.cell_array.c_str());
+  vtkDataArray* values =
+      params.cell_array.empty() ? nullptr : out->GetCellData()->GetArray(params.cell_array.c_str());
   vtkIdType cell = out->GetNumberOfVerts() + out->GetNumberOfLines() - 1;
   if (cell_values) cell_values->clear();
   for (polys->InitTraversal(); polys->GetNextCell(ids);) {

@@ -32,7 +32,8 @@ class BoxLabeller {
   BoxLabeller(const GridGeometry& g, const std::vector<std::uint8_t>& mask, const RowMatrix3d& s,
               const std::vector<int>& label, double tolerance, std::vector<int>& out)
       : g_(g), mask_(mask), label_(label), out_(out), tolerance_(tolerance) {
-    for (std::vector<double>* axis : {&x_, &y_, &z_}) axis->resize(static_cast<std::size_t>(s.rows()));
+    for (std::vector<double>* axis : {&x_, &y_, &z_})
+      axis->resize(static_cast<std::size_t>(s.rows()));
     for (Eigen::Index i = 0; i < s.rows(); ++i) {
       x_[static_cast<std::size_t>(i)] = s(i, 0);
       y_[static_cast<std::size_t>(i)] = s(i, 1);
@@ -61,8 +62,8 @@ class BoxLabeller {
   // The box's centre and the distance from it to its farthest voxel centre, mm.
   std::pair<Eigen::RowVector3d, double> ball(const std::array<int, 3>& lo,
                                              const std::array<int, 3>& hi) const {
-    const Vec3 c = g_.point(0.5 * (lo[0] + hi[0] - 1), 0.5 * (lo[1] + hi[1] - 1),
-                            0.5 * (lo[2] + hi[2] - 1));
+    const Vec3 c =
+        g_.point(0.5 * (lo[0] + hi[0] - 1), 0.5 * (lo[1] + hi[1] - 1), 0.5 * (lo[2] + hi[2] - 1));
     const Eigen::RowVector3d centre(c[0], c[1], c[2]);
     double r = 0;
     for (int corner = 0; corner < 8; ++corner) {
@@ -155,8 +156,7 @@ class BoxLabeller {
 std::vector<int> nearest_sample_labels(const GridGeometry& grid,
                                        const std::vector<std::uint8_t>& mask,
                                        const RowMatrix3d& samples,
-                                       const std::vector<int>& sample_label,
-                                       double tolerance_mm) {
+                                       const std::vector<int>& sample_label, double tolerance_mm) {
   if (mask.size() != grid.voxel_count() ||
       sample_label.size() != static_cast<std::size_t>(samples.rows()))
     throw ParameterError("nearest_sample_labels: the mask or the labels do not match");
@@ -164,12 +164,12 @@ std::vector<int> nearest_sample_labels(const GridGeometry& grid,
   if (samples.rows() == 0 || mask.empty()) return out;
   const NearestGrid nearest(samples);
   const BoxLabeller labeller(grid, mask, samples, sample_label, std::max(tolerance_mm, 0.0), out);
-  // Top boxes of about 2 mm (smaller boxes have thinner candidate shells), each with its candidates from the bucket grid; in parallel (each
+  // Top boxes of about 8 mm, each with its candidates from the bucket grid; in parallel (each
   // writes its own voxels, so the result does not depend on the thread count).
   std::array<int, 3> step{};
   for (int a = 0; a < 3; ++a)
-    step[static_cast<std::size_t>(a)] = std::max(
-        1, static_cast<int>(std::lround(8.0 / grid.spacing[static_cast<std::size_t>(a)])));
+    step[static_cast<std::size_t>(a)] =
+        std::max(1, static_cast<int>(std::lround(8.0 / grid.spacing[static_cast<std::size_t>(a)])));
   std::array<int, 3> boxes{};
   for (int a = 0; a < 3; ++a)
     boxes[static_cast<std::size_t>(a)] =
@@ -177,7 +177,8 @@ std::vector<int> nearest_sample_labels(const GridGeometry& grid,
         step[static_cast<std::size_t>(a)];
   const int count = boxes[0] * boxes[1] * boxes[2];
   tbb::parallel_for(0, count, [&](int b) {
-    const std::array<int, 3> index{b % boxes[0], (b / boxes[0]) % boxes[1], b / (boxes[0] * boxes[1])};
+    const std::array<int, 3> index{b % boxes[0], (b / boxes[0]) % boxes[1],
+                                   b / (boxes[0] * boxes[1])};
     std::array<int, 3> lo{}, hi{};
     for (int a = 0; a < 3; ++a) {
       const auto k = static_cast<std::size_t>(a);
@@ -212,9 +213,8 @@ RegionVolumes region_volumes(const TriangleMesh& surface, const std::vector<int>
   const LabelImage grid = voxelize(surface, vp);
   std::vector<std::uint8_t> inside(grid.voxels.size());
   for (std::size_t v = 0; v < inside.size(); ++v) inside[v] = grid.voxels[v] != 0;
-  const std::vector<int> label =
-      nearest_sample_labels(grid, inside, surface.vertices, sample_label,
-                            params.tolerance * sample_spacing(surface));
+  const std::vector<int> label = nearest_sample_labels(grid, inside, surface.vertices, sample_label,
+                                                       params.tolerance * sample_spacing(surface));
   std::vector<long long> count(out.volume_ml.size(), 0);
   for (std::size_t v = 0; v < label.size(); ++v) {
     if (!inside[v]) continue;

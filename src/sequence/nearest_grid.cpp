@@ -134,8 +134,8 @@ void NearestGrid::within(const Eigen::RowVector3d& q, double radius, std::vector
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const int c = cube(x, y, z);
-        for (int e = start_[static_cast<std::size_t>(c)]; e < start_[static_cast<std::size_t>(c) + 1];
-             ++e) {
+        for (int e = start_[static_cast<std::size_t>(c)];
+             e < start_[static_cast<std::size_t>(c) + 1]; ++e) {
           const auto k = static_cast<std::size_t>(e);
           const double dx = x_[k] - q[0], dy = y_[k] - q[1], dz = z_[k] - q[2];
           if (dx * dx + dy * dy + dz * dz <= r2) out.push_back(index_[k]);

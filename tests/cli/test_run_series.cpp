@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/image_io.hpp"
 #include "io/itk_fixtures.hpp"
 #include "io/json_io.hpp"
 #include "io/mesh_io.hpp"
@@ -206,13 +207,42 @@ TEST(CliSeries, FourDimensionalImageKeepsItsTimes) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(io::inspect_pvd(out / "series.pvd").times, (std::vector<double>{0, 40, 80}));
   const auto report = io::read_json(out / "phase_002" / "report.json");
-  EXPECT_EQ(report["time"], 80);
+  EXPECT_EQ(report["time_ms"], 80);  // a step of 40: milliseconds (seconds would be < 5)
+  EXPECT_EQ(report["file_time"], 80);
   EXPECT_NE(report["input"]["source"].get<std::string>().find("[t=2]"), std::string::npos);
   const auto tracking = io::read_json(out / "tracking.json");
   ASSERT_EQ(tracking["pieces"].size(), 1u);
   EXPECT_TRUE(tracking["events"].empty());
   EXPECT_EQ(io::read_json(out / "summary.json")["stale_phase_folders"],
             nlohmann::json::array({"phase_005"}));
+}
+
+// --rr spreads the phases over the RR interval and --frame-time spaces them; both at once is
+// a usage error. The times reach phases.csv, regions.csv, series.pvd and report.json.
+TEST(CliSeries, FrameTimesFromTheRrInterval) {
+  TempDir dir;
+  PhantomParams p;
+  p.semi_axes = {15, 10, 7};
+  p.spacing = {0.6, 0.6, 1.2};
+  for (int k = 0; k < 3; ++k) {
+    p.semi_axes = Eigen::Vector3d(15, 10, 7) * (1 - 0.1 * k);
+    io::write_label_image(make_phantom(p), dir / ("p" + std::to_string(k) + ".nii.gz"));
+  }
+  const std::string in = quote((dir / "p*.nii.gz").string());
+  const auto r =
+      run_cli("run " + in + " -o " + quote((dir / "out").string()) + " --quiet --rr 900");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(io::inspect_pvd(dir / "out" / "series.pvd").times, (std::vector<double>{0, 300, 600}));
+  EXPECT_EQ(io::read_json(dir / "out" / "phase_001" / "report.json")["time_ms"], 300);
+  const auto summary = io::read_json(dir / "out" / "summary.json");
+  EXPECT_EQ(summary["cycle"]["ed_phase"], 0);
+  EXPECT_EQ(summary["cycle"]["es_phase"], 2);
+  const double v0 = summary["phases"][0]["volume_ml"], v2 = summary["phases"][2]["volume_ml"];
+  EXPECT_NEAR(summary["cycle"]["ef"].get<double>(), (v0 - v2) / v0, 1e-12);
+  const auto both = run_cli("run " + in + " -o " + quote((dir / "o2").string()) +
+                            " --quiet --rr 900 --frame-time 30");
+  EXPECT_EQ(both.exit_code, 2) << both.output;
+  EXPECT_NE(both.output.find("--frame-time or --rr"), std::string::npos) << both.output;
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.c
 target_link_libraries(test_e2e_heart PRIVATE rvmedial_lib GTest::gtest GTest::gtest_main)
 target_include_directories(test_e2e_heart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_e2e_heart PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}"
-  RVMEDIAL_CLI="$<TARGET_FILE:rvmedial>")
+  RVMEDIAL_CLI="$<TARGET_FILE:rvmedial>" RVMEDIAL_HEART_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/heart-runs")
 add_dependencies(test_e2e_heart rvmedial)
 gtest_discover_tests(test_e2e_heart DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 1800)
 target_link_libraries(test_voronoi PRIVATE CGAL::CGAL)

@@ -73,7 +73,8 @@ PieceFigures piece_from_json(const nlohmann::json& p) {
   f.max_radius_mm = p.value("max_radius_mm", 0.0);
   f.surface_area_mm2 = p["surface_area_mm2"].get<double>();
   f.volume_ml = p.value("volume_ml", 0.0);
-  for (const auto& [name, area] : p.value("touches_mm2", nlohmann::json::object()).items())
+  const nlohmann::json touches = p.value("touches_mm2", nlohmann::json::object());
+  for (const auto& [name, area] : touches.items())
     f.anatomy[static_cast<std::size_t>(parse_anatomy(name))] = area.get<double>();
   return f;
 }
@@ -313,7 +314,8 @@ bool load_phase(const fs::path& dir, const nlohmann::json& parameters, PhaseResu
   set_labels(out, surface.mesh, vertex_areas(surface.mesh), sample_piece,
              report["scaffold"]["counts"]["sheets"].get<int>());
   out.notes.clear();
-  for (const auto& n : report["surface"].value("notes", nlohmann::json::array()))
+  const nlohmann::json notes = report["surface"].value("notes", nlohmann::json::array());
+  for (const auto& n : notes)
     if (n.is_string()) out.notes.push_back(n.get<std::string>());
   out.report = std::move(report);
   out.resumed = true;

@@ -74,9 +74,9 @@ struct PreparedFigures {
 struct PhaseResult {
   int index = 0;
   std::string dir, source;
-  double time = std::numeric_limits<double>::quiet_NaN();  // as the input states it
+  double time = std::numeric_limits<double>::quiet_NaN();     // as the input states it
   double time_ms = std::numeric_limits<double>::quiet_NaN();  // ms from the first phase
-  std::string error;                                       // empty on success
+  std::string error;                                          // empty on success
   bool parameter_error = false;    // the failure is the parameters' (exit code 2), not the input's
   bool internal_error = false;     // the failure is a fault of ours (exit code 70)
   std::vector<std::string> notes;  // what the surface stage did to the input, for the user
@@ -96,7 +96,7 @@ struct PhaseResult {
   std::vector<Anatomy> sample_tags;  // per surface sample, from the input's landmarks
   GridGeometry input_grid;           // label input: its grid, and its RV voxels
   std::vector<std::uint8_t> input_rv;
-  LabelRuns region_runs;  // the region image by piece, until the tracked ids are known
+  LabelRuns region_runs;     // the region image by piece, until the tracked ids are known
   std::string region_image;  // its file name in the phase folder
 };
 

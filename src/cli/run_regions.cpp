@@ -104,8 +104,8 @@ nlohmann::json measure_regions(const RunParams& params, const fs::path& dir, Pha
   // The region image, and the regional volumes from it: the input's own voxels (label input)
   // or the grid the mesh was voxelised on, each labelled by the spoke rule (its nearest
   // sample's region). Against integrating the smoothed surface's inside on a 0.5 mm grid as
-  // well: the same volumes within 0.3 % per region on the example heart, for a third of the
-  // time (no second voxelisation and labelling of 1.4 million voxels per phase).
+  // well: the same volumes within 1.1 % per region on a heart phase of 5 mm slices, for a
+  // third of the time (no second voxelisation and labelling of a million voxels per phase).
   GridGeometry grid;
   std::vector<std::uint8_t> mask;
   if (!out.input_rv.empty()) {
@@ -119,9 +119,9 @@ nlohmann::json measure_regions(const RunParams& params, const fs::path& dir, Pha
     mask.resize(v.voxels.size());
     for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = v.voxels[i] != 0;
   }
-  out.region_runs = encode_runs(
-      grid, nearest_sample_labels(grid, mask, mesh.vertices, piece,
-                                  params.volumes.tolerance * sample_spacing(mesh)));
+  out.region_runs =
+      encode_runs(grid, nearest_sample_labels(grid, mask, mesh.vertices, piece,
+                                              params.volumes.tolerance * sample_spacing(mesh)));
   out.input_rv = {};
   const std::vector<long long> voxels = run_counts(out.region_runs, pieces);
   long long rv_voxels = 0;

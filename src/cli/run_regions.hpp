@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/run_phase.hpp"
-#include "regions/function.hpp"
 #include "io/phases.hpp"
+#include "regions/function.hpp"
 
 namespace rvmedial::cli {
 

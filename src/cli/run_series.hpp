@@ -23,8 +23,8 @@ struct SeriesTracking {
 // `regions`: the run's regional figures (series_regions.hpp), for tracking.json, regions.csv,
 // regions_labels.txt and summary.json's "cycle".
 int write_series(const std::vector<PhaseResult>& results, const SeriesTracking& tracking,
-                 const RegionTable& regions, const TrackParams& params,
-                 const nlohmann::json& extra, const std::filesystem::path& outdir);
+                 const RegionTable& regions, const TrackParams& params, const nlohmann::json& extra,
+                 const std::filesystem::path& outdir);
 
 nlohmann::json events_json(const Tracking& t);
 

@@ -28,7 +28,9 @@ std::string joined(const std::vector<std::string>& items, const char* sep) {
   return out;
 }
 
-nlohmann::json or_null(double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); }
+nlohmann::json or_null(double x) {
+  return std::isnan(x) ? nlohmann::json() : nlohmann::json(x);
+}
 
 }  // namespace
 
@@ -126,7 +128,8 @@ void write_region_tables(const RegionTable& t, const std::vector<PhaseResult>& r
 nlohmann::json cycle_json(const RegionTable& t) {
   nlohmann::json regions = nlohmann::json::array();
   for (std::size_t id = 0; id < t.name.size(); ++id) {
-    const RegionRow* es = t.cycle.es >= 0 ? &t.rows[id][static_cast<std::size_t>(t.cycle.es)] : nullptr;
+    const RegionRow* es =
+        t.cycle.es >= 0 ? &t.rows[id][static_cast<std::size_t>(t.cycle.es)] : nullptr;
     regions.push_back({{"id", id},
                        {"name", t.name[id]},
                        {"touches", t.touches[id]},

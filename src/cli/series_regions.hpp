@@ -20,11 +20,11 @@ struct RegionRow {  // one tracked region in one tracked phase
 };
 
 struct RegionTable {
-  CycleFigures cycle;             // ed, es: indices into the tracked phases
+  CycleFigures cycle;                // ed, es: indices into the tracked phases
   int ed_phase = -1, es_phase = -1;  // the phases' own indices
-  std::vector<std::string> name;  // per tracked id ("" where the landmarks say nothing)
-  std::vector<std::vector<std::string>> touches;        // per tracked id
-  std::vector<std::vector<RegionRow>> rows;             // per tracked id, per tracked phase
+  std::vector<std::string> name;     // per tracked id ("" where the landmarks say nothing)
+  std::vector<std::vector<std::string>> touches;  // per tracked id
+  std::vector<std::vector<RegionRow>> rows;       // per tracked id, per tracked phase
 };
 
 RegionTable region_table(const std::vector<PhaseResult>& results, const SeriesTracking& tracking);

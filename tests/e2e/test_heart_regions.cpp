@@ -18,6 +18,7 @@
 #include "io/mesh_io.hpp"
 #include "io/vtp_edit.hpp"
 #include "support/heart.hpp"
+#include "support/heart_runs.hpp"
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
 
@@ -48,20 +49,8 @@ std::vector<std::map<std::string, std::string>> read_table(const fs::path& path)
 
 class HeartRegions : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new testing::TempDir;
-    for (const char* input : {"labels_0p39x0p39x5mm", "meshes_closed"}) {
-      const auto r =
-          testing::run_cli("run " + testing::quote(testing::heart_folder(input)) + " -o " +
-                           testing::quote((*dir_ / input).string()) + " --quiet --frame-time 32");
-      ASSERT_EQ(r.exit_code, 0) << r.output;
-    }
-  }
-  static void TearDownTestSuite() { delete dir_; }
-  static fs::path out(const char* input) { return *dir_ / input; }
-  static testing::TempDir* dir_;
+  static fs::path out(const char* input) { return testing::heart_run(input); }
 };
-testing::TempDir* HeartRegions::dir_ = nullptr;
 
 TEST_F(HeartRegions, EndDiastoleEndSystoleAndEjectionFraction) {
   const double edv = testing::kMeshVolumesMl[0], esv = testing::kMeshVolumesMl[9];

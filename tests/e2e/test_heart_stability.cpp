@@ -26,6 +26,7 @@
 #include "scaffold/scaffold.hpp"
 #include "sequence/nearest_grid.hpp"
 #include "support/heart.hpp"
+#include "support/heart_runs.hpp"
 #include "support/pipeline.hpp"
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
@@ -88,23 +89,8 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
 
 class HeartStability : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new testing::TempDir;
-    for (const char* input : {"labels_0p39x0p39x5mm", "meshes_closed"}) {
-      const auto r =
-          testing::run_cli("run " + testing::quote(testing::heart_folder(input)) + " -o " +
-                           testing::quote((*dir_ / input).string()) + " --quiet");
-      ASSERT_EQ(r.exit_code, 0) << r.output;
-    }
-  }
-  static void TearDownTestSuite() {
-    delete dir_;
-    dir_ = nullptr;
-  }
-  static fs::path out(const char* input) { return *dir_ / input; }
-  static testing::TempDir* dir_;
+  static fs::path out(const char* input) { return testing::heart_run(input); }
 };
-testing::TempDir* HeartStability::dir_ = nullptr;
 
 TEST_F(HeartStability, PartsPersistOverTheCycle) {
   for (const char* input : {"labels_0p39x0p39x5mm", "meshes_closed"}) {

@@ -94,8 +94,10 @@ struct PhaseResult {
   Partition partition;
   SurfaceRegions regions;
   std::vector<Anatomy> sample_tags;  // per surface sample, from the input's landmarks
-  GridGeometry input_grid;           // label input: its grid, and its RV voxels
+  GridGeometry input_grid;           // label input: its grid (as read: cropped), RV voxels
   std::vector<std::uint8_t> input_rv;
+  GridGeometry file_grid;            // label input: the file's whole grid
+  std::array<int, 3> file_offset{};  // where input_grid starts in it
   LabelRuns region_runs;     // the region image by piece, until the tracked ids are known
   std::string region_image;  // its file name in the phase folder
 };

@@ -66,6 +66,16 @@ void keep_landmarks(const io::PhaseData& phase, const RunParams& params, PhaseRe
   Landmarks lm;
   if (const auto* image = std::get_if<LabelImage>(&phase.data)) {
     out.input_grid = *image;
+    out.file_grid = phase.file_grid.voxel_count() > 0 ? phase.file_grid : *image;
+    // The crop's first voxel in the file's grid: its origin's offset along the axes.
+    for (int a = 0; a < 3; ++a) {
+      double along = 0;
+      for (int row = 0; row < 3; ++row)
+        along += out.file_grid.dir(row, a) * (image->origin[static_cast<std::size_t>(row)] -
+                                              out.file_grid.origin[static_cast<std::size_t>(row)]);
+      out.file_offset[static_cast<std::size_t>(a)] =
+          static_cast<int>(std::lround(along / out.file_grid.spacing[static_cast<std::size_t>(a)]));
+    }
     out.input_rv.resize(image->voxels.size());
     const int rv = out.surface.label;
     for (std::size_t v = 0; v < image->voxels.size(); ++v) out.input_rv[v] = image->voxels[v] == rv;
@@ -122,6 +132,8 @@ nlohmann::json measure_regions(const RunParams& params, const fs::path& dir, Pha
   out.region_runs =
       encode_runs(grid, nearest_sample_labels(grid, mask, mesh.vertices, piece,
                                               params.volumes.tolerance * sample_spacing(mesh)));
+  if (out.file_grid.voxel_count() > 0)  // label input: on the file's whole grid
+    out.region_runs = embed_runs(out.region_runs, out.file_grid, out.file_offset);
   out.input_rv = {};
   const std::vector<long long> voxels = run_counts(out.region_runs, pieces);
   long long rv_voxels = 0;
@@ -149,9 +161,13 @@ void write_region_image(const PhaseResult& r, const std::vector<int>& piece_ids,
                         const std::vector<int>& old_ids, const fs::path& dir) {
   const fs::path path = dir / r.region_image;
   std::vector<int> value(piece_ids.size());
-  for (std::size_t k = 0; k < value.size(); ++k) value[k] = piece_ids[k] + 1;
+  std::map<int, std::string> segments;  // for .seg.nrrd: the names are the run's, at its end
+  for (std::size_t k = 0; k < value.size(); ++k) {
+    value[k] = piece_ids[k] + 1;
+    segments[value[k]] = "region " + std::to_string(piece_ids[k]);
+  }
   if (!r.region_runs.empty()) {
-    io::write_label_image(decode_runs(r.region_runs, value), path);
+    io::write_label_image(decode_runs(r.region_runs, value), path, segments);
     return;
   }
   // Resumed: relabel the image written before (old id + 1 -> new id + 1, per piece).
@@ -161,7 +177,7 @@ void write_region_image(const PhaseResult& r, const std::vector<int>& piece_ids,
   LabelImage image = io::read_label_phases(path).front();
   for (std::int32_t& v : image.voxels)
     if (v > 0) v = to.count(v) ? to[v] : 0;
-  io::write_label_image(image, path);
+  io::write_label_image(image, path, segments);
 }
 
 void add_region_options(CLI::App& cmd, RunParams& params, RegionOptions& o,

@@ -53,7 +53,11 @@ std::vector<LabelImage> read_label_phases(const std::filesystem::path& path,
 bool dicom_io();
 
 // Writes a label volume (compressed where the format allows), atomically.
-void write_label_image(const LabelImage& image, const std::filesystem::path& path);
+// `segments` (label value -> name), for a .seg.nrrd path: written as 3D Slicer's
+// segmentation fields (Segment<i>_ID, _Name, _LabelValue, _Layer, _Color, _Extent...), so
+// Slicer opens the file as a segmentation with those segments; ignored for other formats.
+void write_label_image(const LabelImage& image, const std::filesystem::path& path,
+                       const std::map<int, std::string>& segments = {});
 
 // Stops ITK printing warnings on stderr; failures still raise exceptions.
 void silence_itk_output();

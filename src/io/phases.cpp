@@ -20,6 +20,12 @@ std::vector<PhaseData> read_phases(const std::filesystem::path& path,
   for (std::size_t t = 0; t < images.size(); ++t) {
     std::string source = path.string();
     PhaseData phase{source, std::move(images[t])};
+    for (int a = 0; a < 3; ++a)
+      phase.file_grid.size[static_cast<std::size_t>(a)] =
+          static_cast<int>(info.size[static_cast<std::size_t>(a)]);
+    phase.file_grid.spacing = info.spacing;
+    phase.file_grid.origin = info.origin;
+    phase.file_grid.direction = info.direction;
     if (info.dimension == 4) {
       phase.source += "[t=" + std::to_string(t) + "]";
       phase.time = info.time_origin + static_cast<double>(t) * info.time_spacing;

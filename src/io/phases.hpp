@@ -21,6 +21,10 @@ struct PhaseData {
   double time = std::numeric_limits<double>::quiet_NaN();
   // Mesh input: PhaseReadParams::mesh.cell_array per triangle, empty when the file lacks it.
   std::vector<int> triangle_values;
+  // Label input: the file's own grid. The volume read is cropped to the box of its labels
+  // (plus a voxel), a sub-block of this grid; outputs meant to overlay the scan (the region
+  // image) are written on this one, as ITK-SNAP needs the same dimensions.
+  GridGeometry file_grid;
 };
 
 struct PhaseReadParams {

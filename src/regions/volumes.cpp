@@ -265,4 +265,27 @@ std::vector<long long> run_counts(const LabelRuns& runs, int labels) {
   return out;
 }
 
+LabelRuns embed_runs(const LabelRuns& runs, const GridGeometry& into,
+                     const std::array<int, 3>& offset) {
+  LabelRuns out;
+  out.grid = into;
+  const GridGeometry& g = runs.grid;
+  for (std::size_t r = 0; r < runs.start.size(); ++r) {
+    std::int64_t v = runs.start[r], left = runs.length[r];
+    while (left > 0) {  // a run of the sub-block may wrap rows; the rows of `into` are longer
+      const int i = static_cast<int>(v % g.size[0]);
+      const int j = static_cast<int>((v / g.size[0]) % g.size[1]);
+      const int k = static_cast<int>(v / (static_cast<std::int64_t>(g.size[0]) * g.size[1]));
+      const std::int64_t n = std::min<std::int64_t>(left, g.size[0] - i);
+      out.start.push_back(
+          static_cast<std::int64_t>(into.index(i + offset[0], j + offset[1], k + offset[2])));
+      out.length.push_back(static_cast<std::int32_t>(n));
+      out.label.push_back(runs.label[r]);
+      v += n;
+      left -= n;
+    }
+  }
+  return out;
+}
+
 }  // namespace rvmedial

@@ -2,6 +2,7 @@
 // volumes give its function (ED, ES, EF), and which anatomy each region touches. This file:
 // the solid split between the regions. See docs/regions.md.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -49,6 +50,10 @@ struct LabelRuns {
 LabelRuns encode_runs(const GridGeometry& grid, const std::vector<int>& voxel_label);
 // The volume: each run's voxels get value_of[label] (0 for a label beyond it), others 0.
 LabelImage decode_runs(const LabelRuns& runs, const std::vector<int>& value_of);
+// The runs of a grid that is a sub-block of `into` starting at voxel `offset` (same spacing
+// and axes), as runs of `into`.
+LabelRuns embed_runs(const LabelRuns& runs, const GridGeometry& into,
+                     const std::array<int, 3>& offset);
 // Voxels per label (labels 0 .. labels-1).
 std::vector<long long> run_counts(const LabelRuns& runs, int labels);
 

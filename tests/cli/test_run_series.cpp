@@ -2,7 +2,9 @@
 // and --resume.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "io/image_io.hpp"
@@ -243,6 +245,52 @@ TEST(CliSeries, FrameTimesFromTheRrInterval) {
                             " --quiet --rr 900 --frame-time 30");
   EXPECT_EQ(both.exit_code, 2) << both.output;
   EXPECT_NE(both.output.find("--frame-time or --rr"), std::string::npos) << both.output;
+}
+
+// NRRD input gives the region image as a 3D Slicer segmentation (regions.seg.nrrd) whose
+// segments are the tracked regions, over exactly the input's RV voxels.
+TEST(CliSeries, NrrdInputGivesASlicerSegmentation) {
+  TempDir dir;
+  PhantomParams p;
+  p.semi_axes = {15, 10, 7};
+  p.spacing = {0.6, 0.6, 1.2};
+  const LabelImage input = make_phantom(p);
+  io::write_label_image(input, dir / "p.nrrd");
+  const auto r = run_cli("run " + quote((dir / "p.nrrd").string()) + " -o " +
+                         quote((dir / "out").string()) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path seg = dir / "out" / "phase_000" / "regions.seg.nrrd";
+  ASSERT_TRUE(fs::exists(seg));
+  const io::ImageInfo info = io::read_image_info(seg);  // the file: the input's whole grid
+  for (int a = 0; a < 3; ++a)
+    EXPECT_EQ(info.size[static_cast<std::size_t>(a)],
+              static_cast<std::size_t>(input.size[static_cast<std::size_t>(a)]));
+  // Read back cropped to its labels (as rvmedial reads every label volume): the same voxels.
+  const LabelImage regions = io::read_label_phases(seg).front();
+  int offset[3];
+  for (int a = 0; a < 3; ++a)
+    offset[a] = static_cast<int>(std::lround(
+        (regions.origin[static_cast<std::size_t>(a)] - input.origin[static_cast<std::size_t>(a)]) /
+        input.spacing[static_cast<std::size_t>(a)]));
+  std::map<int, int> seen;
+  long long labelled = 0, input_voxels = 0, mismatched = 0;
+  for (int k = 0; k < regions.size[2]; ++k)
+    for (int j = 0; j < regions.size[1]; ++j)
+      for (int i = 0; i < regions.size[0]; ++i) {
+        const int v = regions.voxels[regions.index(i, j, k)];
+        mismatched +=
+            (v > 0) != (input.voxels[input.index(i + offset[0], j + offset[1], k + offset[2])] > 0);
+        labelled += v > 0;
+        if (v > 0) ++seen[v];
+      }
+  for (std::int32_t v : input.voxels) input_voxels += v > 0;
+  EXPECT_EQ(mismatched, 0);
+  EXPECT_EQ(labelled, input_voxels);
+  ASSERT_FALSE(seen.empty());
+  for (const auto& [value, n] : seen) {
+    ASSERT_TRUE(info.segment_names.count(value)) << value;
+    EXPECT_EQ(info.segment_names.at(value), "region " + std::to_string(value - 1));
+  }
 }
 
 }  // namespace

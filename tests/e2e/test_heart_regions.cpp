@@ -128,7 +128,11 @@ TEST_F(HeartRegions, RegionImageOverlaysTheLabelVolume) {
         io::read_label_phases(testing::phase_file("labels_0p39x0p39x5mm", phase, "nii.gz")).front();
     const LabelImage regions =
         io::read_label_phases(out("labels_0p39x0p39x5mm") / leaf / "regions.nii.gz").front();
-    ASSERT_EQ(regions.size, input.size);
+    ASSERT_EQ(regions.size, input.size);  // both read cropped to their labels: the same box
+    const fs::path file = out("labels_0p39x0p39x5mm") / leaf / "regions.nii.gz";
+    EXPECT_EQ(
+        io::read_image_info(file).size,
+        io::read_image_info(testing::phase_file("labels_0p39x0p39x5mm", phase, "nii.gz")).size);
     for (int k = 0; k < 3; ++k) {
       EXPECT_NEAR(regions.origin[static_cast<std::size_t>(k)],
                   input.origin[static_cast<std::size_t>(k)], 1e-4);

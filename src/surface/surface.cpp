@@ -183,7 +183,6 @@ Surface surface(const TriangleMesh& mesh, const SurfaceParams& params) {
   Surface out = surface(mask, p);
   out.label = 0;
   out.capped_holes = closed.capped_holes;
-  out.input_grid = mask;  // the geometry only
   out.input_mesh = closed.mesh;
   out.input_hole = closed.triangle_hole;
   out.touched_border = false;

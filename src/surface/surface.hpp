@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "core/label_image.hpp"
 #include "core/mesh_measures.hpp"
 #include "core/types.hpp"
 
@@ -59,11 +58,10 @@ struct Surface {
   double contour_level_mm = 0;                  // level of phi contoured (preserve_volume)
   std::vector<std::string> notes;               // what was done to the input, for the user
   // Mesh input: the input closed (mesh_repair.hpp), for the anatomy its triangles and caps
-  // carry and for voxelising it again on `input_grid`; per triangle, the hole it capped
-  // (-1: the input's own, in the input's order; 0: the largest cap).
+  // carry and for voxelising it again (the same params give the same grid); per triangle,
+  // the hole it capped (-1: the input's own, in the input's order; 0: the largest cap).
   TriangleMesh input_mesh;
   std::vector<int> input_hole;
-  GridGeometry input_grid;  // mesh input: the grid it was voxelised on
 };
 
 // Throws ParameterError naming the option when a field is out of its range: grid spacing,

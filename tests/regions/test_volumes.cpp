@@ -93,9 +93,7 @@ TEST(RegionVolumes, BoxSplitsByNearestFace) {
   const Eigen::Matrix3d turn =
       Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const BoxSurface box = box_surface(size, 0.5, turn, Eigen::Vector3d(3.1, -2.3, 7.7));
-  RegionVolumeParams vp;
-  if (getenv("VG")) vp.grid_mm = atof(getenv("VG"));
-  const RegionVolumes v = region_volumes(box.mesh, box.face, 6, vp);
+  const RegionVolumes v = region_volumes(box.mesh, box.face, 6);  // a 0.5 mm grid
   const double a = size.x(), b = size.y(), c = size.z();
   const double truth[6] = {nearest_face_volume(b, c, a), nearest_face_volume(b, c, a),
                            nearest_face_volume(c, a, b), nearest_face_volume(c, a, b),

@@ -75,7 +75,7 @@ class BoxLabeller {
   }
 
   void label(const std::array<int, 3>& lo, const std::array<int, 3>& hi,
-             const std::vector<int>& parent) const {
+             const std::vector<int>& parent, int depth = 0) const {
     if (inside(lo, hi) == 0 || parent.empty()) return;
     const auto [c, r] = ball(lo, hi);
     // Squared distances from the centre to every candidate, once.
@@ -102,7 +102,12 @@ class BoxLabeller {
     // Settled when no sample of another label is within reach - 2 tolerance: then every
     // voxel's sample of label l is at most 2 tolerance farther than its nearest.
     const double close = std::max(reach - 2 * tolerance_, 0.0), close2 = close * close;
-    std::vector<int> mine;
+    // One list per depth, kept by the thread: no allocation per box once they have grown.
+    // (Grown before any reference into it is held: halving a box of at most 2^31 voxels takes
+    // at most 96 levels.)
+    thread_local std::vector<std::vector<int>> lists(96);
+    std::vector<int>& mine = lists[static_cast<std::size_t>(depth)];
+    mine.clear();
     bool uniform = true;
     for (std::size_t k = 0; k < parent.size(); ++k)
       if (d2[k] <= reach2) {
@@ -131,8 +136,8 @@ class BoxLabeller {
     std::array<int, 3> hi1 = hi, lo2 = lo;
     hi1[k] = mid;
     lo2[k] = mid;
-    label(lo, hi1, mine);
-    label(lo2, hi, mine);
+    label(lo, hi1, mine, depth + 1);
+    label(lo2, hi, mine, depth + 1);
   }
 
  private:

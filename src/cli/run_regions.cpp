@@ -1,11 +1,11 @@
 #include "cli/run_regions.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <map>
 
 #include "core/error.hpp"
+#include "io/file_names.hpp"
 #include "io/image_io.hpp"
 #include "io/markups.hpp"
 #include "surface/voxelize.hpp"
@@ -15,11 +15,6 @@ namespace rvmedial::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 Landmarks mesh_landmarks(const io::PhaseData& phase, const Surface& s, const RunParams& params) {
   Landmarks lm;
@@ -56,9 +51,8 @@ Landmarks mesh_landmarks(const io::PhaseData& phase, const Surface& s, const Run
 }  // namespace
 
 std::string region_image_name(const std::string& source) {
-  const std::string s = lower(source.substr(0, source.find("[t=")));
-  const bool nrrd = s.size() >= 5 && (s.compare(s.size() - 5, 5, ".nrrd") == 0 ||
-                                      s.compare(s.size() - 5, 5, ".nhdr") == 0);
+  const std::string name = io::lower_file_name(source.substr(0, source.find("[t=")));
+  const bool nrrd = io::ends_with(name, ".nrrd") || io::ends_with(name, ".nhdr");
   return nrrd ? "regions.seg.nrrd" : "regions.nii.gz";
 }
 

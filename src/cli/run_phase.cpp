@@ -115,8 +115,7 @@ nlohmann::json regions_parameters(const RunParams& p) {
   for (const auto& [code, a] : p.mesh_codes) codes[std::to_string(code)] = to_string(a);
   for (const auto& [a, x] : p.landmark_points)
     points.push_back({{"name", to_string(a)}, {"position", {x.x(), x.y(), x.z()}}});
-  return {{"label_tolerance", p.volumes.tolerance},
-          {"patch_distance_mm", p.anatomy.patch_distance_mm},
+  return {{"patch_distance_mm", p.anatomy.patch_distance_mm},
           {"septum_distance_mm", p.anatomy.septum_distance_mm},
           {"lv_labels", p.lv_labels},
           {"mesh_codes", codes},
@@ -171,6 +170,7 @@ void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   MedialComplex ma = with_context(source, [&] { return medial(vor, mesh, params.medial); });
   f.t_voronoi_medial = medial_clock.seconds();
   f.voronoi = vor.stats;
+  out.sample_graph = std::move(vor.graph);  // for the region image
   vor = {};
   on_stage("scaffold");
   out.scaffold = with_context(source, [&] { return scaffold(ma, mesh, params.scaffold); });

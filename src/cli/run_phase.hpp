@@ -34,7 +34,6 @@ struct RunParams {
   std::vector<std::pair<int, ManualTarget>> targets;  // (phase or -1 for all, target)
   // One partition for the beat (sequence/cycle_partition.hpp), else each phase on its own.
   bool cycle_partition = true;
-  RegionVolumeParams volumes;  // the tolerance of the region image's labelling
   AnatomyParams anatomy;
   // Landmarks (README, "Anatomical names"): a mesh's cell array values (io::MeshReadParams::
   // cell_array) and what they mean (the example heart's meshes by default); label values of
@@ -98,6 +97,7 @@ struct PhaseResult {
   std::vector<std::uint8_t> input_rv;
   GridGeometry file_grid;            // label input: the file's whole grid
   std::array<int, 3> file_offset{};  // where input_grid starts in it
+  DelaunayGraph sample_graph;  // of the surface samples, until the region image is labelled
   LabelRuns region_runs;     // the region image by piece, until the tracked ids are known
   std::string region_image;  // its file name in the phase folder
 };

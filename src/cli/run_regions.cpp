@@ -124,8 +124,8 @@ nlohmann::json measure_regions(const RunParams& params, const fs::path& dir, Pha
     for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = v.voxels[i] != 0;
   }
   out.region_runs =
-      encode_runs(grid, nearest_sample_labels(grid, mask, mesh.vertices, piece,
-                                              params.volumes.tolerance * sample_spacing(mesh)));
+      encode_runs(grid, nearest_sample_labels(grid, mask, mesh.vertices, out.sample_graph, piece));
+  out.sample_graph = {};
   if (out.file_grid.voxel_count() > 0)  // label input: on the file's whole grid
     out.region_runs = embed_runs(out.region_runs, out.file_grid, out.file_offset);
   out.input_rv = {};

@@ -11,201 +11,82 @@
 
 #include "core/error.hpp"
 #include "scaffold/scaffold.hpp"
-#include "sequence/nearest_grid.hpp"
 #include "surface/voxelize.hpp"
 
 namespace rvmedial {
 
 namespace {
 
-// Boxes of voxels, [lo, hi) per axis, labelled from a list of candidate samples that surely
-// holds the nearest sample of every voxel centre in the box (exact, not approximate): with c
-// the box's centre, r the distance from c to its farthest voxel centre and d0 the distance
-// from c to its nearest candidate, any voxel's nearest sample lies within d0 + 2r of c. When
-// all candidates there carry one label the box takes it whole; otherwise it is halved along
-// its longest side (in mm), and a half's list is filtered from its parent's (its own ball
-// lies inside the parent's). Deep inside a region a box of several mm is settled at once, so
-// the cost follows the region borders, not the volume (a nearest-point query per voxel costs
-// about 4 us deep inside, where the bucket search opens hundreds of empty cubes).
-class BoxLabeller {
- public:
-  BoxLabeller(const GridGeometry& g, const std::vector<std::uint8_t>& mask, const RowMatrix3d& s,
-              const std::vector<int>& label, double tolerance, std::vector<int>& out)
-      : g_(g), mask_(mask), label_(label), out_(out), tolerance_(tolerance) {
-    for (std::vector<double>* axis : {&x_, &y_, &z_})
-      axis->resize(static_cast<std::size_t>(s.rows()));
-    for (Eigen::Index i = 0; i < s.rows(); ++i) {
-      x_[static_cast<std::size_t>(i)] = s(i, 0);
-      y_[static_cast<std::size_t>(i)] = s(i, 1);
-      z_[static_cast<std::size_t>(i)] = s(i, 2);
-    }
-    // Inside voxels per box in O(1): a summed-volume table of the mask.
-    const std::size_t nx = static_cast<std::size_t>(g.size[0]) + 1,
-                      ny = static_cast<std::size_t>(g.size[1]) + 1;
-    sum_.assign(nx * ny * (static_cast<std::size_t>(g.size[2]) + 1), 0);
-    for (int k = 0; k < g.size[2]; ++k)
-      for (int j = 0; j < g.size[1]; ++j)
-        for (int i = 0; i < g.size[0]; ++i)
-          sum_[at(i + 1, j + 1, k + 1)] = mask[g.index(i, j, k)] + sum_[at(i, j + 1, k + 1)] +
-                                          sum_[at(i + 1, j, k + 1)] + sum_[at(i + 1, j + 1, k)] -
-                                          sum_[at(i, j, k + 1)] - sum_[at(i, j + 1, k)] -
-                                          sum_[at(i + 1, j, k)] + sum_[at(i, j, k)];
-  }
+double distance2(const double* xyz, int s, const Vec3& q) {
+  const double* p = xyz + 3 * static_cast<std::size_t>(s);
+  const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+  return dx * dx + dy * dy + dz * dz;
+}
 
-  long long inside(const std::array<int, 3>& lo, const std::array<int, 3>& hi) const {
-    return sum_[at(hi[0], hi[1], hi[2])] - sum_[at(lo[0], hi[1], hi[2])] -
-           sum_[at(hi[0], lo[1], hi[2])] - sum_[at(hi[0], hi[1], lo[2])] +
-           sum_[at(lo[0], lo[1], hi[2])] + sum_[at(lo[0], hi[1], lo[2])] +
-           sum_[at(hi[0], lo[1], lo[2])] - sum_[at(lo[0], lo[1], lo[2])];
-  }
-
-  // The box's centre and the distance from it to its farthest voxel centre, mm.
-  std::pair<Eigen::RowVector3d, double> ball(const std::array<int, 3>& lo,
-                                             const std::array<int, 3>& hi) const {
-    const Vec3 c =
-        g_.point(0.5 * (lo[0] + hi[0] - 1), 0.5 * (lo[1] + hi[1] - 1), 0.5 * (lo[2] + hi[2] - 1));
-    const Eigen::RowVector3d centre(c[0], c[1], c[2]);
-    double r = 0;
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 p = g_.point(corner & 1 ? hi[0] - 1 : lo[0], corner & 2 ? hi[1] - 1 : lo[1],
-                              corner & 4 ? hi[2] - 1 : lo[2]);
-      r = std::max(r, (Eigen::RowVector3d(p[0], p[1], p[2]) - centre).norm());
-    }
-    return {centre, r};
-  }
-
-  void label(const std::array<int, 3>& lo, const std::array<int, 3>& hi,
-             const std::vector<int>& parent, int depth = 0) const {
-    if (inside(lo, hi) == 0 || parent.empty()) return;
-    const auto [c, r] = ball(lo, hi);
-    // Squared distances from the centre to every candidate, once.
-    thread_local std::vector<double> d2;
-    d2.resize(parent.size());
-    double best2 = std::numeric_limits<double>::infinity();
-    int best = -1;
-    for (std::size_t k = 0; k < parent.size(); ++k) {
-      const auto i = static_cast<std::size_t>(parent[k]);
-      const double dx = x_[i] - c[0], dy = y_[i] - c[1], dz = z_[i] - c[2];
-      d2[k] = dx * dx + dy * dy + dz * dz;
-      if (d2[k] < best2 || (d2[k] == best2 && parent[k] < best)) {
-        best2 = d2[k];
-        best = parent[k];
+// From sample s, along the Delaunay graph to the sample nearest q: each step goes to the
+// nearest neighbour if it is nearer (or as near and of a smaller index), so the walk never
+// returns and ends where no neighbour is nearer, which for the Delaunay graph is the nearest
+// sample (greedy routing). Ties between equally near samples end at either.
+int walk(const DelaunayGraph& g, const double* xyz, int s, const Vec3& q) {
+  double d = distance2(xyz, s, q);
+  for (;;) {
+    int best = s;
+    double best_d = d;
+    for (int k = g.offsets[static_cast<std::size_t>(s)];
+         k < g.offsets[static_cast<std::size_t>(s) + 1]; ++k) {
+      const int n = g.neighbours[static_cast<std::size_t>(k)];
+      const double e = distance2(xyz, n, q);
+      if (e < best_d || (e == best_d && n < best)) {
+        best_d = e;
+        best = n;
       }
     }
-    const int l = label_[static_cast<std::size_t>(best)];
-    const bool one_voxel = hi[0] - lo[0] == 1 && hi[1] - lo[1] == 1 && hi[2] - lo[2] == 1;
-    if (one_voxel) {
-      if (mask_[g_.index(lo[0], lo[1], lo[2])]) out_[g_.index(lo[0], lo[1], lo[2])] = l;
-      return;
-    }
-    const double reach = (std::sqrt(best2) + 2 * r) * (1 + 1e-12) + 1e-12, reach2 = reach * reach;
-    // Settled when no sample of another label is within reach - 2 tolerance: then every
-    // voxel's sample of label l is at most 2 tolerance farther than its nearest.
-    const double close = std::max(reach - 2 * tolerance_, 0.0), close2 = close * close;
-    // One list per depth, kept by the thread: no allocation per box once they have grown.
-    // (Grown before any reference into it is held: halving a box of at most 2^31 voxels takes
-    // at most 96 levels.)
-    thread_local std::vector<std::vector<int>> lists(96);
-    std::vector<int>& mine = lists[static_cast<std::size_t>(depth)];
-    mine.clear();
-    bool uniform = true;
-    for (std::size_t k = 0; k < parent.size(); ++k)
-      if (d2[k] <= reach2) {
-        mine.push_back(parent[k]);
-        uniform = uniform && (label_[static_cast<std::size_t>(parent[k])] == l || d2[k] > close2);
-      }
-    if (uniform) {
-      for (int k = lo[2]; k < hi[2]; ++k)
-        for (int j = lo[1]; j < hi[1]; ++j)
-          for (int i = lo[0]; i < hi[0]; ++i)
-            if (mask_[g_.index(i, j, k)]) out_[g_.index(i, j, k)] = l;
-      return;
-    }
-    int axis = 0;
-    double longest = -1;
-    for (int a = 0; a < 3; ++a) {
-      const auto k = static_cast<std::size_t>(a);
-      const double mm = (hi[k] - lo[k] - 1) * g_.spacing[k];
-      if (hi[k] - lo[k] > 1 && mm > longest) {
-        longest = mm;
-        axis = a;
-      }
-    }
-    const auto k = static_cast<std::size_t>(axis);
-    const int mid = (lo[k] + hi[k]) / 2;
-    std::array<int, 3> hi1 = hi, lo2 = lo;
-    hi1[k] = mid;
-    lo2[k] = mid;
-    label(lo, hi1, mine, depth + 1);
-    label(lo2, hi, mine, depth + 1);
+    if (best == s) return s;
+    s = best;
+    d = best_d;
   }
-
- private:
-  std::size_t at(int i, int j, int k) const {
-    return (static_cast<std::size_t>(k) * (static_cast<std::size_t>(g_.size[1]) + 1) +
-            static_cast<std::size_t>(j)) *
-               (static_cast<std::size_t>(g_.size[0]) + 1) +
-           static_cast<std::size_t>(i);
-  }
-  const GridGeometry& g_;
-  const std::vector<std::uint8_t>& mask_;
-  std::vector<double> x_, y_, z_;  // the samples, one array per axis
-  const std::vector<int>& label_;
-  std::vector<int>& out_;
-  double tolerance_;
-  std::vector<std::int32_t> sum_;
-};
+}
 
 }  // namespace
 
 std::vector<int> nearest_sample_labels(const GridGeometry& grid,
                                        const std::vector<std::uint8_t>& mask,
-                                       const RowMatrix3d& samples,
-                                       const std::vector<int>& sample_label, double tolerance_mm) {
+                                       const RowMatrix3d& samples, const DelaunayGraph& graph,
+                                       const std::vector<int>& sample_label) {
   if (mask.size() != grid.voxel_count() ||
-      sample_label.size() != static_cast<std::size_t>(samples.rows()))
-    throw ParameterError("nearest_sample_labels: the mask or the labels do not match");
+      sample_label.size() != static_cast<std::size_t>(samples.rows()) ||
+      graph.point_count() != samples.rows())
+    throw ParameterError("nearest_sample_labels: the mask, the labels or the graph do not match");
   std::vector<int> out(mask.size(), -1);
   if (samples.rows() == 0 || mask.empty()) return out;
-  const NearestGrid nearest(samples);
-  const BoxLabeller labeller(grid, mask, samples, sample_label, std::max(tolerance_mm, 0.0), out);
-  // Top boxes of about 8 mm, each with its candidates from the bucket grid; in parallel (each
-  // writes its own voxels, so the result does not depend on the thread count).
-  std::array<int, 3> step{};
-  for (int a = 0; a < 3; ++a)
-    step[static_cast<std::size_t>(a)] =
-        std::max(1, static_cast<int>(std::lround(8.0 / grid.spacing[static_cast<std::size_t>(a)])));
-  std::array<int, 3> boxes{};
-  for (int a = 0; a < 3; ++a)
-    boxes[static_cast<std::size_t>(a)] =
-        (grid.size[static_cast<std::size_t>(a)] + step[static_cast<std::size_t>(a)] - 1) /
-        step[static_cast<std::size_t>(a)];
-  const int count = boxes[0] * boxes[1] * boxes[2];
-  tbb::parallel_for(0, count, [&](int b) {
-    const std::array<int, 3> index{b % boxes[0], (b / boxes[0]) % boxes[1],
-                                   b / (boxes[0] * boxes[1])};
-    std::array<int, 3> lo{}, hi{};
-    for (int a = 0; a < 3; ++a) {
-      const auto k = static_cast<std::size_t>(a);
-      lo[k] = index[k] * step[k];
-      hi[k] = std::min(lo[k] + step[k], grid.size[k]);
+  std::vector<double> xyz(3 * static_cast<std::size_t>(samples.rows()));
+  for (Eigen::Index i = 0; i < samples.rows(); ++i)
+    for (int c = 0; c < 3; ++c)
+      xyz[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(c)] = samples(i, c);
+  // Slice by slice in parallel (each writes its own voxels), rows in order, each voxel's walk
+  // starting from the previous voxel's sample and each row's from the first of the row
+  // before: most walks are a step or none. Every slice starts from sample 0, so the result
+  // does not depend on the thread count.
+  tbb::parallel_for(0, grid.size[2], [&](int k) {
+    int row_seed = 0;
+    for (int j = 0; j < grid.size[1]; ++j) {
+      int s = row_seed;
+      bool first = true;
+      for (int i = 0; i < grid.size[0]; ++i) {
+        const std::size_t v = grid.index(i, j, k);
+        if (!mask[v]) continue;
+        s = walk(graph, xyz.data(), s, grid.point(i, j, k));
+        out[v] = sample_label[static_cast<std::size_t>(s)];
+        if (first) row_seed = s;
+        first = false;
+      }
     }
-    if (labeller.inside(lo, hi) == 0) return;
-    const auto [c, r] = labeller.ball(lo, hi);
-    const int s0 = nearest.nearest(c, std::numeric_limits<double>::infinity());
-    std::vector<int> candidates;
-    nearest.within(c, ((samples.row(s0) - c).norm() + 2 * r) * (1 + 1e-12) + 1e-12, candidates);
-    std::sort(candidates.begin(), candidates.end());
-    labeller.label(lo, hi, candidates);
   });
   return out;
 }
 
 RegionVolumes region_volumes(const TriangleMesh& surface, const std::vector<int>& sample_label,
                              int labels, const RegionVolumeParams& params) {
-  if (!(params.tolerance >= 0 && params.tolerance <= 1))
-    throw ParameterError("the regional volumes' tolerance must be within [0, 1], got " +
-                         std::to_string(params.tolerance));
   if (!(params.grid_mm > 0 && params.grid_mm <= 10))
     throw ParameterError("--volume-grid must be within (0, 10] mm, got " +
                          std::to_string(params.grid_mm));
@@ -218,8 +99,8 @@ RegionVolumes region_volumes(const TriangleMesh& surface, const std::vector<int>
   const LabelImage grid = voxelize(surface, vp);
   std::vector<std::uint8_t> inside(grid.voxels.size());
   for (std::size_t v = 0; v < inside.size(); ++v) inside[v] = grid.voxels[v] != 0;
-  const std::vector<int> label = nearest_sample_labels(grid, inside, surface.vertices, sample_label,
-                                                       params.tolerance * sample_spacing(surface));
+  const std::vector<int> label = nearest_sample_labels(
+      grid, inside, surface.vertices, delaunay_graph(surface.vertices), sample_label);
   std::vector<long long> count(out.volume_ml.size(), 0);
   for (std::size_t v = 0; v < label.size(); ++v) {
     if (!inside[v]) continue;

@@ -8,6 +8,7 @@
 
 #include "core/label_image.hpp"
 #include "core/types.hpp"
+#include "voronoi/voronoi.hpp"
 
 namespace rvmedial {
 
@@ -16,27 +17,20 @@ struct RegionVolumeParams {
   // the surface stands for its voxel's volume (midpoint rule). On the example heart 0.5 mm
   // puts the total within 0.05 % of the surface's enclosed volume. mm, in (0, 10].
   double grid_mm = 0.5;
-  // Voxels take the label of a sample at most 2 x this x the sample spacing (median surface
-  // edge) farther than their nearest one (nearest_sample_labels). Fraction, in [0, 1].
-  double tolerance = 0.05;
 };
 
 // Which region each voxel of a mask belongs to: the label of the sample nearest its centre.
 // The nearest point of the surface is where the spoke through the voxel ends (the solid is
 // the union of the medial balls, and each of its points lies on the spoke from its ball's
 // centre to its nearest surface point), so a voxel goes to the region that the medial part
-// its spoke comes from generates. Per voxel: -1 where `mask` is 0 (or the sample has no
-// label), else the label. With a tolerance t > 0 a voxel may take the label of a sample up to
-// 2t farther than its nearest: deep inside, where the spokes to two neighbouring samples on
-// either side of a region's border are nearly parallel, their distances differ by little
-// over millimetres, and settling that band exactly costs most of the time (on a heart phase
-// 17 % of the voxels) for a border no better placed than the sampling. Runs in parallel; the
-// result does not depend on the thread count.
+// its spoke comes from generates. Per voxel: -1 where `mask` is 0, else the label of its
+// nearest sample (exact: found by a walk along the samples' Delaunay graph `graph`, from
+// voronoi() or delaunay_graph(); between equally near samples either). Runs in parallel; the
+// result does not depend on the thread count. Throws ParameterError when the sizes disagree.
 std::vector<int> nearest_sample_labels(const GridGeometry& grid,
                                        const std::vector<std::uint8_t>& mask,
-                                       const RowMatrix3d& samples,
-                                       const std::vector<int>& sample_label,
-                                       double tolerance_mm = 0);
+                                       const RowMatrix3d& samples, const DelaunayGraph& graph,
+                                       const std::vector<int>& sample_label);
 
 // A labelling of a grid held as runs along the voxel order (a phase's regions kept until its
 // tracked ids are known: a few hundred kB instead of a full volume).

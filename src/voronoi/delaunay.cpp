@@ -171,6 +171,37 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
   return t;
 }
 
+DelaunayGraph sample_graph(const Triangulation& t) {
+  const auto n = static_cast<std::size_t>(t.sample_count());
+  // Per internal sample, its neighbours' original numbers, sorted, in a slot of an upper bound
+  // (three per cell at it: a cell adds at most its other three vertices).
+  std::vector<int> slot(n + 1, 0), count(n, 0);
+  for (std::size_t s = 0; s < n; ++s)
+    slot[s + 1] = slot[s] + 3 * (t.vertex_cell_offsets[s + 1] - t.vertex_cell_offsets[s]);
+  std::vector<int> scratch(static_cast<std::size_t>(slot[n]));
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t s) {
+    int* first = scratch.data() + slot[s];
+    int* last = first;
+    for (int k = t.vertex_cell_offsets[s]; k < t.vertex_cell_offsets[s + 1]; ++k)
+      for (int v :
+           t.cell_vertex[static_cast<std::size_t>(t.vertex_cells[static_cast<std::size_t>(k)])])
+        if (static_cast<std::size_t>(v) != s) *last++ = t.original[static_cast<std::size_t>(v)];
+    std::sort(first, last);
+    count[s] = static_cast<int>(std::unique(first, last) - first);
+  });
+  DelaunayGraph g;
+  g.offsets.assign(n + 1, 0);
+  for (std::size_t s = 0; s < n; ++s)
+    g.offsets[static_cast<std::size_t>(t.original[s]) + 1] = count[s];
+  std::partial_sum(g.offsets.begin(), g.offsets.end(), g.offsets.begin());
+  g.neighbours.resize(static_cast<std::size_t>(g.offsets[n]));
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t s) {
+    std::copy_n(scratch.begin() + slot[s], count[s],
+                g.neighbours.begin() + g.offsets[static_cast<std::size_t>(t.original[s])]);
+  });
+  return g;
+}
+
 void circumcentres(Triangulation& t) {
   const std::size_t nc = t.cell_vertex.size();
   t.centre.resize(nc);

@@ -63,6 +63,9 @@ constexpr int kMaxSamples = 1 << 21;
 // everything but what circumcentres() fills.
 Triangulation build_triangulation(const TriangleMesh& surface);
 
+// The samples' Delaunay graph (every finite edge), in the surface's numbering.
+DelaunayGraph sample_graph(const Triangulation& t);
+
 // Fills t.centre, t.radius and t.centre_error.
 void circumcentres(Triangulation& t);
 

@@ -445,9 +445,16 @@ InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params) {
     poles_and_umbrellas(t, inside, out);
     out.stats.umbrella_seconds = seconds_since(umbrella_start);
   };
-  tbb::parallel_invoke(vertices_and_facets, umbrellas,
-                       [&] { inside_figures(t, inside, out.stats); });
+  tbb::parallel_invoke(
+      vertices_and_facets, umbrellas, [&] { inside_figures(t, inside, out.stats); },
+      [&] { out.graph = sample_graph(t); });
   return out;
+}
+
+DelaunayGraph delaunay_graph(const RowMatrix3d& points) {
+  TriangleMesh m;
+  m.vertices = points;
+  return sample_graph(build_triangulation(m));
 }
 
 }  // namespace rvmedial

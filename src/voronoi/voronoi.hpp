@@ -44,6 +44,17 @@ struct VoronoiStats {
   double umbrella_seconds = 0;  // poles and umbrellas
 };
 
+// The Delaunay graph of a set of points: p and q are neighbours when pq is a Delaunay edge
+// (their Voronoi cells share a facet). Point p's neighbours, ascending, are
+// neighbours[offsets[p]] .. neighbours[offsets[p + 1] - 1]. A walk along it that always moves
+// to a neighbour nearer to a query point ends at the point nearest to it (greedy routing:
+// a point that is not the nearest always has a Delaunay neighbour that is nearer).
+struct DelaunayGraph {
+  std::vector<int> offsets;  // size points + 1
+  std::vector<int> neighbours;
+  int point_count() const { return offsets.empty() ? 0 : static_cast<int>(offsets.size()) - 1; }
+};
+
 // The part of the Voronoi diagram inside the solid.
 struct InnerVoronoi {
   RowMatrix3d vertices;        // Voronoi vertices (circumcentres, cospherical cells merged), mm
@@ -67,6 +78,7 @@ struct InnerVoronoi {
   // Unit normals of p's umbrella facets: rows umbrella_offsets[p] .. umbrella_offsets[p+1]-1.
   std::vector<int> umbrella_offsets;
   RowMatrix3d umbrella_normals;
+  DelaunayGraph graph;  // the samples' Delaunay graph, in the surface's vertex order
   VoronoiStats stats;
 
   int facet_count() const { return static_cast<int>(generators.size()); }
@@ -76,5 +88,9 @@ struct InnerVoronoi {
 // through them (used to tell inside from outside). Throws InputError for fewer than 4
 // samples or samples that are all coplanar.
 InnerVoronoi voronoi(const TriangleMesh& surface, const VoronoiParams& params = {});
+
+// The Delaunay graph of any points (CGAL, exact predicates). Throws InputError for fewer than
+// 4 points, coincident points or points that are all coplanar.
+DelaunayGraph delaunay_graph(const RowMatrix3d& points);
 
 }  // namespace rvmedial

@@ -121,15 +121,18 @@ TEST(RegionVolumes, NearestSampleLabelsFollowTheMask) {
   std::vector<std::uint8_t> mask(g.voxel_count(), 0);
   mask[g.index(0, 0, 0)] = 1;
   mask[g.index(3, 2, 1)] = 7;
-  RowMatrix3d samples(2, 3);
-  samples << 0, 0, 0, 3, 2, 1;
-  const std::vector<int> l = nearest_sample_labels(g, mask, samples, {5, 9});
+  RowMatrix3d samples(5, 3);  // the two corners, and three more beyond the grid
+  samples << 0, 0, 0, 3, 2, 1, -9, 0, 0, 0, -9, 0, 0, 0, -9;
+  const DelaunayGraph graph = delaunay_graph(samples);
+  const std::vector<int> l = nearest_sample_labels(g, mask, samples, graph, {5, 9, 1, 1, 1});
   EXPECT_EQ(l[g.index(0, 0, 0)], 5);
   EXPECT_EQ(l[g.index(3, 2, 1)], 9);
   int labelled = 0;
   for (int x : l) labelled += x >= 0;
   EXPECT_EQ(labelled, 2);
-  EXPECT_THROW(nearest_sample_labels(g, mask, samples, {5}), ParameterError);
+  EXPECT_THROW(nearest_sample_labels(g, mask, samples, graph, {5}), ParameterError);
+  EXPECT_THROW(nearest_sample_labels(g, mask, samples, DelaunayGraph{}, {5, 9, 1, 1, 1}),
+               ParameterError);
   // Kept as runs and back: the same voxels, the labels mapped.
   const LabelRuns runs = encode_runs(g, l);
   EXPECT_EQ(run_counts(runs, 10)[5], 1);
@@ -139,8 +142,8 @@ TEST(RegionVolumes, NearestSampleLabelsFollowTheMask) {
   EXPECT_EQ(back.size, g.size);
 }
 
-// The box-by-box labelling against a nearest-point query per voxel: the same label for every
-// voxel of an oblique, anisotropic grid with random samples and labels.
+// The walk along the Delaunay graph against a nearest-point query per voxel: the same label
+// for every voxel of an oblique, anisotropic grid with random samples and labels.
 TEST(RegionVolumes, NearestSampleLabelsEqualBruteForce) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-10, 10);
@@ -160,7 +163,8 @@ TEST(RegionVolumes, NearestSampleLabelsEqualBruteForce) {
     for (int c = 0; c < 3; ++c) g.direction[static_cast<std::size_t>(3 * r + c)] = turn(r, c);
   std::vector<std::uint8_t> mask(g.voxel_count());
   for (std::size_t v = 0; v < mask.size(); ++v) mask[v] = rng() % 4 != 0;
-  const std::vector<int> fast = nearest_sample_labels(g, mask, samples, label);
+  const std::vector<int> fast =
+      nearest_sample_labels(g, mask, samples, delaunay_graph(samples), label);
   const NearestGrid brute(samples);
   int checked = 0;
   for (int k = 0; k < g.size[2]; ++k)

@@ -10,6 +10,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
+#include <set>
+
+#include <Eigen/LU>
 
 #include "core/cgal_bridge.hpp"
 #include "core/error.hpp"
@@ -142,6 +146,66 @@ TEST(Voronoi, CosphericalSamplesMergeIntoOneVertex) {
   EXPECT_EQ(v.facet_count(), 0);
   EXPECT_EQ(v.stats.merged_cells + 1, v.stats.inside_cells);
   EXPECT_GT(v.stats.degenerate_facets, 0);
+}
+
+// The Delaunay graph against brute force: pq is an edge when it is an edge of a tetrahedron
+// whose circumsphere holds no other point (random points: in general position, so the
+// triangulation is unique). Every list ascending, every edge in both lists.
+TEST(Voronoi, DelaunayGraphIsTheEmptySphereGraph) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-5, 5);
+  const int n = 40;
+  RowMatrix3d p(n, 3);
+  for (int i = 0; i < n; ++i) p.row(i) << u(rng), u(rng), u(rng);
+  std::set<std::pair<int, int>> truth;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      for (int c = b + 1; c < n; ++c)
+        for (int d = c + 1; d < n; ++d) {
+          // The circumcentre x solves 2 (q - p_a) . x = |q|^2 - |p_a|^2 for q = p_b, p_c, p_d.
+          Eigen::Matrix3d m;
+          Eigen::Vector3d rhs;
+          const int others[3] = {b, c, d};
+          for (int r = 0; r < 3; ++r) {
+            m.row(r) = 2 * (p.row(others[r]) - p.row(a));
+            rhs(r) = p.row(others[r]).squaredNorm() - p.row(a).squaredNorm();
+          }
+          if (std::abs(m.determinant()) < 1e-9) continue;
+          const Eigen::Vector3d x = m.fullPivLu().solve(rhs);
+          const double r2 = (p.row(a).transpose() - x).squaredNorm();
+          bool empty = true;
+          for (int e = 0; e < n && empty; ++e)
+            if (e != a && e != b && e != c && e != d)
+              empty = (p.row(e).transpose() - x).squaredNorm() > r2;
+          if (!empty) continue;
+          const int v[4] = {a, b, c, d};
+          for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j) truth.insert({v[i], v[j]});
+        }
+  const DelaunayGraph g = delaunay_graph(p);
+  ASSERT_EQ(g.point_count(), n);
+  std::set<std::pair<int, int>> got;
+  for (int a = 0; a < n; ++a) {
+    const auto first = g.neighbours.begin() + g.offsets[static_cast<std::size_t>(a)],
+               last = g.neighbours.begin() + g.offsets[static_cast<std::size_t>(a) + 1];
+    EXPECT_TRUE(std::is_sorted(first, last));
+    for (auto q = first; q != last; ++q) {
+      EXPECT_NE(*q, a);
+      if (a < *q) got.insert({a, *q});
+      const auto back = g.neighbours.begin() + g.offsets[static_cast<std::size_t>(*q)];
+      EXPECT_TRUE(std::binary_search(
+          back, g.neighbours.begin() + g.offsets[static_cast<std::size_t>(*q) + 1], a));
+    }
+  }
+  EXPECT_GT(truth.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(got, truth);
+  // The pipeline's graph is the same one.
+  const TriangleMesh s = ellipsoid_surface();
+  const InnerVoronoi v = voronoi(s);
+  const DelaunayGraph direct = delaunay_graph(s.vertices);
+  EXPECT_EQ(v.graph.offsets, direct.offsets);
+  EXPECT_EQ(v.graph.neighbours, direct.neighbours);
+  EXPECT_THROW(delaunay_graph(p.topRows(3)), InputError);
 }
 
 TEST(Voronoi, RejectsTooFewOrFlatSamples) {

@@ -5,6 +5,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
@@ -173,31 +175,58 @@ Triangulation build_triangulation(const TriangleMesh& surface) {
 
 DelaunayGraph sample_graph(const Triangulation& t) {
   const auto n = static_cast<std::size_t>(t.sample_count());
-  // Per internal sample, its neighbours' original numbers, sorted, in a slot of an upper bound
-  // (three per cell at it: a cell adds at most its other three vertices).
-  std::vector<int> slot(n + 1, 0), count(n, 0);
-  for (std::size_t s = 0; s < n; ++s)
-    slot[s + 1] = slot[s] + 3 * (t.vertex_cell_offsets[s + 1] - t.vertex_cell_offsets[s]);
-  std::vector<int> scratch(static_cast<std::size_t>(slot[n]));
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t s) {
-    int* first = scratch.data() + slot[s];
-    int* last = first;
-    for (int k = t.vertex_cell_offsets[s]; k < t.vertex_cell_offsets[s + 1]; ++k)
-      for (int v :
-           t.cell_vertex[static_cast<std::size_t>(t.vertex_cells[static_cast<std::size_t>(k)])])
-        if (static_cast<std::size_t>(v) != s) *last++ = t.original[static_cast<std::size_t>(v)];
-    std::sort(first, last);
-    count[s] = static_cast<int>(std::unique(first, last) - first);
-  });
+  // Each sample's degree from Euler's formula, without visiting its neighbours: with the
+  // infinite vertex, the link of every sample is a triangulated sphere, so its C finite and
+  // H infinite cells (H: the hull triangles at it) give (C + H) / 2 + 2 link vertices, one
+  // of them the infinite vertex when H > 0.
+  std::vector<int> hull(n, 0);
+  for (std::size_t c = 0; c < t.cell_vertex.size(); ++c)
+    for (int i = 0; i < 4; ++i)
+      if (t.cell_neighbor[c][static_cast<std::size_t>(i)] < 0)
+        for (int j = 0; j < 4; ++j)
+          if (j != i)
+            ++hull[static_cast<std::size_t>(t.cell_vertex[c][static_cast<std::size_t>(j)])];
   DelaunayGraph g;
   g.offsets.assign(n + 1, 0);
-  for (std::size_t s = 0; s < n; ++s)
-    g.offsets[static_cast<std::size_t>(t.original[s]) + 1] = count[s];
+  for (std::size_t s = 0; s < n; ++s) {
+    const int cells = t.vertex_cell_offsets[s + 1] - t.vertex_cell_offsets[s];
+    g.offsets[static_cast<std::size_t>(t.original[s]) + 1] =
+        (cells + hull[s]) / 2 + 2 - (hull[s] > 0 ? 1 : 0);
+  }
   std::partial_sum(g.offsets.begin(), g.offsets.end(), g.offsets.begin());
   g.neighbours.resize(static_cast<std::size_t>(g.offsets[n]));
+  // Then the neighbours, gathered from the cells at each sample, each once by a stamp of the
+  // thread's; branch-free: three in four vertices met are repeats, and a branch on that
+  // mispredicted often enough to double the time. (Sorting the repeats away took 40 ms of a
+  // heart phase.)
+  struct Scratch {
+    std::vector<std::uint32_t> stamp;
+    std::vector<int> list;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch(
+      Scratch{std::vector<std::uint32_t>(n, ~std::uint32_t{0}), {}});
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t s) {
-    std::copy_n(scratch.begin() + slot[s], count[s],
-                g.neighbours.begin() + g.offsets[static_cast<std::size_t>(t.original[s])]);
+    Scratch& w = scratch.local();
+    const int first = t.vertex_cell_offsets[s], last = t.vertex_cell_offsets[s + 1];
+    w.list.resize(3 * static_cast<std::size_t>(last - first) + 1);
+    const auto mark = static_cast<std::uint32_t>(s);
+    w.stamp[s] = mark;
+    std::size_t count = 0;
+    for (int k = first; k < last; ++k)
+      for (int v :
+           t.cell_vertex[static_cast<std::size_t>(t.vertex_cells[static_cast<std::size_t>(k)])]) {
+        w.list[count] = v;
+        count += w.stamp[static_cast<std::size_t>(v)] != mark;
+        w.stamp[static_cast<std::size_t>(v)] = mark;
+      }
+    const auto o = static_cast<std::size_t>(t.original[s]);
+    if (static_cast<int>(count) != g.offsets[o + 1] - g.offsets[o])
+      throw InternalError("the Delaunay triangulation's link of sample " + std::to_string(o) +
+                          " is not a sphere");
+    int* const out = g.neighbours.data() + g.offsets[o];
+    for (std::size_t k = 0; k < count; ++k)
+      out[k] = t.original[static_cast<std::size_t>(w.list[k])];
+    std::sort(out, out + count);
   });
   return g;
 }

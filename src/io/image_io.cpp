@@ -427,7 +427,19 @@ void silence_itk_output() {
 
 std::map<int, std::size_t> label_histogram(const LabelImage& image) {
   std::map<int, std::size_t> counts;
-  for (std::int32_t v : image.voxels) ++counts[v];
+  if (image.voxels.empty()) return counts;
+  // Counted in an array over the values' range when that is small: a map lookup per voxel
+  // took 5 ms per million voxels, half the time of writing a phase's region image.
+  const auto [lo, hi] = std::minmax_element(image.voxels.begin(), image.voxels.end());
+  const std::int64_t low = *lo, range = std::int64_t{*hi} - low + 1;
+  if (range > (1 << 20)) {
+    for (std::int32_t v : image.voxels) ++counts[v];
+    return counts;
+  }
+  std::vector<std::size_t> dense(static_cast<std::size_t>(range), 0);
+  for (std::int32_t v : image.voxels) ++dense[static_cast<std::size_t>(v - low)];
+  for (std::size_t k = 0; k < dense.size(); ++k)
+    if (dense[k] > 0) counts[static_cast<int>(low + static_cast<std::int64_t>(k))] = dense[k];
   return counts;
 }
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages rvmedial builds against, only those that are missing.
-# Debian packages only; nothing is downloaded at build time. Safe to run repeatedly.
+# Installs what rvmedial builds against, only what is missing: Debian packages, then the
+# report page's npm packages at the versions web/package-lock.json pins (npm ci). Nothing
+# else is downloaded, and nothing at build time. Safe to run repeatedly.
 set -euo pipefail
 
 packages=(
@@ -13,7 +14,12 @@ packages=(
   libcli11-dev nlohmann-json3-dev                    # argument parsing, JSON
   libgtest-dev libgmock-dev libbenchmark-dev         # tests and benchmarks
   zlib1g-dev
+  chromium                                           # headless: the report's test, figures
 )
+# Node.js and npm bundle the report page's script (web/): Debian's packages where the machine
+# has no node of its own (a newer Node.js from elsewhere is used as it is).
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 # `install-deps.sh sanitizers` (make test-asan, make fuzz): AFL++, whose afl-g++ wraps gcc
 # (Debian's ITK 5.2 headers accept gcc only, so neither clang nor libFuzzer; and Debian 12's
 # afl-g++-fast plugin refuses its own gcc: "GCC and plugin have incompatible versions").
@@ -27,8 +33,23 @@ for p in "${packages[@]}"; do
   [[ "$status" == "install ok installed" ]] || missing+=("$p")
 done
 
+web_packages() {
+  # npm ci when web/node_modules is missing or was installed from another lockfile.
+  local web
+  web="$(cd "$(dirname "$0")/.." && pwd)/web"
+  local stamp="$web/node_modules/.rvmedial-lock"
+  if [[ -f "$stamp" ]] && cmp -s "$stamp" "$web/package-lock.json"; then
+    echo "install-deps: web packages present"
+    return
+  fi
+  echo "install-deps: npm ci in web/ (the versions package-lock.json pins)"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error </dev/null)
+  cp "$web/package-lock.json" "$stamp"
+}
+
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "install-deps: all ${#packages[@]} Debian packages present"
+  web_packages
   exit 0
 fi
 
@@ -45,3 +66,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -qq
 "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" </dev/null
+web_packages

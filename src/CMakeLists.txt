@@ -55,6 +55,10 @@ add_library(rvmedial_lib STATIC
   regions/anatomy.cpp
   phantom/phantom.cpp
   phantom/twisted_slab.cpp
+  report/report.cpp
+  report/viewer_mesh.cpp
+  report/figures.cpp
+  report/bundle.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rvmedial_lib PUBLIC RVMEDIAL_VERSION="${PROJECT_VERSION}")
@@ -63,6 +67,29 @@ target_link_libraries(rvmedial_lib
   PUBLIC TBB::tbb
   PRIVATE CGAL::CGAL ZLIB::ZLIB ${ITK_LIBRARIES} ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rvmedial_lib MODULES ${VTK_LIBRARIES})
+
+# The report page's script: web/src bundled by esbuild (installed with the other web packages
+# by scripts/install-deps.sh, npm ci against web/package-lock.json) and embedded by
+# report/bundle.cpp.
+set(RVMEDIAL_WEB ${PROJECT_SOURCE_DIR}/web)
+set(RVMEDIAL_REPORT_SCRIPT ${CMAKE_BINARY_DIR}/web/report.js)
+set(RVMEDIAL_ESBUILD ${RVMEDIAL_WEB}/node_modules/.bin/esbuild)
+if(NOT EXISTS ${RVMEDIAL_ESBUILD})
+  message(FATAL_ERROR "web/node_modules is missing: run `make` (scripts/install-deps.sh "
+                      "installs the web packages with npm ci)")
+endif()
+file(GLOB RVMEDIAL_WEB_SOURCES CONFIGURE_DEPENDS ${RVMEDIAL_WEB}/src/*.js)
+add_custom_command(OUTPUT ${RVMEDIAL_REPORT_SCRIPT}
+  COMMAND ${RVMEDIAL_ESBUILD} src/report.js --bundle --minify --format=iife --target=es2020
+          --log-level=warning --outfile=${RVMEDIAL_REPORT_SCRIPT}
+  DEPENDS ${RVMEDIAL_WEB_SOURCES} ${RVMEDIAL_WEB}/package-lock.json
+  WORKING_DIRECTORY ${RVMEDIAL_WEB}
+  COMMENT "Bundling the report page's script (esbuild)")
+add_custom_target(rvmedial_report_script DEPENDS ${RVMEDIAL_REPORT_SCRIPT})
+add_dependencies(rvmedial_lib rvmedial_report_script)
+set_source_files_properties(report/bundle.cpp PROPERTIES
+  OBJECT_DEPENDS ${RVMEDIAL_REPORT_SCRIPT}
+  COMPILE_DEFINITIONS RVMEDIAL_REPORT_SCRIPT="${RVMEDIAL_REPORT_SCRIPT}")
 
 # ITK's DICOM IO as a module beside the executable (io/image_io.cpp loads it on demand).
 add_library(rvmedial_dicom MODULE io/dicom_module.cpp)
@@ -82,6 +109,7 @@ add_executable(rvmedial
   cli/cmd_surface.cpp
   cli/cmd_phantom.cpp
   cli/cmd_run.cpp
+  cli/cmd_report.cpp
   cli/run_phase.cpp
   cli/run_series.cpp
   cli/run_cycle.cpp

@@ -27,6 +27,7 @@ rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp cli/test_run_ser
               cli/test_full_disk.cpp
               io/itk_fixtures.cpp)
 add_dependencies(test_cli rvmedial)
+target_link_libraries(test_cli PRIVATE ZLIB::ZLIB)
 rvmedial_test(test_voronoi voronoi/test_voronoi.cpp)
 rvmedial_test(test_medial medial/test_medial_analytic.cpp medial/test_medial_properties.cpp
               medial/test_complex_edges.cpp medial/test_reconstruction.cpp)
@@ -36,13 +37,17 @@ rvmedial_test(test_partition partition/test_partition.cpp)
 rvmedial_test(test_surfacemap surfacemap/test_surfacemap.cpp)
 rvmedial_test(test_regions regions/test_volumes.cpp regions/test_function.cpp regions/test_anatomy.cpp)
 rvmedial_test(test_sequence sequence/test_track.cpp sequence/test_nearest_grid.cpp)
+rvmedial_test(test_report report/test_report.cpp)
+add_dependencies(test_report rvmedial)
+target_link_libraries(test_report PRIVATE ZLIB::ZLIB)
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
 add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp
   e2e/test_heart_series.cpp e2e/test_heart_stability.cpp e2e/test_heart_regions.cpp
   sequence/test_cycles.cpp
-  sequence/test_cycle_partition.cpp)
-target_link_libraries(test_e2e_heart PRIVATE rvmedial_lib GTest::gtest GTest::gtest_main)
+  sequence/test_cycle_partition.cpp
+  report/test_report_page.cpp)
+target_link_libraries(test_e2e_heart PRIVATE rvmedial_lib GTest::gtest GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(test_e2e_heart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_e2e_heart PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}"
   RVMEDIAL_CLI="$<TARGET_FILE:rvmedial>" RVMEDIAL_HEART_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/heart-runs")

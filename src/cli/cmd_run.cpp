@@ -19,6 +19,7 @@
 #include "io/inputs.hpp"
 #include "io/mesh_io.hpp"
 #include "io/phases.hpp"
+#include "report/report.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -82,6 +83,7 @@ struct RunOptions {
   std::string outdir;
   bool quiet = false;
   bool resume = false;
+  bool report = true;
   int threads = 0;
   RunParams params;
   io::PhaseReadParams read;
@@ -407,6 +409,12 @@ void run(const RunOptions& o, int& exit_code) {
                     {"seconds", total.seconds()}},
                    outdir);
   progress.finish();
+  if (o.report && failed < static_cast<int>(results.size())) {
+    const ReportFigures page = write_report(outdir, outdir / "report.html");
+    if (!o.quiet)
+      std::fprintf(user_stderr(), "rvmedial: report %s (%.1f MB, %.1f s): open it in a browser\n",
+                   (outdir / "report.html").string().c_str(), page.bytes / 1e6, page.seconds);
+  }
   if (!o.quiet && untracked > 0)
     std::fprintf(user_stderr(),
                  "rvmedial: note: %d piece(s) own no surface region (a few faces each) and are "
@@ -489,6 +497,9 @@ void register_run(CLI::App& app, int& exit_code) {
                   "one's region maps onto the other")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 1.0));
+  cmd->add_flag("!--no-report", opts->report,
+                "Do not write OUTDIR/report.html (the viewer and plots; `rvmedial report` "
+                "writes it later)");
   cmd->add_flag("!--open-cycle", opts->params.tracking.closed_cycle,
                 "The phases are not one periodic cycle: do not match the last phase to the first");
   cmd->callback([opts, &exit_code] { run(*opts, exit_code); });

@@ -79,5 +79,6 @@ void register_info(CLI::App& app, int& exit_code);
 void register_surface(CLI::App& app, int& exit_code);
 void register_phantom(CLI::App& app, int& exit_code);
 void register_run(CLI::App& app, int& exit_code);
+void register_report(CLI::App& app, int& exit_code);  // report and figures
 
 }  // namespace rvmedial::cli

@@ -13,6 +13,7 @@
 #include "io/mesh_io.hpp"
 #include "io/series.hpp"
 #include "phantom/phantom.hpp"
+#include "support/report_page.hpp"
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
 
@@ -82,6 +83,9 @@ void expect_same_outputs(const fs::path& a, const fs::path& b) {
       EXPECT_EQ(timeless(io::read_json(a / rel)), timeless(io::read_json(b / rel))) << rel;
     else if (rel == "phases.csv")
       EXPECT_EQ(timeless_csv(a / rel), timeless_csv(b / rel));
+    else if (rel == "report.html")  // the run's figures, less its clock and thread count
+      EXPECT_EQ(timeless(testing::page_data(slurp(a / rel))),
+                timeless(testing::page_data(slurp(b / rel))));
     else
       EXPECT_TRUE(slurp(a / rel) == slurp(b / rel)) << rel << " differs";
   }

@@ -1,0 +1,43 @@
+// Internal to the report: one phase's meshes as the viewer gets them.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace rvmedial::report_detail {
+
+using Bounds = std::array<double, 6>;  // x0 y0 z0 x1 y1 z1, mm
+
+// A simplified triangle mesh with values per triangle.
+struct Part {
+  std::vector<float> positions;  // xyz per vertex, mm
+  std::vector<std::uint32_t> triangles;
+  std::map<std::string, std::vector<float>> values;  // per triangle
+};
+
+struct ViewerPhase {
+  Part surface;                 // values: region (tracked id)
+  Part medial;                  // values: piece (tracked id), radius (mm), curvature (1/mm^2)
+  std::vector<float> segments;  // scaffold curves and cuts: two xyz per segment
+  std::vector<std::uint8_t> segment_kind;  // 1 rim, 2 seam, 5 cut
+  std::vector<float> points;               // junction points, xyz
+  std::vector<std::uint8_t> point_kind;    // 3 A1A3, 4 A1^4
+  Bounds bounds{};                         // of the full surface
+};
+
+// Reads surface.vtp, medial.vtp and scaffold.vtp of a phase folder. Throws InputError naming
+// the file when one is unreadable or lacks an array.
+ViewerPhase viewer_phase(const std::filesystem::path& dir, double surface_cell_mm,
+                         double medial_cell_mm);
+
+// As the page's script decodes it (web/src/decode.js): positions quantised to 16 bits over
+// `bounds`, triangles 16 or 32 bits, ids int32, scalars float32, each base64.
+nlohmann::json encode(const ViewerPhase& phase, const Bounds& bounds);
+
+}  // namespace rvmedial::report_detail

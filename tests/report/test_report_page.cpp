@@ -28,8 +28,9 @@ TEST(HeartReport, OpensInChromiumWithEveryPlot) {
               t.value("ready_ms", -1.0), t.value("script_ms", -1.0));
   EXPECT_EQ(t["errors"], nlohmann::json::array());
   EXPECT_EQ(t["phases_shown"], 25);
-  EXPECT_GT(t["variance_first"].get<double>(), 100.0);   // not a blank canvas
-  EXPECT_GT(t["changed_fraction"].get<double>(), 0.01);  // the last phase looks different
+  EXPECT_GT(t["variance_first"].get<double>(), 100.0);       // not a blank canvas
+  EXPECT_GT(t["changed_fraction"].get<double>(), 0.01);      // the last phase looks different
+  EXPECT_GT(t["recoloured_fraction"].get<double>(), 0.005);  // medial axis coloured by radius
   const nlohmann::json summary = io::read_json(out / "summary.json");
   const nlohmann::json tracking = io::read_json(out / "tracking.json");
   const nlohmann::json& plots = t["plots"];

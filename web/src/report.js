@@ -416,6 +416,15 @@ function selftest() {
     for (let i = 0; i < a.length; i += 4) if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2]) ++changed;
     out.changed_fraction = changed / (a.length / 4);
     out.variance_last = variance(b);
+    // The medial axis coloured by radius instead of tracked piece changes the picture too.
+    state.colourBy = 'radius';
+    render();
+    const c = pixels();
+    let recoloured = 0;
+    for (let i = 0; i < b.length; i += 4) if (b[i] !== c[i] || b[i + 1] !== c[i + 1] || b[i + 2] !== c[i + 2]) ++recoloured;
+    out.recoloured_fraction = recoloured / (b.length / 4);
+    state.colourBy = 'piece';
+    render();
     out.phases_shown = shown.length;
     out.plots = {};
     for (const id of ['plot-volume', 'plot-regions', 'plot-lifetimes', 'plot-counts']) {

@@ -12,6 +12,7 @@ add_library(rvmedial_lib STATIC
   io/inputs.cpp
   io/json_io.cpp
   io/markups.cpp
+  io/outputs.cpp
   io/phases.cpp
   io/report.cpp
   io/series.cpp
@@ -55,6 +56,11 @@ add_library(rvmedial_lib STATIC
   regions/anatomy.cpp
   phantom/phantom.cpp
   phantom/twisted_slab.cpp
+  pipeline/phase.cpp
+  pipeline/regions.cpp
+  pipeline/series.cpp
+  pipeline/series_regions.cpp
+  pipeline/cycle.cpp
   report/report.cpp
   report/viewer_mesh.cpp
   report/figures.cpp
@@ -110,11 +116,6 @@ add_executable(rvmedial
   cli/cmd_phantom.cpp
   cli/cmd_run.cpp
   cli/cmd_report.cpp
-  cli/run_phase.cpp
-  cli/run_series.cpp
-  cli/run_cycle.cpp
-  cli/run_regions.cpp
-  cli/series_regions.cpp
   cli/progress.cpp
   cli/messages.cpp
   cli/common.cpp

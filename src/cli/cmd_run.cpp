@@ -9,16 +9,16 @@
 #include "cli/common.hpp"
 #include "cli/messages.hpp"
 #include "cli/progress.hpp"
-#include "cli/run_cycle.hpp"
-#include "cli/run_phase.hpp"
-#include "cli/run_regions.hpp"
-#include "cli/run_series.hpp"
-#include "cli/series_regions.hpp"
 #include "core/error.hpp"
 #include "io/image_io.hpp"
 #include "io/inputs.hpp"
 #include "io/mesh_io.hpp"
 #include "io/phases.hpp"
+#include "pipeline/cycle.hpp"
+#include "pipeline/phase.hpp"
+#include "pipeline/regions.hpp"
+#include "pipeline/series.hpp"
+#include "pipeline/series_regions.hpp"
 #include "report/report.hpp"
 
 #include <algorithm>
@@ -29,6 +29,7 @@
 namespace rvmedial::cli {
 
 namespace fs = std::filesystem;
+using namespace pipeline;  // the run of phases and of the cycle: library calls
 
 namespace {
 

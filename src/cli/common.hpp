@@ -4,15 +4,25 @@
 #include <chrono>
 #include <filesystem>
 
+#include "core/stopwatch.hpp"
 #include "curvature/curvature.hpp"
 #include "io/mesh_io.hpp"
+#include "io/outputs.hpp"
 #include "io/phases.hpp"
 #include "medial/medial.hpp"
 #include "partition/partition.hpp"
+#include "pipeline/phase.hpp"
+#include "pipeline/regions.hpp"
 #include "scaffold/scaffold.hpp"
 #include "surface/surface.hpp"
 
 namespace rvmedial::cli {
+
+using io::read_targets;
+using io::write_medial;
+using io::write_scaffold;
+using io::write_surface;
+using pipeline::surface_of;
 
 // Exit codes: documented in README ("Exit codes").
 enum ExitCode { kOk = 0, kInputError = 1, kUsageError = 2, kOutputError = 3, kInternalError = 70 };
@@ -29,50 +39,10 @@ void add_partition_options(CLI::App& cmd, PartitionParams& p);
 // --mesh-space LPS|RAS.
 void add_read_options(CLI::App& cmd, io::PhaseReadParams& p);
 
-// The surface stage on one phase; errors name the phase's source file.
-Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p);
-
-// surface.vtp: the mesh with outward point normals, and `point_data` (run: region, piece...).
-void write_surface(const Surface& s, const std::filesystem::path& path,
-                   std::vector<io::NamedArray> point_data = {});
-
-// medial.vtp: the pruned medial axis at its ball centres (the medial axis transform: each
-// point with its `radius` touches the surface samples it was built from). Cells: isolated
-// vertices as vertex cells, bare edges as lines, the polygons as triangles, so that the file
-// alone has the reported Euler characteristic and components. Point data radius (mm), kind
-// (0 interior, 1 rim, 2 seam, 3 A1A3, 4 A1^4), sheet (one of the vertex's sheets, -1 none),
-// gaussian_curvature (1/mm^2, measured at the smoothed positions), smoothed_position (mm, 3
-// components); cell data face (polygon, -1 on vertex and line cells) and sheet (-1 there).
-// With a partition: point data piece (one of the vertex's pieces, -1 none), cell data piece;
-// with `tracked` (tracked id per piece) also tracked_piece, point and cell data. With the
-// surface `samples` the axis was built from, the spokes of each cell (float32, mm, 3
-// components): spoke_0 and spoke_1 from the triangle's centroid (a point of its medial face,
-// equidistant from the face's two generating samples) to those two samples.
-void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* partition,
-                  const std::filesystem::path& path, const std::vector<int>* tracked = nullptr,
-                  const TriangleMesh* samples = nullptr);
-
-// scaffold.vtp: the junction points as vertex cells (kind 3 A1A3 or 4 A1^4, point id), then
-// the rim and seam curves as polylines (kind 1 rim or 2 seam, curve id), over the medial-axis
-// vertices they use, at their ball centres as in medial.vtp (point data vertex: the index in
-// medial.vtp; radius). With a partition, its cuts follow as polylines of kind 5 (curve -1,
-// cut id in `cut`).
-void write_scaffold(const Scaffold& s, const Partition* partition,
-                    const std::filesystem::path& path);
-
-// Manual targets for the partition, from a JSON file: {"targets": [{"phase": N (optional:
-// every phase), "source": [x, y, z], "target": [x, y, z]}, ...]}, mm (LPS).
-std::vector<std::pair<int, ManualTarget>> read_targets(const std::filesystem::path& path);
-
-class Stopwatch {
- public:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
+// --frame-time, --rr, --landmarks, --lv-label, --septum-distance,
+// --mesh-labels.
+void add_region_options(CLI::App& cmd, pipeline::RunParams& params,
+                        pipeline::RegionOptions& options, io::PhaseReadParams& read);
 
 // Subcommand registration; each sets `exit_code` when it runs.
 void register_info(CLI::App& app, int& exit_code);

@@ -1,4 +1,4 @@
-#include "cli/run_series.hpp"
+#include "pipeline/series.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include "io/json_io.hpp"
 #include "io/series.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 namespace fs = std::filesystem;
 
@@ -270,4 +270,4 @@ int write_series(const std::vector<PhaseResult>& results, const SeriesTracking& 
   return untracked;
 }
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

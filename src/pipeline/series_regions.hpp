@@ -1,16 +1,16 @@
 // The regional figures of a whole run (README, "Regional function"): the cycle's ED, ES and
 // EF, each tracked region's volume, area, radii, regional EF and area strain per phase, and
-// its anatomical name. Split from run_series so each stays readable.
+// its anatomical name. Split from series.hpp so each stays readable.
 #pragma once
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "cli/run_phase.hpp"
+#include "pipeline/phase.hpp"
 #include "regions/function.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 struct SeriesTracking;
 
@@ -37,4 +37,4 @@ void write_region_tables(const RegionTable& table, const std::vector<PhaseResult
 // summary.json's "cycle".
 nlohmann::json cycle_json(const RegionTable& table);
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

@@ -1,16 +1,25 @@
-#include "cli/run_phase.hpp"
+#include "pipeline/phase.hpp"
 
-#include "cli/common.hpp"
-#include "cli/run_regions.hpp"
 #include "core/error.hpp"
 #include "core/mesh_measures.hpp"
+#include "core/stopwatch.hpp"
 #include "io/json_io.hpp"
+#include "io/outputs.hpp"
 #include "io/report.hpp"
 #include "io/vtp_edit.hpp"
 #include "medial/reconstruction.hpp"
+#include "pipeline/regions.hpp"
 #include "voronoi/voronoi.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
+
+Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p) {
+  try {
+    return std::visit([&](const auto& data) { return surface(data, p); }, phase.data);
+  } catch (const Error& e) {
+    rethrow_with_context(e, phase.source);
+  }
+}
 
 namespace fs = std::filesystem;
 
@@ -276,7 +285,7 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
   if (!std::isnan(out.time_ms)) out.report["time_ms"] = out.time_ms;
   out.report["scaffold"]["counts"]["pieces"] = out.partition.pieces.size();  // as scaffold.json
   on_stage("writing");
-  write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp");
+  io::write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp");
   io::write_json(io::scaffold_graph(out.scaffold, &out.partition), dir / "scaffold.json");
 }
 
@@ -346,7 +355,7 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                         r.report["tracking"]["sheet_ids"] == sheet_ids;
   if (!r.resumed) {
     const std::vector<int>& piece = r.regions.sample_piece;
-    write_surface(
+    io::write_surface(
         r.surface, dir / "surface.vtp",
         {{"region", map(piece, piece_ids), 1, true},
          {"piece", std::vector<double>(piece.begin(), piece.end()), 1, true},
@@ -354,8 +363,8 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
           std::vector<double>(r.regions.sample_sheet.begin(), r.regions.sample_sheet.end()), 1,
           true},
          {"tracked_sheet", map(r.regions.sample_sheet, sheet_ids), 1, true}});
-    write_medial(r.scaffold, r.field, &r.partition, dir / "medial.vtp", &piece_ids,
-                 &r.surface.mesh);
+    io::write_medial(r.scaffold, r.field, &r.partition, dir / "medial.vtp", &piece_ids,
+                     &r.surface.mesh);
     write_region_image(r, piece_ids, {}, dir);
   } else if (!same_ids) {
     io::map_vtp_array(dir / "surface.vtp", "piece", "region", piece_ids);
@@ -388,4 +397,4 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
   r.region_runs = {};
 }
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "cli/run_phase.hpp"
-#include "cli/series_regions.hpp"
+#include "pipeline/phase.hpp"
+#include "pipeline/series_regions.hpp"
 #include "sequence/sequence.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 struct SeriesTracking {
   std::vector<int> phase_of;  // per tracked phase: index into the results
@@ -37,4 +37,4 @@ struct Persistence {
 };
 Persistence persistence(const std::vector<PhaseResult>& results, const SeriesTracking& tracking);
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

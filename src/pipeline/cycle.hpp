@@ -1,15 +1,15 @@
 // The partition of `rvmedial run` for a whole cycle (sequence/cycle_partition.hpp) over the
 // phases prepared up to their curvature: picks the reference, partitions, and says what
-// persists. Split from the command so the orchestration stays readable.
+// persists. A library call: the CLI makes it between the phases' two halves.
 #pragma once
 #include <exception>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "cli/run_phase.hpp"
+#include "pipeline/phase.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 // Partitions every phase of `results` without an error (each prepared by prepare_phase) as
 // one cycle: the reference is the phase of largest volume (end-diastole; ties: the first).
@@ -20,4 +20,4 @@ nlohmann::json partition_as_cycle(
     std::vector<PhaseResult>& results, const RunParams& params,
     const std::function<void(PhaseResult&, std::exception_ptr)>& fail);
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

@@ -1,4 +1,4 @@
-#include "cli/run_regions.hpp"
+#include "pipeline/regions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "io/markups.hpp"
 #include "surface/voxelize.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 namespace fs = std::filesystem;
 
@@ -174,31 +174,6 @@ void write_region_image(const PhaseResult& r, const std::vector<int>& piece_ids,
   io::write_label_image(image, path, segments);
 }
 
-void add_region_options(CLI::App& cmd, RunParams& params, RegionOptions& o,
-                        io::PhaseReadParams& read) {
-  cmd.add_option("--frame-time", o.frame_time_ms,
-                 "Time between phases, ms (times in report.json, phases.csv, regions.csv and "
-                 "series.pvd); default: a 4D image's time axis, if any")
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--rr", o.rr_ms, "RR interval, ms: the phases evenly spread over it")
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--landmarks", o.landmarks_file,
-                 "3D Slicer markups file (.mrk.json) of points named tricuspid, pulmonary, apex "
-                 "(and septum, free wall), mm; names the regions in every phase");
-  cmd.add_option("--lv-label", params.lv_labels,
-                 "Label value(s) of the left ventricle in the label volumes: RV surface near it "
-                 "is septum")
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--septum-distance", params.anatomy.septum_distance_mm,
-                 "RV surface within this distance of an --lv-label voxel is septum, mm")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 50.0));
-  cmd.add_option("--mesh-labels", read.mesh.cell_array,
-                 "Mesh cell array of the RV's parts (1 free wall, 2 septum, 3 tricuspid cap, 4 "
-                 "pulmonary cap; \"\": none)")
-      ->capture_default_str();
-}
-
 void assign_times(std::vector<PhaseResult>& results, const RegionOptions& o) {
   if (!std::isnan(o.frame_time_ms) && !std::isnan(o.rr_ms))
     throw ParameterError("give --frame-time or --rr, not both");
@@ -232,4 +207,4 @@ std::vector<std::pair<Anatomy, Eigen::Vector3d>> read_landmarks(const fs::path& 
   return out;
 }
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

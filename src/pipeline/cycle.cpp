@@ -1,8 +1,8 @@
-#include "cli/run_cycle.hpp"
+#include "pipeline/cycle.hpp"
 
 #include "sequence/cycle_partition.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 nlohmann::json partition_as_cycle(
     std::vector<PhaseResult>& results, const RunParams& params,
@@ -59,4 +59,4 @@ nlohmann::json partition_as_cycle(
   return out;
 }
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

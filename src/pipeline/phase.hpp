@@ -1,5 +1,6 @@
-// One phase of `rvmedial run`: every stage, then (after the whole cycle is tracked) the
-// files that carry tracked ids. Split from the command so the orchestration stays readable.
+// The pipeline: what a run does, as library calls that the CLI (and any other front end)
+// makes. This file: one phase, every stage, then (after the whole cycle is tracked) the files
+// that carry tracked ids.
 #pragma once
 #include <filesystem>
 #include <functional>
@@ -21,7 +22,10 @@
 #include "surfacemap/surfacemap.hpp"
 #include "voronoi/voronoi.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
+
+// The surface stage on one phase; errors name the phase's source file.
+Surface surface_of(const io::PhaseData& phase, const SurfaceParams& p);
 
 struct RunParams {
   SurfaceParams surface;
@@ -97,9 +101,9 @@ struct PhaseResult {
   std::vector<std::uint8_t> input_rv;
   GridGeometry file_grid;            // label input: the file's whole grid
   std::array<int, 3> file_offset{};  // where input_grid starts in it
-  DelaunayGraph sample_graph;  // of the surface samples, until the region image is labelled
-  LabelRuns region_runs;     // the region image by piece, until the tracked ids are known
-  std::string region_image;  // its file name in the phase folder
+  DelaunayGraph sample_graph;        // of the surface samples, until the region image is labelled
+  LabelRuns region_runs;             // the region image by piece, until the tracked ids are known
+  std::string region_image;          // its file name in the phase folder
 };
 
 // Called with the stage's name as each one starts ("surface", "medial", ...).
@@ -136,4 +140,4 @@ std::vector<int> ids_per_piece(const PhaseResult& r, const std::vector<int>& par
 void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                   const std::vector<int>& sheet_ids, const std::filesystem::path& dir);
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

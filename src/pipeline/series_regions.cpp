@@ -1,15 +1,15 @@
-#include "cli/series_regions.hpp"
+#include "pipeline/series_regions.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "cli/run_series.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_io.hpp"
 #include "io/series.hpp"
+#include "pipeline/series.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 namespace fs = std::filesystem;
 
@@ -145,4 +145,4 @@ nlohmann::json cycle_json(const RegionTable& t) {
           {"regions", regions}};
 }
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

@@ -1,16 +1,15 @@
-// The regional figures of `rvmedial run` for one phase: the landmarks its input carries, the
+// The regional figures of a run for one phase: the landmarks its input carries, the
 // solid split between its pieces, its region image and junction markups (README, "Regional
-// function"). Split from run_phase so each stays readable.
+// function"). Split from phase.hpp so each stays readable.
 #pragma once
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_phase.hpp"
 #include "io/phases.hpp"
+#include "pipeline/phase.hpp"
 #include "regions/function.hpp"
 
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 // Before the input is freed: the sample tags from the landmarks the phase carries (a mesh's
 // cell array through params.mesh_codes, the caps of an open mesh's two largest holes as
@@ -41,11 +40,6 @@ struct RegionOptions {
   std::string landmarks_file;
 };
 
-// --frame-time, --rr, --landmarks, --lv-label, --septum-distance,
-// --mesh-labels.
-void add_region_options(CLI::App& cmd, RunParams& params, RegionOptions& options,
-                        io::PhaseReadParams& read);
-
 // Each phase's time in ms from the first: --frame-time apart, or --rr over the phases, or the
 // time axis of a 4D image (read as seconds when its step is under 5, since a cardiac frame
 // is 10 to 100 ms, else as ms); unknown (NaN) otherwise. Throws ParameterError for both
@@ -57,4 +51,4 @@ void assign_times(std::vector<PhaseResult>& results, const RegionOptions& option
 // apex point (or septum or free wall).
 std::vector<std::pair<Anatomy, Eigen::Vector3d>> read_landmarks(const std::filesystem::path& path);
 
-}  // namespace rvmedial::cli
+}  // namespace rvmedial::pipeline

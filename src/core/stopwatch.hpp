@@ -1,0 +1,17 @@
+// A wall-clock stopwatch, for the timings reports give.
+#pragma once
+#include <chrono>
+
+namespace rvmedial {
+
+class Stopwatch {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace rvmedial

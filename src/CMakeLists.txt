@@ -61,6 +61,7 @@ add_library(rvmedial_lib STATIC
   pipeline/series.cpp
   pipeline/series_regions.cpp
   pipeline/cycle.cpp
+  pipeline/run.cpp
   report/report.cpp
   report/viewer_mesh.cpp
   report/figures.cpp

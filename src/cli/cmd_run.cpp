@@ -1,30 +1,19 @@
-// rvmedial run INPUT... -o OUTDIR: every phase through every stage in parallel, then the
-// tracking over the cycle and the series outputs.
-#include <tbb/global_control.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
-#include <tbb/task_arena.h>
+// rvmedial run INPUT... -o OUTDIR: the options, progress and closing lines around
+// pipeline::run (every phase through every stage in parallel, then the tracking over the
+// cycle and the series outputs).
 
+#include <memory>
 #include "cli/common.hpp"
 #include "cli/messages.hpp"
 #include "cli/progress.hpp"
 #include "core/error.hpp"
-#include "io/image_io.hpp"
-#include "io/inputs.hpp"
-#include "io/mesh_io.hpp"
 #include "io/phases.hpp"
-#include "pipeline/cycle.hpp"
 #include "pipeline/phase.hpp"
 #include "pipeline/regions.hpp"
-#include "pipeline/series.hpp"
-#include "pipeline/series_regions.hpp"
-#include "report/report.hpp"
+#include "pipeline/run.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <mutex>
 
 namespace rvmedial::cli {
 
@@ -32,12 +21,6 @@ namespace fs = std::filesystem;
 using namespace pipeline;  // the run of phases and of the cycle: library calls
 
 namespace {
-
-std::string phase_dir_name(std::size_t index) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "phase_%03zu", index);
-  return buf;
-}
 
 // The phase's line, then its notes (what the surface stage did to the input), one a line.
 std::string done_line(const PhaseResult& r, double seconds) {
@@ -79,361 +62,46 @@ std::string done_line(const PhaseResult& r, double seconds) {
   return buf + notes;
 }
 
-struct RunOptions {
-  std::vector<std::string> inputs;
-  std::string outdir;
+struct RunOptions : RunRequest {
   bool quiet = false;
-  bool resume = false;
-  bool report = true;
-  int threads = 0;
-  RunParams params;
-  io::PhaseReadParams read;
-  std::string targets_file;
-  RegionOptions regions;
 };
-
-// What the phases start from: data already read, or the file a phase reads when it starts.
-struct Inputs {
-  std::vector<io::PhaseData> data;
-  std::vector<fs::path> deferred;  // per phase: its file, read by the phase's task; or empty
-  std::vector<double> read_seconds;
-};
-
-// Lists every input's phases (in parallel): a file may hold several (a 4D image), which are
-// read here; a file of one phase (a 3D image, a mesh) is only checked here (its header) and
-// read by its phase's task, so that a run holds the voxels of the phases running, not of all
-// of them (on 25 heart phases 5 MiB each), and a resumed phase reads nothing. Phases keep the
-// order of the inputs; a file that cannot be read is one failed phase.
-std::vector<PhaseResult> read_inputs(const RunOptions& o, Inputs& in) {
-  const std::vector<fs::path> files = io::expand_inputs(o.inputs);
-  struct Read {
-    std::vector<io::PhaseData> phases;
-    bool deferred = false;
-    std::string error;
-    double seconds = 0;
-  };
-  std::vector<Read> reads(files.size());
-  tbb::parallel_for(std::size_t{0}, files.size(), [&](std::size_t i) {
-    Stopwatch clock;
-    try {
-      reads[i].deferred =
-          io::is_mesh_path(files[i]) || io::read_image_info(files[i], o.read.image).dimension < 4;
-      if (!reads[i].deferred) reads[i].phases = io::read_phases(files[i], o.read);
-    } catch (const InputError& e) {
-      reads[i].error = e.what();
-    } catch (const std::exception& e) {
-      reads[i].error = files[i].string() + ": cannot read the file (" + e.what() + ")";
-    }
-    reads[i].seconds =
-        clock.seconds() / static_cast<double>(std::max<std::size_t>(1, reads[i].phases.size()));
-  });
-  std::vector<PhaseResult> results;
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    auto add = [&](const std::string& source) -> PhaseResult& {
-      PhaseResult& r = results.emplace_back();
-      r.index = static_cast<int>(results.size() - 1);
-      r.dir = phase_dir_name(results.size() - 1);
-      r.source = source;
-      in.data.emplace_back();
-      in.deferred.emplace_back();
-      in.read_seconds.push_back(reads[i].seconds);
-      return r;
-    };
-    if (!reads[i].error.empty()) {
-      add(files[i].string()).error = reads[i].error;
-    } else if (reads[i].deferred) {
-      add(files[i].string());
-      in.deferred.back() = files[i];
-    }
-    for (io::PhaseData& p : reads[i].phases) {
-      add(p.source).time = p.time;
-      in.data.back() = std::move(p);
-    }
-  }
-  return results;
-}
-
-// A deferred phase's file, read in its task. Throws InputError.
-io::PhaseData read_deferred(const fs::path& file, const io::PhaseReadParams& params) {
-  std::vector<io::PhaseData> phases = io::read_phases(file, params);
-  if (phases.size() != 1)
-    throw InputError(file.string() + ": holds " + std::to_string(phases.size()) +
-                     " phases now, but held one when the run started: was it replaced? Run "
-                     "again on files that do not change during the run");
-  return std::move(phases.front());
-}
 
 void run(const RunOptions& o, int& exit_code) {
-  Stopwatch total;
-  validate(o.params.surface);  // before any input is read: a bad option is exit code 2
-  const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
-  tbb::global_control control(tbb::global_control::max_allowed_parallelism,
-                              static_cast<std::size_t>(threads));
-  RunParams params = o.params;
-  if (!o.targets_file.empty()) params.targets = read_targets(o.targets_file);
-  if (!o.regions.landmarks_file.empty())
-    params.landmark_points = read_landmarks(o.regions.landmarks_file);
-  const fs::path outdir(o.outdir);
-  Inputs inputs;
-  std::vector<PhaseResult> results = read_inputs(o, inputs);
-  assign_times(results, o.regions);
-  // Phases in parallel keep every thread busy; ITK's own pool on top of them would only
-  // oversubscribe the cores (measured: 3 % slower on 10 heart phases with 2 threads).
-  io::set_itk_threads(results.size() >= static_cast<std::size_t>(threads) ? 1 : threads);
-  Progress progress(static_cast<int>(results.size()), o.quiet);
-  // Phase folders of an earlier, longer run are not this run's: say so (they are left alone).
-  std::vector<std::string> stale;
-  if (fs::is_directory(outdir))
-    for (const auto& e : fs::directory_iterator(outdir)) {
-      const std::string name = e.path().filename().string();
-      int n = -1;
-      if (e.is_directory() && std::sscanf(name.c_str(), "phase_%d", &n) == 1 &&
-          name == phase_dir_name(static_cast<std::size_t>(std::max(n, 0))) &&
-          n >= static_cast<int>(results.size()))
-        stale.push_back(name);
-    }
-  std::sort(stale.begin(), stale.end());
-  if (!stale.empty())
-    progress.message("rvmedial: warning: " + outdir.string() + " holds " +
-                     std::to_string(stale.size()) + " phase folder(s) from an earlier run (" +
-                     stale.front() + (stale.size() > 1 ? " ... " + stale.back() : "") +
-                     ") that this run does not have; series.pvd and the tables leave them out");
-  // Every phase through every stage, in parallel (each stage is parallel inside as well). A
-  // phase's tracked ids depend on the phases before it only, so as soon as a phase and all
-  // before it are done it is tracked and its last files are written, while later phases run.
-  // Each task takes the next phase in order (not the range split a parallel_for would make).
-  // One partition for the beat, unless asked otherwise or there is one phase only.
-  const bool cycle = params.cycle_partition && results.size() >= 2;
-  SeriesTracking tracking;
-  TrackParams part_tracking = params.tracking;
-  part_tracking.labels_are_ids = cycle;  // the cycle partition's parts are the identities
-  Tracker piece_tracker(part_tracking), sheet_tracker(params.tracking);
-  std::mutex frontier_mutex;
-  std::size_t frontier = 0;  // phases before it are tracked
-  std::vector<char> done(results.size(), 0);
-  std::atomic<std::size_t> next{0};
-  double t_track = 0;
-  // Pieces and sheets label the same samples: one correspondence per pair of phases serves
-  // both trackers.
-  RowMatrix3d first_samples, last_samples;
-  auto closes = [&] { return params.tracking.closed_cycle && tracking.phase_of.size() >= 3; };
-  SampleMatches closing;
-  bool closed = false;  // `closing` is computed
-  double t_closing = 0;
-  auto track_ready = [&](std::size_t i) {
-    std::vector<std::size_t> ready;
-    bool all_tracked = false;  // by this call: the last phases' files are what is left
-    std::vector<std::pair<std::vector<int>, std::vector<int>>> ids;
-    // Isolated: while the tracker's own parallel loops wait, this thread must not pick up
-    // another phase's task, which would come back here for the mutex it holds.
-    tbb::this_task_arena::isolate([&] {
-      std::lock_guard<std::mutex> lock(frontier_mutex);
-      done[i] = 1;
-      Stopwatch clock;
-      for (; frontier < results.size() && done[frontier]; ++frontier) {
-        PhaseResult& r = results[frontier];
-        if (!r.error.empty()) continue;
-        const bool first = tracking.phase_of.empty();
-        tracking.phase_of.push_back(r.index);
-        const SampleMatches m = first ? SampleMatches{}
-                                      : match_samples(last_samples, r.piece_labels.positions,
-                                                      params.tracking.max_distance_mm);
-        ids.emplace_back(ids_per_piece(r, piece_tracker.add(r.piece_labels, first ? nullptr : &m)),
-                         sheet_tracker.add(r.sheet_labels, first ? nullptr : &m));
-        if (first) first_samples = r.piece_labels.positions;
-        last_samples = std::move(r.piece_labels.positions);
-        r.piece_labels = {};
-        r.sheet_labels = {};
-        ready.push_back(frontier);
-      }
-      t_track += clock.seconds();
-      all_tracked = frontier == results.size();
-    });
-    auto finish_ready = [&] {
-      for (std::size_t k = 0; k < ready.size(); ++k)
-        finish_phase(results[ready[k]], ids[k].first, ids[k].second,
-                     outdir / results[ready[k]].dir);
-    };
-    // The cycle's closing correspondence beside the last files: nothing else is left to run.
-    if (!all_tracked || !closes() || ready.empty()) return finish_ready();
-    tbb::parallel_invoke(finish_ready, [&] {
-      Stopwatch clock;
-      closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
-      closed = true;
-      t_closing = clock.seconds();
-    });
+  std::unique_ptr<Progress> progress;
+  RunObserver observer;
+  observer.start = [&](int phases) { progress = std::make_unique<Progress>(phases, o.quiet); };
+  observer.stage = [&](int phase, const char* stage) { progress->stage(phase, stage); };
+  observer.done = [&](const PhaseResult& r, double seconds) {
+    progress->done(r.index, done_line(r, seconds), !r.error.empty());
   };
-  // A phase's failure is its own: every exception but an unusable output folder ends it.
-  auto guarded = [&](PhaseResult& r, auto&& stage) {
-    try {
-      stage();
-    } catch (const OutputError&) {
-      throw;  // the output folder is unusable: nothing else can succeed either
-    } catch (const ParameterError& e) {
-      r.error = e.what();
-      r.parameter_error = true;
-    } catch (const InternalError& e) {
-      r.error = e.what();
-      r.internal_error = true;
-    } catch (const Error& e) {
-      r.error = e.what();
-    } catch (const std::bad_alloc&) {
-      r.error = r.source +
-                ": out of memory in this phase (run with fewer --threads, or on coarser voxels)";
-    } catch (const std::exception& e) {
-      // A fault of ours, not of the input: the phase fails with it and the others go on.
-      r.error = r.source + ": internal error: " + e.what() + " (please report this with the input)";
-      r.internal_error = true;
-    }
-  };
-  // A phase's input, unless it is resumed or was read with its file (a 4D image).
-  auto read_input = [&](std::size_t i) {
-    PhaseResult& r = results[i];
-    if (!r.error.empty() || r.resumed || inputs.deferred[i].empty()) return;
-    progress.stage(r.index, "reading");
-    Stopwatch read_clock;
-    try {
-      inputs.data[i] = read_deferred(inputs.deferred[i], o.read);
-    } catch (const InputError& e) {
-      r.error = e.what();
-    } catch (const std::exception& e) {  // out of memory, or a fault of ours: this phase's
-      r.error = r.source + ": cannot read the file (" + e.what() + ")";
-    }
-    inputs.read_seconds[i] = read_clock.seconds();
-  };
-  auto try_resume = [&](PhaseResult& r) {
-    try {
-      return load_phase(outdir / r.dir, parameters_json(params, r.index), r);
-    } catch (const Error&) {
-      return false;  // an unreadable earlier output: the phase is computed again
-    }
-  };
-  // One partition for the beat: every phase up to its curvature first (in parallel), then the
-  // cycle's partition from the reference (the largest volume: end-diastole), then the rest of
-  // each phase below. Its phases depend on each other, so --resume reuses them all or none.
-  // A phase's own time: its stages (with a cycle partition, the passes before and after the
-  // cycle's partition, not the wait between them).
-  std::vector<Stopwatch> clocks(results.size());
-  std::vector<double> earlier_seconds(results.size(), 0.0);
-  nlohmann::json cycle_json;
-  if (cycle) {
-    bool all = o.resume;
-    std::vector<PhaseResult> loaded(results.size());
-    for (std::size_t i = 0; i < results.size() && all; ++i) {
-      loaded[i].index = results[i].index;
-      loaded[i].dir = results[i].dir;
-      loaded[i].source = results[i].source;
-      loaded[i].time = results[i].time;
-      loaded[i].time_ms = results[i].time_ms;
-      all = results[i].error.empty() && try_resume(loaded[i]);
-    }
-    if (all) {
-      results = std::move(loaded);
-      cycle_json = results.front().report["partition"].value("cycle", nlohmann::json());
-    } else {
-      tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t) {
-        const std::size_t i = next++;
-        PhaseResult& r = results[i];
-        clocks[i] = Stopwatch();
-        read_input(i);
-        if (r.error.empty())
-          guarded(r, [&] {
-            prepare_phase(
-                std::move(inputs.data[i]), params, inputs.read_seconds[i],
-                [&](const char* stage) { progress.stage(r.index, stage); }, r);
-          });
-        earlier_seconds[i] = clocks[i].seconds();
-      });
-      next = 0;
-      for (PhaseResult& r : results)
-        if (r.error.empty()) progress.stage(r.index, "partition");
-      cycle_json = partition_as_cycle(results, params, [&](PhaseResult& r, std::exception_ptr e) {
-        guarded(r, [&] {
-          try {
-            std::rethrow_exception(e);
-          } catch (const Error& x) {
-            rethrow_with_context(x, r.source);
-          }
-        });
-      });
-    }
-  }
-  tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t) {
-    const std::size_t i = next++;
-    PhaseResult& r = results[i];
-    if (!cycle) {
-      clocks[i] = Stopwatch();
-      if (r.error.empty() && o.resume) r.resumed = try_resume(r);
-      read_input(i);
-      if (r.error.empty() && !r.resumed)
-        guarded(r, [&] {
-          process_phase(
-              std::move(inputs.data[i]), params, inputs.read_seconds[i], outdir / r.dir,
-              [&](const char* stage) { progress.stage(r.index, stage); }, r);
-        });
-    } else if (r.error.empty() && !r.resumed) {
-      clocks[i] = Stopwatch();
-      guarded(r, [&] {
-        complete_phase(
-            params, outdir / r.dir, [&](const char* stage) { progress.stage(r.index, stage); }, r);
-      });
-    }
-    progress.done(r.index, done_line(r, earlier_seconds[i] + clocks[i].seconds()),
-                  !r.error.empty());
-    track_ready(i);
-  });
-  {
-    Stopwatch clock;
-    const bool closes_cycle = closes();
-    if (closes_cycle && !closed)  // the last phases failed: no files were left to write
-      closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
-    tbb::parallel_invoke(
-        [&] {
-          tracking.pieces = piece_tracker.finish(closes_cycle ? &closing : nullptr);
-          for (std::size_t t = 0; t < tracking.phase_of.size(); ++t)  // per part -> per piece
-            tracking.pieces.id[t] = ids_per_piece(
-                results[static_cast<std::size_t>(tracking.phase_of[t])], tracking.pieces.id[t]);
-        },
-        [&] { tracking.sheets = sheet_tracker.finish(closes_cycle ? &closing : nullptr); });
-    t_track += clock.seconds() + t_closing;
-  }
-  int failed = 0;
-  for (const PhaseResult& r : results) failed += !r.error.empty();
-  const RegionTable regions = region_table(results, tracking);
-  const int untracked =
-      write_series(results, tracking, regions, params.tracking,
-                   {{"version", RVMEDIAL_VERSION},
-                    {"stale_phase_folders", stale},
-                    {"threads", threads},
-                    {"partition", {{"mode", cycle ? "cycle" : "per-phase"}, {"cycle", cycle_json}}},
-                    {"tracking_seconds", t_track},
-                    {"seconds", total.seconds()}},
-                   outdir);
-  progress.finish();
-  if (o.report && failed < static_cast<int>(results.size())) {
-    const ReportFigures page = write_report(outdir, outdir / "report.html");
-    if (!o.quiet)
-      std::fprintf(user_stderr(), "rvmedial: report %s (%.1f MB, %.1f s): open it in a browser\n",
-                   (outdir / "report.html").string().c_str(), page.bytes / 1e6, page.seconds);
-  }
-  if (!o.quiet && untracked > 0)
+  observer.warning = [&](const std::string& text) { progress->message(text); };
+  const RunOutcome out = pipeline::run(o, observer);
+  if (progress) progress->finish();
+  const fs::path& outdir = o.outdir;
+  const std::size_t phases = out.phases.size();
+  if (!o.quiet && out.report_written)
+    std::fprintf(user_stderr(), "rvmedial: report %s (%.1f MB, %.1f s): open it in a browser\n",
+                 (outdir / "report.html").string().c_str(), out.report.bytes / 1e6,
+                 out.report.seconds);
+  if (!o.quiet && out.untracked > 0)
     std::fprintf(user_stderr(),
                  "rvmedial: note: %d piece(s) own no surface region (a few faces each) and are "
                  "not tracked; pieces.csv lists them with id -1\n",
-                 untracked);
-  if (!o.quiet && failed == static_cast<int>(results.size()))
+                 out.untracked);
+  if (!o.quiet && out.failed == static_cast<int>(phases))
     std::fprintf(user_stderr(),
                  "rvmedial: no phase succeeded: only summary.json and phases.csv (with each "
                  "phase's reason) were written to %s\n",
                  outdir.string().c_str());
   else if (!o.quiet) {
-    const Persistence kept = persistence(results, tracking);
     std::fprintf(user_stderr(),
                  "rvmedial: %zu of %zu phases done in %.1f s (%d threads); %d tracked pieces, "
                  "%zu in every phase (%.0f %% of the surface), %zu events; outputs in %s\n",
-                 results.size() - static_cast<std::size_t>(failed), results.size(), total.seconds(),
-                 threads, tracking.pieces.ids, kept.ids.size(), 100 * kept.surface_share,
-                 tracking.pieces.events.size(), outdir.string().c_str());
+                 phases - static_cast<std::size_t>(out.failed), phases, out.seconds, out.threads,
+                 out.tracking.pieces.ids, out.persistence.ids.size(),
+                 100 * out.persistence.surface_share, out.tracking.pieces.events.size(),
+                 outdir.string().c_str());
+    const RegionTable& regions = out.regions;
     if (regions.cycle.ed >= 0)
       std::fprintf(user_stderr(),
                    "rvmedial: end-diastole phase %d (%.1f ml), end-systole phase %d (%.1f ml): "
@@ -441,16 +109,11 @@ void run(const RunOptions& o, int& exit_code) {
                    regions.ed_phase, regions.cycle.edv_ml, regions.es_phase, regions.cycle.esv_ml,
                    regions.cycle.sv_ml, 100 * regions.cycle.ef);
   }
-  bool parameter_error = false, internal_error = false;
-  for (const PhaseResult& r : results) {
-    parameter_error |= r.parameter_error;
-    internal_error |= r.internal_error;
-  }
   // A broken promise of ours outranks the rest: it is a bug to report.
-  exit_code = internal_error    ? kInternalError
-              : parameter_error ? kUsageError
-              : failed          ? kInputError
-                                : kOk;
+  exit_code = out.internal_error    ? kInternalError
+              : out.parameter_error ? kUsageError
+              : out.failed          ? kInputError
+                                    : kOk;
 }
 
 }  // namespace

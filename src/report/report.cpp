@@ -203,7 +203,9 @@ ReportFigures write_report(const fs::path& outdir, const fs::path& html,
   data["ranges"] = {
       {"radius", {figures.phases_shown ? r_lo : 0.0, figures.phases_shown ? r_hi : 1.0}},
       {"curvature", curvature_scale(meshes, have)}};
-  const std::string title = html_text(fs::absolute(outdir).lexically_normal().filename().string());
+  fs::path named = fs::absolute(outdir).lexically_normal();
+  if (named.filename().empty()) named = named.parent_path();  // "out/" names "out"
+  const std::string title = html_text(named.filename().string());
   std::string page = std::string(kHead) + title + kBody + script_safe(data.dump()) +
                      "</script>\n<script>" + script_safe(report_script()) +
                      "</script>\n</body></html>\n";

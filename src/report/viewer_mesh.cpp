@@ -116,6 +116,22 @@ Part simplify(const RowMatrix3d& points, const std::vector<std::array<int, 3>>& 
   return out;
 }
 
+// The file's cells all index its points; throws InputError naming the file otherwise (a
+// damaged or foreign file must not be read out of bounds).
+void check_cells(const io::VtpData& d, const std::filesystem::path& file) {
+  const auto n = d.points.rows();
+  for (const auto* kind : {&d.verts, &d.lines, &d.polys, &d.strips})
+    for (const auto& cell : *kind)
+      for (int v : cell)
+        if (v < 0 || v >= n)
+          throw InputError(file.string() + ": a cell refers to point " + std::to_string(v) +
+                           " of " + std::to_string(n) + " (a damaged file? run again)");
+}
+
+std::size_t cell_count(const io::VtpData& d) {
+  return d.verts.size() + d.lines.size() + d.polys.size() + d.strips.size();
+}
+
 // The polygons of a .vtp as triangles (fans), and which cell each came from.
 std::vector<std::array<int, 3>> fan_triangles(const io::VtpData& d,
                                               std::vector<std::size_t>* cell) {
@@ -129,12 +145,18 @@ std::vector<std::array<int, 3>> fan_triangles(const io::VtpData& d,
   return out;
 }
 
+// One value per point or cell (`count` of them) of the array `name`.
 const std::vector<double>& array_of(const std::map<std::string, io::VtpData::Array>& arrays,
-                                    const std::string& name, const std::filesystem::path& file) {
+                                    const std::string& name, std::size_t count,
+                                    const std::filesystem::path& file) {
   const auto it = arrays.find(name);
   if (it == arrays.end())
     throw InputError(file.string() + ": has no array '" + name +
                      "' (not written by this version of rvmedial? run it again)");
+  if (it->second.components != 1 || it->second.values.size() != count)
+    throw InputError(file.string() + ": its array '" + name + "' has " +
+                     std::to_string(it->second.values.size()) + " values for " +
+                     std::to_string(count) + " (a damaged file? run again)");
   return it->second.values;
 }
 
@@ -146,7 +168,9 @@ ViewerPhase viewer_phase(const std::filesystem::path& dir, double surface_cell_m
   {
     const std::filesystem::path file = dir / "surface.vtp";
     const io::VtpData d = io::read_vtp(file);
-    const std::vector<double>& region = array_of(d.point_data, "region", file);
+    check_cells(d, file);
+    const std::vector<double>& region =
+        array_of(d.point_data, "region", static_cast<std::size_t>(d.points.rows()), file);
     const auto triangles = fan_triangles(d, nullptr);
     // A triangle's region: the one most of its corners have (the first corner's on a tie).
     std::vector<double> value(triangles.size());
@@ -165,11 +189,14 @@ ViewerPhase viewer_phase(const std::filesystem::path& dir, double surface_cell_m
   {
     const std::filesystem::path file = dir / "medial.vtp";
     const io::VtpData d = io::read_vtp(file);
+    check_cells(d, file);
     std::vector<std::size_t> cell;
     const auto triangles = fan_triangles(d, &cell);
-    const std::vector<double>& radius = array_of(d.point_data, "radius", file);
-    const std::vector<double>& curvature = array_of(d.point_data, "gaussian_curvature", file);
-    const std::vector<double>& piece = array_of(d.cell_data, "tracked_piece", file);
+    const auto points = static_cast<std::size_t>(d.points.rows());
+    const std::vector<double>& radius = array_of(d.point_data, "radius", points, file);
+    const std::vector<double>& curvature =
+        array_of(d.point_data, "gaussian_curvature", points, file);
+    const std::vector<double>& piece = array_of(d.cell_data, "tracked_piece", cell_count(d), file);
     std::vector<double> r(triangles.size()), k(triangles.size()), id(triangles.size());
     for (std::size_t t = 0; t < triangles.size(); ++t) {
       for (int c = 0; c < 3; ++c) {
@@ -184,7 +211,8 @@ ViewerPhase viewer_phase(const std::filesystem::path& dir, double surface_cell_m
   {
     const std::filesystem::path file = dir / "scaffold.vtp";
     const io::VtpData d = io::read_vtp(file);
-    const std::vector<double>& kind = array_of(d.cell_data, "kind", file);
+    check_cells(d, file);
+    const std::vector<double>& kind = array_of(d.cell_data, "kind", cell_count(d), file);
     for (std::size_t v = 0; v < d.verts.size(); ++v)
       for (int p : d.verts[v]) {
         for (int k = 0; k < 3; ++k) out.points.push_back(static_cast<float>(d.points(p, k)));

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "io/json_io.hpp"
+#include "io/mesh_io.hpp"
 #include "io/vtp_edit.hpp"
 #include "report/report.hpp"
 #include "support/report_page.hpp"
@@ -149,6 +150,28 @@ TEST(Report, NamesAMissingOrBrokenFile) {
   p.chromium = (tmp / "no-such-browser").string();
   EXPECT_THROW(write_figures(out, tmp / "figures", p), Error);
   EXPECT_FALSE(fs::exists(tmp / "figures" / "figure_volume.png"));
+}
+
+// A damaged file whose cells refer to points it does not have is named, not read out of bounds.
+TEST(Report, RefusesCellsBeyondThePoints) {
+  const TempDir tmp;
+  const fs::path out = run_cycle(tmp);
+  TriangleMesh m;
+  m.vertices = RowMatrix3d::Zero(4, 3);
+  m.vertices(1, 0) = m.vertices(2, 1) = m.vertices(3, 2) = 1;
+  m.triangles.resize(1, 3);
+  m.triangles << 0, 1, 9;
+  io::PolyDataContent c;
+  c.mesh = &m;
+  c.point_data.push_back({"region", {0, 0, 0, 0}, 1, true});
+  io::write_vtp(c, out / "phase_002" / "surface.vtp");
+  try {
+    write_report(out, tmp / "r.html");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("phase_002/surface.vtp"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("point 9"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

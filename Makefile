@@ -38,7 +38,7 @@ asan-build:
 test-asan: asan-build
 	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -LE e2e
 	cd $(ASAN_BUILD) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L e2e \
-		-R '(FromLabels|FromMeshes)/(0|12)$$|HeartSeries.*labels'
+		-R '(FromLabels|FromMeshes)/(0|12)$$|HeartSeries.*labels|HeartReport'
 
 # AFL++ on the mesh and image readers, FUZZ_SECONDS each (default 600, both at once), in the
 # sanitizer build; the minimised corpus goes to fuzz/corpus/ (tests/io/test_fuzz_corpus.cpp).

@@ -16,6 +16,9 @@ option(RVMEDIAL_BUILD_BENCHMARKS "Build the benchmarks" ON)
 # UndefinedBehaviorSanitizer on everything of ours, and the fuzz drivers in fuzz/.
 option(RVMEDIAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RVMEDIAL_FUZZ "Build the fuzz drivers (fuzz/; for AFL++, scripts/fuzz.sh)" OFF)
+# The Python module (src/python/, README "Python"): pybind11 and numpy from Debian, built for
+# Debian's own interpreter (/usr/bin/python3) unless Python_EXECUTABLE says otherwise.
+option(RVMEDIAL_PYTHON "Build the Python module rvmedial" ON)
 if(RVMEDIAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
@@ -37,6 +40,15 @@ include(${ITK_USE_FILE})
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersGeometry
   FiltersModeling ImagingStencil IOLegacy IOXML IOGeometry)
+
+if(RVMEDIAL_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+endif()
 
 set(RVMEDIAL_EXAMPLE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples/biv-me-patient1")
 

@@ -32,7 +32,7 @@ asan-build:
 	@bash scripts/install-deps.sh sanitizers
 	@CC=afl-gcc CXX=afl-g++ AFL_QUIET=1 cmake -S . -B $(ASAN_BUILD) \
 		-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRVMEDIAL_SANITIZE=ON -DRVMEDIAL_FUZZ=ON \
-		-DRVMEDIAL_BUILD_BENCHMARKS=OFF >/dev/null
+		-DRVMEDIAL_BUILD_BENCHMARKS=OFF -DRVMEDIAL_PYTHON=OFF >/dev/null
 	@AFL_QUIET=1 cmake --build $(ASAN_BUILD) -j $(JOBS)
 
 test-asan: asan-build

@@ -15,6 +15,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev         # tests and benchmarks
   zlib1g-dev
   chromium                                           # headless: the report's test, figures
+  python3-dev pybind11-dev python3-pybind11          # the Python module (src/python/)
+  python3-numpy python3-pytest                       # ... its arrays and its tests
+  python3-pandas python3-matplotlib                  # load() as DataFrames; examples/*.py
+  python3-pip python3-venv python3-setuptools python3-wheel  # pip install . (tested)
 )
 # Node.js and npm bundle the report page's script (web/): Debian's packages where the machine
 # has no node of its own (a newer Node.js from elsewhere is used as it is).

@@ -62,15 +62,18 @@ add_library(rvmedial_lib STATIC
   pipeline/series_regions.cpp
   pipeline/cycle.cpp
   pipeline/run.cpp
+  pipeline/options.cpp
   report/report.cpp
   report/viewer_mesh.cpp
   report/figures.cpp
   report/bundle.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Position-independent, so that the Python module (a shared object) links it as well.
+set_target_properties(rvmedial_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(rvmedial_lib PUBLIC RVMEDIAL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rvmedial_lib
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11
   PUBLIC TBB::tbb
   PRIVATE CGAL::CGAL ZLIB::ZLIB ${ITK_LIBRARIES} ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rvmedial_lib MODULES ${VTK_LIBRARIES})
@@ -119,7 +122,6 @@ add_executable(rvmedial
   cli/cmd_report.cpp
   cli/progress.cpp
   cli/messages.cpp
-  cli/common.cpp
 )
 target_link_libraries(rvmedial PRIVATE rvmedial_lib CLI11::CLI11)
 set_target_properties(rvmedial PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -134,4 +136,19 @@ set_source_files_properties(voronoi/delaunay.cpp PROPERTIES COMPILE_DEFINITIONS
 if(RVMEDIAL_SANITIZE)
   set_source_files_properties(surface/labels.cpp io/image_io.cpp io/dicom_module.cpp
                               PROPERTIES COMPILE_OPTIONS -fno-sanitize=pointer-overflow)
+endif()
+
+# The Python package: build/python/rvmedial/ holds src/python/rvmedial/*.py, *.pyi and the
+# extension _core (module.cpp, convert.cpp); PYTHONPATH=build/python imports it.
+if(RVMEDIAL_PYTHON)
+  set(RVMEDIAL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/rvmedial)
+  pybind11_add_module(rvmedial_python MODULE python/module.cpp python/convert.cpp)
+  target_link_libraries(rvmedial_python PRIVATE rvmedial_lib CLI11::CLI11)
+  set_target_properties(rvmedial_python PROPERTIES OUTPUT_NAME _core
+                        LIBRARY_OUTPUT_DIRECTORY ${RVMEDIAL_PYTHON_DIR})
+  file(GLOB RVMEDIAL_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/rvmedial/*)
+  foreach(f ${RVMEDIAL_PYTHON_FILES})
+    get_filename_component(name ${f} NAME)
+    configure_file(${f} ${RVMEDIAL_PYTHON_DIR}/${name} COPYONLY)
+  endforeach()
 endif()

@@ -58,3 +58,24 @@ if(RVMEDIAL_SANITIZE)  # as in src/CMakeLists.txt: ITK's templates offset a null
   set_source_files_properties(io/itk_fixtures.cpp PROPERTIES COMPILE_OPTIONS
                               -fno-sanitize=pointer-overflow)
 endif()
+
+# The Python module (src/python/) through pytest, with Debian's interpreter: the unit tests
+# on phantoms, and the example heart's phases (label e2e).
+if(RVMEDIAL_PYTHON)
+  set(RVMEDIAL_PYTEST_ENV
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+    "RVMEDIAL_CLI=$<TARGET_FILE:rvmedial>"
+    "RVMEDIAL_EXAMPLE_DIR=${RVMEDIAL_EXAMPLE_DIR}"
+    "RVMEDIAL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "RVMEDIAL_BUILD_DIR=${CMAKE_BINARY_DIR}")
+  foreach(suite module heart install)
+    add_test(NAME python.${suite}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${RVMEDIAL_PYTEST_ENV}"
+                         TIMEOUT 900)
+  endforeach()
+  set_tests_properties(python.heart python.install PROPERTIES LABELS e2e)
+  # pip builds in the same folder: not beside another test that could be building there.
+  set_tests_properties(python.install PROPERTIES RUN_SERIAL TRUE)
+endif()

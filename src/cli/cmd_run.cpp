@@ -127,45 +127,7 @@ void register_run(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("-o,--output", opts->outdir, "Output folder")->required();
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
-  add_surface_options(*cmd, opts->params.surface);
-  add_medial_options(*cmd, opts->params.medial);
-  add_scaffold_options(*cmd, opts->params.scaffold);
-  add_curvature_options(*cmd, opts->params.curvature);
-  add_partition_options(*cmd, opts->params.partition);
-  cmd->add_option_function<std::string>(
-         "--partition",
-         [opts](const std::string& mode) { opts->params.cycle_partition = mode == "cycle"; },
-         "cycle (default): one partition for the beat, the pieces of the reference phase "
-         "(largest volume) carried to every phase as parts, along its own sheets and ridges; "
-         "per-phase: each phase cut on its own (the paper's method)")
-      ->check(CLI::IsMember({"cycle", "per-phase"}));
-  cmd->add_option("--targets", opts->targets_file,
-                  "JSON file of manual cut targets: {\"targets\": [{\"phase\": N (optional), "
-                  "\"source\": [x,y,z], \"target\": [x,y,z]}]} (mm); the sheets they name get "
-                  "these cuts instead of the automatic ones");
-  add_read_options(*cmd, opts->read);
-  add_region_options(*cmd, opts->params, opts->regions, opts->read);
-  cmd->add_flag("--resume", opts->resume,
-                "Skip phases whose outputs in OUTDIR are complete and were made from the same "
-                "input with the same parameters (tracking and series files are redone)");
-  cmd->add_option("-j,--threads", opts->threads, "Threads (0: all cores)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--track-distance", opts->params.tracking.max_distance_mm,
-                  "Tracking: a surface sample corresponds to the nearest sample of the next phase "
-                  "within this distance, mm")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--track-share", opts->params.tracking.min_share,
-                  "Tracking: pieces of consecutive phases are linked when this fraction of either "
-                  "one's region maps onto the other")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 1.0));
-  cmd->add_flag("!--no-report", opts->report,
-                "Do not write OUTDIR/report.html (the viewer and plots; `rvmedial report` "
-                "writes it later)");
-  cmd->add_flag("!--open-cycle", opts->params.tracking.closed_cycle,
-                "The phases are not one periodic cycle: do not match the last phase to the first");
+  add_run_options(*cmd, *opts);
   cmd->callback([opts, &exit_code] { run(*opts, exit_code); });
 }
 

@@ -11,6 +11,7 @@
 #include "io/phases.hpp"
 #include "medial/medial.hpp"
 #include "partition/partition.hpp"
+#include "pipeline/options.hpp"
 #include "pipeline/phase.hpp"
 #include "pipeline/regions.hpp"
 #include "scaffold/scaffold.hpp"
@@ -27,22 +28,10 @@ using pipeline::surface_of;
 // Exit codes: documented in README ("Exit codes").
 enum ExitCode { kOk = 0, kInputError = 1, kUsageError = 2, kOutputError = 3, kInternalError = 70 };
 
-// --label, --grid-spacing, --sigma, --edge, --remesh-iterations, --margin.
-void add_surface_options(CLI::App& cmd, SurfaceParams& p);
-
-// --theta, --rho.
-void add_medial_options(CLI::App& cmd, MedialParams& p);
-void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p);
-void add_curvature_options(CLI::App& cmd, CurvatureParams& p);
-void add_partition_options(CLI::App& cmd, PartitionParams& p);
-
-// --mesh-space LPS|RAS.
-void add_read_options(CLI::App& cmd, io::PhaseReadParams& p);
-
-// --frame-time, --rr, --landmarks, --lv-label, --septum-distance,
-// --mesh-labels.
-void add_region_options(CLI::App& cmd, pipeline::RunParams& params,
-                        pipeline::RegionOptions& options, io::PhaseReadParams& read);
+// The option groups are the library's (pipeline/options.hpp), shared with the Python module.
+using pipeline::add_read_options;
+using pipeline::add_run_options;
+using pipeline::add_surface_options;
 
 // Subcommand registration; each sets `exit_code` when it runs.
 void register_info(CLI::App& app, int& exit_code);

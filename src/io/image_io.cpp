@@ -173,32 +173,15 @@ std::int32_t label_of(const fs::path& path, const Pixel* px, unsigned comps) {
   return label;
 }
 
-// Converts one time point (or the only one) of a vector image to a LabelImage, cropped to the
-// box of its non-zero voxels plus one voxel of background on each side (clamped to the
-// image): what lies beyond is background, which the surface stage pads back as its margin
-// needs, so the result is the same while a large, mostly empty volume costs only the box.
-// (A volume without any label gives one background voxel: the surface stage says "empty".)
-template <typename Pixel, unsigned Dim>
-LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim>& img,
-                         std::size_t t) {
-  LabelImage full;
-  static_cast<GridGeometry&>(full) = detail::geometry_of(img);
-  const std::size_t n = full.voxel_count();
-  const unsigned comps = img.GetNumberOfComponentsPerPixel();
-  const Pixel* buf = img.GetBufferPointer() + t * n * comps;
-  const std::size_t nx = static_cast<std::size_t>(full.size[0]),
-                    ny = static_cast<std::size_t>(full.size[1]);
+// The box of a volume's non-zero voxels plus one voxel of background on each side (clamped to
+// the grid); one voxel at the origin when there is none. `row(j, k)` gives the first and last
+// non-zero i of a row (-1, -1 for none).
+template <typename Row>
+std::array<int, 6> label_box(const GridGeometry& full, Row row) {
   int lo[3] = {full.size[0], full.size[1], full.size[2]}, hi[3] = {-1, -1, -1};
   for (int k = 0; k < full.size[2]; ++k)
     for (int j = 0; j < full.size[1]; ++j) {
-      const Pixel* row =
-          buf + (static_cast<std::size_t>(k) * ny + static_cast<std::size_t>(j)) * nx * comps;
-      int first = -1, last = -1;
-      for (std::size_t i = 0; i < nx * comps; ++i)
-        if (row[i] != Pixel(0) || row[i] != row[i]) {  // NaN counts: it is checked below
-          if (first < 0) first = static_cast<int>(i / comps);
-          last = static_cast<int>(i / comps);
-        }
+      const auto [first, last] = row(j, k);
       if (first < 0) continue;
       lo[0] = std::min(lo[0], first);
       hi[0] = std::max(hi[0], last);
@@ -207,24 +190,57 @@ LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim
       lo[2] = std::min(lo[2], k);
       hi[2] = std::max(hi[2], k);
     }
-  if (hi[0] < 0)
-    lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0;  // no label: one voxel
-  else
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max(0, lo[a] - 1);
-      hi[a] = std::min(full.size[static_cast<std::size_t>(a)] - 1, hi[a] + 1);
-    }
+  if (hi[0] < 0) return {0, 0, 0, 0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::max(0, lo[a] - 1);
+    hi[a] = std::min(full.size[static_cast<std::size_t>(a)] - 1, hi[a] + 1);
+  }
+  return {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
+}
+
+// The sub-grid of `box` (label_box) with each voxel's label(i, j, k) of the full grid.
+template <typename Label>
+LabelImage crop_to(const GridGeometry& full, const std::array<int, 6>& box, Label label) {
   LabelImage out;
   static_cast<GridGeometry&>(out) = full;
-  for (int a = 0; a < 3; ++a) out.size[static_cast<std::size_t>(a)] = hi[a] - lo[a] + 1;
-  out.origin = full.point(lo[0], lo[1], lo[2]);
+  for (std::size_t a = 0; a < 3; ++a) out.size[a] = box[a + 3] - box[a] + 1;
+  out.origin = full.point(box[0], box[1], box[2]);
   out.voxels.resize(out.voxel_count());
   std::size_t o = 0;
-  for (int k = lo[2]; k <= hi[2]; ++k)
-    for (int j = lo[1]; j <= hi[1]; ++j)
-      for (int i = lo[0]; i <= hi[0]; ++i)
-        out.voxels[o++] = label_of(path, buf + full.index(i, j, k) * comps, comps);
+  for (int k = box[2]; k <= box[5]; ++k)
+    for (int j = box[1]; j <= box[4]; ++j)
+      for (int i = box[0]; i <= box[3]; ++i) out.voxels[o++] = label(i, j, k);
   return out;
+}
+
+// Converts one time point (or the only one) of a vector image to a LabelImage, cropped to the
+// box of its non-zero voxels plus one voxel of background on each side (clamped to the
+// image): what lies beyond is background, which the surface stage pads back as its margin
+// needs, so the result is the same while a large, mostly empty volume costs only the box.
+// (A volume without any label gives one background voxel: the surface stage says "empty".)
+template <typename Pixel, unsigned Dim>
+LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim>& img,
+                         std::size_t t) {
+  GridGeometry full = detail::geometry_of(img);
+  const std::size_t n = full.voxel_count();
+  const unsigned comps = img.GetNumberOfComponentsPerPixel();
+  const Pixel* buf = img.GetBufferPointer() + t * n * comps;
+  const std::size_t nx = static_cast<std::size_t>(full.size[0]),
+                    ny = static_cast<std::size_t>(full.size[1]);
+  const std::array<int, 6> box = label_box(full, [&](int j, int k) {
+    const Pixel* row =
+        buf + (static_cast<std::size_t>(k) * ny + static_cast<std::size_t>(j)) * nx * comps;
+    int first = -1, last = -1;
+    for (std::size_t i = 0; i < nx * comps; ++i)
+      if (row[i] != Pixel(0) || row[i] != row[i]) {  // NaN counts: it is checked below
+        if (first < 0) first = static_cast<int>(i / comps);
+        last = static_cast<int>(i / comps);
+      }
+    return std::pair<int, int>(first, last);
+  });
+  return crop_to(full, box, [&](int i, int j, int k) {
+    return label_of(path, buf + full.index(i, j, k) * comps, comps);
+  });
 }
 
 template <typename Pixel>
@@ -242,6 +258,24 @@ std::vector<LabelImage> read_phases_as(const fs::path& path, itk::ImageIOBase* i
 }
 
 }  // namespace
+
+LabelImage crop_to_labels(const LabelImage& full) {
+  if (full.voxels.size() != full.voxel_count())
+    throw InputError("a label volume of " + std::to_string(full.voxels.size()) +
+                     " voxels for a grid of " + std::to_string(full.voxel_count()));
+  const std::size_t nx = static_cast<std::size_t>(full.size[0]);
+  const std::array<int, 6> box = label_box(full, [&](int j, int k) {
+    const std::int32_t* row = full.voxels.data() + full.index(0, j, k);
+    int first = -1, last = -1;
+    for (std::size_t i = 0; i < nx; ++i)
+      if (row[i] != 0) {
+        if (first < 0) first = static_cast<int>(i);
+        last = static_cast<int>(i);
+      }
+    return std::pair<int, int>(first, last);
+  });
+  return crop_to(full, box, [&](int i, int j, int k) { return full.voxels[full.index(i, j, k)]; });
+}
 
 bool is_image_path(const fs::path& path) {
   const std::string name = lower(path.filename().string());

@@ -46,6 +46,10 @@ ImageInfo read_image_info(const std::filesystem::path& path, const ImageReadPara
 std::vector<LabelImage> read_label_phases(const std::filesystem::path& path,
                                           const ImageReadParams& params = {});
 
+// A label volume in memory cropped as read_label_phases crops a file's (the box of its labels
+// plus one voxel of background). Throws InputError when the voxels do not fill the grid.
+LabelImage crop_to_labels(const LabelImage& full);
+
 // DICOM files go through ITK's GDCM IO, which lives in its own module
 // (librvmedial_dicom.so, next to the executable) so that GDCM loads only for them: its data
 // dictionaries cost about 40 ms of start-up. Readers load it when no other IO takes a file;

@@ -188,24 +188,20 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
   vtkNew<vtkPolyData> poly;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  const RowMatrix3d* V = content.mesh ? &content.mesh->vertices : content.points;
-  if (V) {
-    points->SetNumberOfPoints(V->rows());
-    auto* xyz = static_cast<double*>(points->GetVoidPointer(0));
-    std::copy(V->data(), V->data() + V->size(), xyz);  // both row-major x, y, z
-  }
+  const RowMatrix3d& V = content.mesh.vertices;
+  points->SetNumberOfPoints(V.rows());
+  if (V.size() > 0)  // both row-major x, y, z
+    std::copy(V.data(), V.data() + V.size(), static_cast<double*>(points->GetVoidPointer(0)));
   // 32-bit cell storage: written as Int32 connectivity and offsets, a fifth fewer bytes to
   // compress than 64-bit ones (a heart phase's medial.vtp: 12.4 -> 9.8 MB before LZ4, about
   // 6.2 MB after either way); ParaView and Slicer read both.
   vtkNew<vtkCellArray> polys, verts, lines;
   for (vtkCellArray* cells : {polys.Get(), verts.Get(), lines.Get()}) cells->Use32BitStorage();
-  if (content.mesh) {
-    const auto& T = content.mesh->triangles;
-    polys->AllocateExact(T.rows(), 3 * T.rows());
-    for (Eigen::Index t = 0; t < T.rows(); ++t) {
-      const vtkIdType ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
-      polys->InsertNextCell(3, ids);
-    }
+  const auto& T = content.mesh.triangles;
+  polys->AllocateExact(T.rows(), 3 * T.rows());
+  for (Eigen::Index t = 0; t < T.rows(); ++t) {
+    const vtkIdType ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
+    polys->InsertNextCell(3, ids);
   }
   for (int v : content.verts) {
     const vtkIdType id = v;
@@ -219,12 +215,12 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
   poly->SetPolys(polys);
   if (!content.verts.empty()) poly->SetVerts(verts);
   if (!content.lines.empty()) poly->SetLines(lines);
-  if (content.normals) {
+  if (content.normals.rows() > 0) {
     vtkNew<vtkDoubleArray> n;
     n->SetName("Normals");
     n->SetNumberOfComponents(3);
-    n->SetNumberOfTuples(content.normals->rows());
-    std::copy(content.normals->data(), content.normals->data() + content.normals->size(),
+    n->SetNumberOfTuples(content.normals.rows());
+    std::copy(content.normals.data(), content.normals.data() + content.normals.size(),
               n->GetPointer(0));
     poly->GetPointData()->SetNormals(n);
   }

@@ -45,14 +45,15 @@ struct NamedArray {
   bool single = false;   // written as Float32 (directions and lengths to a few um)
 };
 
-// Points with triangles, polylines and vertex cells. Cell data run over the vertex cells
-// first, then the polylines, then the triangles (VTK's order).
+// Points with triangles, polylines and vertex cells: what a .vtp holds, as plain arrays (the
+// writers build it, the Python module hands it out as numpy arrays). Cell
+// data run over the vertex cells first, then the polylines, then the triangles (VTK's order).
+// io::read_vtp (vtp_edit.hpp) reads a file back.
 struct PolyDataContent {
-  const TriangleMesh* mesh = nullptr;   // points and triangles
-  const RowMatrix3d* points = nullptr;  // the points when there is no mesh
+  TriangleMesh mesh;                    // the points (mm) and triangles (none: 0 rows)
   std::vector<int> verts;               // vertex cells (point ids)
   std::vector<std::vector<int>> lines;  // polylines (point ids)
-  const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>* normals = nullptr;
+  RowMatrix3d normals;                  // per point, unit; 0 rows: none
   std::vector<NamedArray> point_data;
   std::vector<NamedArray> cell_data;
 };

@@ -5,13 +5,17 @@
 
 namespace rvmedial::io {
 
+PolyDataContent surface_content(const Surface& s, std::vector<io::NamedArray> point_data) {
+  io::PolyDataContent content;
+  content.mesh = s.mesh;
+  content.normals = s.normals;
+  content.point_data = std::move(point_data);
+  return content;
+}
+
 void write_surface(const Surface& s, const std::filesystem::path& path,
                    std::vector<io::NamedArray> point_data) {
-  io::PolyDataContent content;
-  content.mesh = &s.mesh;
-  content.normals = &s.normals;
-  content.point_data = std::move(point_data);
-  io::write_vtp(content, path);
+  io::write_vtp(surface_content(s, std::move(point_data)), path);
 }
 
 namespace {
@@ -24,9 +28,9 @@ double curve_kind(EdgeKind k) {
 
 }  // namespace
 
-void write_medial(const Scaffold& s, const CurvatureField& field, const Partition* partition,
-                  const std::filesystem::path& path, const std::vector<int>* tracked,
-                  const TriangleMesh* samples) {
+PolyDataContent medial_content(const Scaffold& s, const CurvatureField& field,
+                               const Partition* partition, const std::vector<int>* tracked,
+                               const TriangleMesh* samples) {
   const MedialComplex& c = s.complex;
   const std::vector<int>& triangle_face = field.triangle_face;
   // The points are the ball centres, so that the file's (centre, radius) pairs are the medial
@@ -34,11 +38,10 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
   // positions the curvature was measured on are a point array. Cells: isolated vertices
   // (vertex cells), bare edges (lines), then the polygons' triangles, so that the file alone
   // has the reported Euler characteristic and components.
-  TriangleMesh mesh;
+  io::PolyDataContent content;
+  TriangleMesh& mesh = content.mesh;
   mesh.vertices = c.vertices;
   mesh.triangles = field.mesh.triangles;
-  io::PolyDataContent content;
-  content.mesh = &mesh;
   content.verts = c.isolated_vertices;
   for (const auto& e : c.bare_edges) content.lines.push_back({e[0], e[1]});
   const std::size_t extra_cells = content.verts.size() + content.lines.size();
@@ -103,11 +106,16 @@ void write_medial(const Scaffold& s, const CurvatureField& field, const Partitio
     content.cell_data.push_back({"spoke_0", std::move(spoke[0]), 3, false, true});
     content.cell_data.push_back({"spoke_1", std::move(spoke[1]), 3, false, true});
   }
-  io::write_vtp(content, path);
+  return content;
 }
 
-void write_scaffold(const Scaffold& s, const Partition* partition,
-                    const std::filesystem::path& path) {
+void write_medial(const Scaffold& s, const CurvatureField& field, const Partition* partition,
+                  const std::filesystem::path& path, const std::vector<int>* tracked,
+                  const TriangleMesh* samples) {
+  io::write_vtp(medial_content(s, field, partition, tracked, samples), path);
+}
+
+PolyDataContent scaffold_content(const Scaffold& s, const Partition* partition) {
   const RowMatrix3d& at = s.complex.vertices;
   io::PolyDataContent content;
   std::vector<double> kind, curve, point, cut;
@@ -139,7 +147,7 @@ void write_scaffold(const Scaffold& s, const Partition* partition,
   // data `vertex` keeps each one's index in medial.vtp.
   std::vector<int> index(static_cast<std::size_t>(s.complex.vertex_count()), -1);
   std::vector<double> vertex, radius;
-  RowMatrix3d points(0, 3);
+  RowMatrix3d& points = content.mesh.vertices;
   auto use = [&](int& v) {
     int& i = index[static_cast<std::size_t>(v)];
     if (i < 0) {
@@ -155,14 +163,18 @@ void write_scaffold(const Scaffold& s, const Partition* partition,
   points.resize(static_cast<Eigen::Index>(vertex.size()), 3);
   for (std::size_t i = 0; i < vertex.size(); ++i)
     points.row(static_cast<Eigen::Index>(i)) = at.row(static_cast<Eigen::Index>(vertex[i]));
-  content.points = &points;
   content.point_data.push_back({"vertex", vertex, 1, true});
   content.point_data.push_back({"radius", radius, 1, false});
   content.cell_data.push_back({"kind", kind, 1, true});
   content.cell_data.push_back({"curve", curve, 1, true});
   content.cell_data.push_back({"point", point, 1, true});
   content.cell_data.push_back({"cut", cut, 1, true});
-  io::write_vtp(content, path);
+  return content;
+}
+
+void write_scaffold(const Scaffold& s, const Partition* partition,
+                    const std::filesystem::path& path) {
+  io::write_vtp(scaffold_content(s, partition), path);
 }
 
 std::vector<std::pair<int, ManualTarget>> read_targets(const std::filesystem::path& path) {

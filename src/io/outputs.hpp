@@ -14,7 +14,11 @@
 
 namespace rvmedial::io {
 
+// Each writer below writes what its *_content function returns (the Python module hands the
+// same content out as arrays).
+
 // surface.vtp: the mesh with outward point normals, and `point_data` (run: region, piece...).
+PolyDataContent surface_content(const Surface& s, std::vector<io::NamedArray> point_data = {});
 void write_surface(const Surface& s, const std::filesystem::path& path,
                    std::vector<io::NamedArray> point_data = {});
 
@@ -30,6 +34,10 @@ void write_surface(const Surface& s, const std::filesystem::path& path,
 // surface `samples` the axis was built from, the spokes of each cell (float32, mm, 3
 // components): spoke_0 and spoke_1 from the triangle's centroid (a point of its medial face,
 // equidistant from the face's two generating samples) to those two samples.
+PolyDataContent medial_content(const Scaffold& s, const CurvatureField& c,
+                               const Partition* partition,
+                               const std::vector<int>* tracked = nullptr,
+                               const TriangleMesh* samples = nullptr);
 void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* partition,
                   const std::filesystem::path& path, const std::vector<int>* tracked = nullptr,
                   const TriangleMesh* samples = nullptr);
@@ -39,6 +47,7 @@ void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* p
 // vertices they use, at their ball centres as in medial.vtp (point data vertex: the index in
 // medial.vtp; radius). With a partition, its cuts follow as polylines of kind 5 (curve -1,
 // cut id in `cut`).
+PolyDataContent scaffold_content(const Scaffold& s, const Partition* partition);
 void write_scaffold(const Scaffold& s, const Partition* partition,
                     const std::filesystem::path& path);
 

@@ -35,4 +35,16 @@ std::vector<PhaseData> read_phases(const std::filesystem::path& path,
   return out;
 }
 
+PhaseData label_phase(const LabelImage& full, const std::string& source) {
+  PhaseData phase;
+  phase.source = source;
+  try {
+    phase.data = crop_to_labels(full);
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+  phase.file_grid = full;  // the geometry only
+  return phase;
+}
+
 }  // namespace rvmedial::io

@@ -36,4 +36,9 @@ struct PhaseReadParams {
 std::vector<PhaseData> read_phases(const std::filesystem::path& path,
                                    const PhaseReadParams& params = {});
 
+// A phase from a label volume in memory, as read_phases makes one from a file holding it:
+// cropped to its labels (crop_to_labels), with `full` as its file grid. Throws InputError
+// (prefixed with `source`) when the voxels do not fill the grid.
+PhaseData label_phase(const LabelImage& full, const std::string& source);
+
 }  // namespace rvmedial::io

@@ -97,6 +97,9 @@ VtpData read_vtp(const fs::path& path) {
       if (!a || !a->GetName()) continue;
       VtpData::Array& v = to[a->GetName()];
       v.components = a->GetNumberOfComponents();
+      const int type = a->GetDataType();
+      v.integer = type != VTK_FLOAT && type != VTK_DOUBLE;
+      v.single = type == VTK_FLOAT;
       v.values.resize(static_cast<std::size_t>(a->GetNumberOfTuples() * v.components));
       for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
         for (int c = 0; c < v.components; ++c)

@@ -27,6 +27,8 @@ struct VtpData {
   struct Array {
     int components = 1;
     std::vector<double> values;  // tuple-major
+    bool integer = false;        // stored as an integer type (rvmedial writes Int32)
+    bool single = false;         // stored as Float32
   };
   std::map<std::string, Array> point_data, cell_data;
 };

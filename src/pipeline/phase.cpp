@@ -284,6 +284,7 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
   if (!std::isnan(out.time)) out.report["file_time"] = out.time;
   if (!std::isnan(out.time_ms)) out.report["time_ms"] = out.time_ms;
   out.report["scaffold"]["counts"]["pieces"] = out.partition.pieces.size();  // as scaffold.json
+  if (dir.empty()) return;
   on_stage("writing");
   io::write_scaffold(out.scaffold, &out.partition, dir / "scaffold.vtp");
   io::write_json(io::scaffold_graph(out.scaffold, &out.partition), dir / "scaffold.json");
@@ -342,27 +343,62 @@ std::vector<int> ids_per_piece(const PhaseResult& r, const std::vector<int>& par
   return out;
 }
 
+namespace {
+
+std::vector<double> map_ids(const std::vector<int>& labels, const std::vector<int>& ids) {
+  std::vector<double> out;
+  out.reserve(labels.size());
+  for (int l : labels) out.push_back(l >= 0 ? ids[static_cast<std::size_t>(l)] : -1);
+  return out;
+}
+
+// surface.vtp's point arrays: region (tracked piece id), piece, sheet, tracked_sheet.
+std::vector<io::NamedArray> surface_arrays(const PhaseResult& r, const std::vector<int>& piece_ids,
+                                           const std::vector<int>& sheet_ids) {
+  const std::vector<int>& piece = r.regions.sample_piece;
+  const std::vector<int>& sheet = r.regions.sample_sheet;
+  return {{"region", map_ids(piece, piece_ids), 1, true},
+          {"piece", std::vector<double>(piece.begin(), piece.end()), 1, true},
+          {"sheet", std::vector<double>(sheet.begin(), sheet.end()), 1, true},
+          {"tracked_sheet", map_ids(sheet, sheet_ids), 1, true}};
+}
+
+// report.json's tracked ids, per phase and per piece.
+void add_tracking(PhaseResult& r, const std::vector<int>& piece_ids,
+                  const std::vector<int>& sheet_ids) {
+  r.report["tracking"] = {{"piece_ids", piece_ids}, {"sheet_ids", sheet_ids}};
+  if (std::isnan(r.time_ms))
+    r.report.erase("time_ms");
+  else
+    r.report["time_ms"] = r.time_ms;
+  auto& details = r.report["partition"]["piece_details"];
+  for (std::size_t k = 0; k < details.size(); ++k) {
+    details[k]["tracked_id"] = piece_ids[k];
+    const int sheet = details[k]["sheet"].get<int>();
+    details[k]["tracked_sheet"] = sheet >= 0 ? sheet_ids[static_cast<std::size_t>(sheet)] : -1;
+  }
+}
+
+// Frees the stage data kept in `r` once its files are written.
+void release(PhaseResult& r) {
+  r.surface = {};
+  r.scaffold = {};
+  r.field = {};
+  r.partition = {};
+  r.regions = {};
+  r.sample_tags = {};
+  r.region_runs = {};
+}
+
+}  // namespace
+
 void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                   const std::vector<int>& sheet_ids, const fs::path& dir) {
-  auto map = [](const std::vector<int>& labels, const std::vector<int>& ids) {
-    std::vector<double> out;
-    out.reserve(labels.size());
-    for (int l : labels) out.push_back(l >= 0 ? ids[static_cast<std::size_t>(l)] : -1);
-    return out;
-  };
   const bool same_ids = r.resumed && r.report.contains("tracking") &&
                         r.report["tracking"]["piece_ids"] == piece_ids &&
                         r.report["tracking"]["sheet_ids"] == sheet_ids;
   if (!r.resumed) {
-    const std::vector<int>& piece = r.regions.sample_piece;
-    io::write_surface(
-        r.surface, dir / "surface.vtp",
-        {{"region", map(piece, piece_ids), 1, true},
-         {"piece", std::vector<double>(piece.begin(), piece.end()), 1, true},
-         {"sheet",
-          std::vector<double>(r.regions.sample_sheet.begin(), r.regions.sample_sheet.end()), 1,
-          true},
-         {"tracked_sheet", map(r.regions.sample_sheet, sheet_ids), 1, true}});
+    io::write_surface(r.surface, dir / "surface.vtp", surface_arrays(r, piece_ids, sheet_ids));
     io::write_medial(r.scaffold, r.field, &r.partition, dir / "medial.vtp", &piece_ids,
                      &r.surface.mesh);
     write_region_image(r, piece_ids, {}, dir);
@@ -376,25 +412,35 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                            : piece_ids,
                        dir);
   }
-  r.report["tracking"] = {{"piece_ids", piece_ids}, {"sheet_ids", sheet_ids}};
-  if (std::isnan(r.time_ms))
-    r.report.erase("time_ms");
-  else
-    r.report["time_ms"] = r.time_ms;
-  auto& details = r.report["partition"]["piece_details"];
-  for (std::size_t k = 0; k < details.size(); ++k) {
-    details[k]["tracked_id"] = piece_ids[k];
-    const int sheet = details[k]["sheet"].get<int>();
-    details[k]["tracked_sheet"] = sheet >= 0 ? sheet_ids[static_cast<std::size_t>(sheet)] : -1;
-  }
+  add_tracking(r, piece_ids, sheet_ids);
   io::write_json(r.report, dir / "report.json");
-  r.surface = {};
-  r.scaffold = {};
-  r.field = {};
-  r.partition = {};
-  r.regions = {};
-  r.sample_tags = {};
-  r.region_runs = {};
+  release(r);
+}
+
+PhaseOutputs run_phase(io::PhaseData&& phase, const RunParams& params,
+                       const StageCallback& on_stage) {
+  // As run() makes a phase of one input: phase 0, per-phase partition, tracked alone.
+  validate(params.surface);
+  std::vector<PhaseResult> results(1);
+  PhaseResult& r = results.front();
+  r.dir = "phase_000";
+  r.source = phase.source;
+  r.time = phase.time;
+  assign_times(results, {});
+  const StageCallback stage = on_stage ? on_stage : [](const char*) {};
+  process_phase(std::move(phase), params, 0.0, {}, stage, r);
+  Tracker pieces(params.tracking), sheets(params.tracking);
+  const std::vector<int> piece_ids = ids_per_piece(r, pieces.add(r.piece_labels));
+  const std::vector<int> sheet_ids = sheets.add(r.sheet_labels);
+  PhaseOutputs out;
+  out.surface = io::surface_content(r.surface, surface_arrays(r, piece_ids, sheet_ids));
+  out.medial = io::medial_content(r.scaffold, r.field, &r.partition, &piece_ids, &r.surface.mesh);
+  out.scaffold = io::scaffold_content(r.scaffold, &r.partition);
+  out.scaffold_graph = io::scaffold_graph(r.scaffold, &r.partition);
+  add_tracking(r, piece_ids, sheet_ids);
+  out.report = std::move(r.report);
+  out.notes = std::move(r.notes);
+  return out;
 }
 
 }  // namespace rvmedial::pipeline

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "curvature/curvature.hpp"
+#include "io/mesh_io.hpp"
 #include "io/phases.hpp"
 #include "medial/medial.hpp"
 #include "partition/partition.hpp"
@@ -115,7 +116,7 @@ void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_s
                    const StageCallback& on_stage, PhaseResult& out);
 
 // After the partition (out.partition set): surface map, reconstruction error, the report,
-// and scaffold.vtp and scaffold.json into `dir`.
+// and scaffold.vtp, scaffold.json and junctions.mrk.json into `dir` (empty: no file).
 void complete_phase(const RunParams& params, const std::filesystem::path& dir,
                     const StageCallback& on_stage, PhaseResult& out);
 
@@ -139,5 +140,20 @@ std::vector<int> ids_per_piece(const PhaseResult& r, const std::vector<int>& par
 // (tracked_piece) and, last, report.json with the tracked ids. Releases the stage data kept in `r`.
 void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                   const std::vector<int>& sheet_ids, const std::filesystem::path& dir);
+
+// One phase in memory: what `rvmedial run` on this phase alone (one input, so partitioned on
+// its own) writes into its phase folder, as data. The region image and junction markups are
+// left out (pipeline::run writes them).
+struct PhaseOutputs {
+  nlohmann::json report;                          // report.json (timings: this call's; read: 0)
+  nlohmann::json scaffold_graph;                  // scaffold.json
+  io::PolyDataContent surface, medial, scaffold;  // surface.vtp, medial.vtp, scaffold.vtp
+  std::vector<std::string> notes;                 // what the surface stage did to the input
+};
+
+// Every stage of one phase, no file read or written (the Python module's run_phase). Throws
+// Error (InputError, ParameterError, InternalError) with phase.source in the message.
+PhaseOutputs run_phase(io::PhaseData&& phase, const RunParams& params,
+                       const StageCallback& on_stage = {});
 
 }  // namespace rvmedial::pipeline

@@ -145,7 +145,7 @@ nlohmann::json measure_regions(const RunParams& params, const fs::path& dir, Pha
     points.push_back({std::string(q.kind == PointKind::A14 ? "A1^4-" : "A1A3-") + std::to_string(p),
                       text, q.position});
   }
-  io::write_markups(points, "junctions", dir / "junctions.mrk.json");
+  if (!dir.empty()) io::write_markups(points, "junctions", dir / "junctions.mrk.json");
   return {{"image", out.region_image},
           {"image_voxels", rv_voxels},
           {"image_voxel_ml", grid.voxel_volume_mm3() / 1000}};

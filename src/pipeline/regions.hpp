@@ -20,7 +20,8 @@ void keep_landmarks(const io::PhaseData& phase, const RunParams& params, PhaseRe
 
 // After the surface map: each piece's volume (regions/volumes.hpp), largest radius and
 // anatomy areas into out.pieces; the region image by piece into out.region_runs (on the
-// input's grid, or the grid a mesh was voxelised on); junctions.mrk.json into `dir`. Returns
+// input's grid, or the grid a mesh was voxelised on); junctions.mrk.json into `dir` (empty:
+// no file). Returns
 // the figures for report.json's "regions".
 nlohmann::json measure_regions(const RunParams& params, const std::filesystem::path& dir,
                                PhaseResult& out);

@@ -104,6 +104,14 @@ io::PhaseData read_deferred(const fs::path& file, const io::PhaseReadParams& par
 
 }  // namespace
 
+RunParams resolved_params(const RunRequest& request) {
+  RunParams params = request.params;
+  if (!request.targets_file.empty()) params.targets = io::read_targets(request.targets_file);
+  if (!request.regions.landmarks_file.empty())
+    params.landmark_points = read_landmarks(request.regions.landmarks_file);
+  return params;
+}
+
 RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   Stopwatch total;
   auto stage = [&](int phase, const char* name) {
@@ -116,10 +124,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   tbb::global_control control(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
-  RunParams params = o.params;
-  if (!o.targets_file.empty()) params.targets = io::read_targets(o.targets_file);
-  if (!o.regions.landmarks_file.empty())
-    params.landmark_points = read_landmarks(o.regions.landmarks_file);
+  const RunParams params = resolved_params(o);
   const fs::path& outdir = o.outdir;
   Inputs inputs;
   std::vector<PhaseResult> results = read_inputs(o, inputs);

@@ -53,6 +53,10 @@ struct RunOutcome {
   double seconds = 0;
 };
 
+// request.params with what request's files add: the manual targets (targets_file) and the
+// landmark points (regions.landmarks_file). Throws InputError naming an unreadable file.
+RunParams resolved_params(const RunRequest& request);
+
 // Runs every phase of `request.inputs` and writes every output into request.outdir. A phase
 // that fails is one failed phase (its error in the outcome and the files); throws
 // ParameterError for bad parameters, InputError for an unreadable targets or landmarks file,

@@ -90,6 +90,35 @@ TEST(ImageIO, RoundTripKeepsVoxelsAndPhysicalSpace) {
   }
 }
 
+// A volume in memory is cropped as a file of it is read (the Python module's arrays): the
+// promise of expect_same_labels, and the same voxels and grid as the file's, exactly (MetaImage
+// keeps doubles); a volume without labels keeps one voxel; voxels that do not fill the grid
+// are refused.
+TEST(ImageIO, VolumesInMemoryAreCroppedAsFilesAre) {
+  TempDir dir;
+  const LabelImage img = oblique_phantom();
+  const LabelImage cropped = io::crop_to_labels(img);
+  expect_same_labels(cropped, img, 1e-12);
+  io::write_label_image(img, dir / "a.mha");
+  const LabelImage read = io::read_label_phases(dir / "a.mha").front();
+  EXPECT_EQ(cropped.size, read.size);
+  EXPECT_EQ(cropped.voxels, read.voxels);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(cropped.origin[a], read.origin[a], 1e-9);
+  const io::PhaseData phase = io::label_phase(img, "memory");
+  EXPECT_EQ(phase.file_grid.size, img.size);
+  EXPECT_EQ(std::get<LabelImage>(phase.data).voxels, cropped.voxels);
+  LabelImage empty = img;
+  std::fill(empty.voxels.begin(), empty.voxels.end(), 0);
+  EXPECT_EQ(io::crop_to_labels(empty).voxel_count(), 1u);
+  empty.voxels.pop_back();
+  try {
+    io::label_phase(empty, "memory");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("memory: "), std::string::npos) << e.what();
+  }
+}
+
 // DICOM goes through the module that is loaded on first need (GDCM is not linked into the
 // program): a single-file volume keeps its voxels and physical space.
 TEST(ImageIO, DicomFilesLoadTheirModuleOnDemand) {

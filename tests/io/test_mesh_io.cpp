@@ -76,7 +76,7 @@ TEST(MeshIO, VtpRoundTripAndArrays) {
   TempDir dir;
   const TriangleMesh m = octahedron();
   io::PolyDataContent c;
-  c.mesh = &m;
+  c.mesh = m;
   c.point_data.push_back({"region", {0, 1, 2, 3, 4, 5}, 1, true});
   io::write_vtp(c, dir / "o.vtp");
   const TriangleMesh back = io::read_mesh(dir / "o.vtp");
@@ -121,7 +121,7 @@ TEST(MeshIO, BadFilesGiveClearErrors) {
   TriangleMesh nan = octahedron();
   nan.vertices(2, 1) = std::nan("");
   io::PolyDataContent c;
-  c.mesh = &nan;
+  c.mesh = nan;
   io::write_vtp(c, dir / "nan.vtp");
   EXPECT_NE(input_error(dir / "nan.vtp").find("non-finite"), std::string::npos);
   std::ofstream(dir / "text.ply") << "hello\n";

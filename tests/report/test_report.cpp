@@ -162,7 +162,7 @@ TEST(Report, RefusesCellsBeyondThePoints) {
   m.triangles.resize(1, 3);
   m.triangles << 0, 1, 9;
   io::PolyDataContent c;
-  c.mesh = &m;
+  c.mesh = m;
   c.point_data.push_back({"region", {0, 0, 0, 0}, 1, true});
   io::write_vtp(c, out / "phase_002" / "surface.vtp");
   try {

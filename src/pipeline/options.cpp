@@ -1,11 +1,6 @@
-#include "cli/common.hpp"
+#include "pipeline/options.hpp"
 
-#include "io/json_io.hpp"
-
-#include "core/error.hpp"
-#include "io/mesh_io.hpp"
-
-namespace rvmedial::cli {
+namespace rvmedial::pipeline {
 
 void add_surface_options(CLI::App& cmd, SurfaceParams& p) {
   cmd.add_option("--label", p.label, "Label value of the RV (0: the only non-zero label)")
@@ -134,14 +129,8 @@ void add_scaffold_options(CLI::App& cmd, ScaffoldParams& p) {
       ->check(CLI::Range(0.0, 0.49));
 }
 
-void add_region_options(CLI::App& cmd, pipeline::RunParams& params, pipeline::RegionOptions& o,
+void add_region_options(CLI::App& cmd, RunParams& params, RegionOptions& o,
                         io::PhaseReadParams& read) {
-  cmd.add_option("--frame-time", o.frame_time_ms,
-                 "Time between phases, ms (times in report.json, phases.csv, regions.csv and "
-                 "series.pvd); default: a 4D image's time axis, if any")
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--rr", o.rr_ms, "RR interval, ms: the phases evenly spread over it")
-      ->check(CLI::PositiveNumber);
   cmd.add_option("--landmarks", o.landmarks_file,
                  "3D Slicer markups file (.mrk.json) of points named tricuspid, pulmonary, apex "
                  "(and septum, free wall), mm; names the regions in every phase");
@@ -159,4 +148,57 @@ void add_region_options(CLI::App& cmd, pipeline::RunParams& params, pipeline::Re
       ->capture_default_str();
 }
 
-}  // namespace rvmedial::cli
+void add_phase_options(CLI::App& cmd, RunRequest& r) {
+  add_surface_options(cmd, r.params.surface);
+  add_medial_options(cmd, r.params.medial);
+  add_scaffold_options(cmd, r.params.scaffold);
+  add_curvature_options(cmd, r.params.curvature);
+  add_partition_options(cmd, r.params.partition);
+  cmd.add_option("--targets", r.targets_file,
+                 "JSON file of manual cut targets: {\"targets\": [{\"phase\": N (optional), "
+                 "\"source\": [x,y,z], \"target\": [x,y,z]}]} (mm); the sheets they name get "
+                 "these cuts instead of the automatic ones");
+  add_read_options(cmd, r.read);
+  add_region_options(cmd, r.params, r.regions, r.read);
+}
+
+void add_run_options(CLI::App& cmd, RunRequest& r) {
+  add_phase_options(cmd, r);
+  cmd.add_option_function<std::string>(
+         "--partition",
+         [&r](const std::string& mode) { r.params.cycle_partition = mode == "cycle"; },
+         "cycle (default): one partition for the beat, the pieces of the reference phase "
+         "(largest volume) carried to every phase as parts, along its own sheets and ridges; "
+         "per-phase: each phase cut on its own (the paper's method)")
+      ->check(CLI::IsMember({"cycle", "per-phase"}))
+      ->default_str("cycle");
+  cmd.add_option("--frame-time", r.regions.frame_time_ms,
+                 "Time between phases, ms (times in report.json, phases.csv, regions.csv and "
+                 "series.pvd); default: a 4D image's time axis, if any")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--rr", r.regions.rr_ms, "RR interval, ms: the phases evenly spread over it")
+      ->check(CLI::PositiveNumber);
+  cmd.add_flag("--resume", r.resume,
+               "Skip phases whose outputs in OUTDIR are complete and were made from the same "
+               "input with the same parameters (tracking and series files are redone)");
+  cmd.add_option("-j,--threads", r.threads, "Threads (0: all cores)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--track-distance", r.params.tracking.max_distance_mm,
+                 "Tracking: a surface sample corresponds to the nearest sample of the next phase "
+                 "within this distance, mm")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--track-share", r.params.tracking.min_share,
+                 "Tracking: pieces of consecutive phases are linked when this fraction of either "
+                 "one's region maps onto the other")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1.0));
+  cmd.add_flag("!--no-report", r.report,
+               "Do not write OUTDIR/report.html (the viewer and plots; `rvmedial report` "
+               "writes it later)");
+  cmd.add_flag("!--open-cycle", r.params.tracking.closed_cycle,
+               "The phases are not one periodic cycle: do not match the last phase to the first");
+}
+
+}  // namespace rvmedial::pipeline

@@ -22,7 +22,6 @@ void BM_RunPhaseFile(benchmark::State& state) {
 BENCHMARK(BM_RunPhaseFile)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
-    ->Repetitions(5)
     ->UseRealTime();
 
 }  // namespace

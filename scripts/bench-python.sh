@@ -1,30 +1,38 @@
 #!/usr/bin/env bash
 # The Python module's overhead over the C++ call it makes: one heart phase (the example
-# heart's phase_000 labels, file read included) by pipeline::run_phase in C++ (build/
-# bench_pipeline) and by rvmedial.run_phase_file in Python (arrays converted to numpy, the
-# report to dicts), ROUNDS times each (default 5, after one warm-up), in turn, ROUNDS_OUTER
-# times (default 2) so that a drift of the machine shows. Prints the medians and the ratio.
+# heart's phase_000 labels, file read included) by pipeline::run_phase in C++
+# (build/bench/bench_pipeline) and by rvmedial.run_phase_file in Python (arrays converted to
+# numpy, the report to dicts). Each process times one call after a warm-up call; the two
+# alternate ROUNDS times (default 9), so that this VM's drift from minute to minute falls on
+# both alike. Prints the medians and the median of the rounds' ratios.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-rounds=${ROUNDS:-5}
-outer=${ROUNDS_OUTER:-2}
-[[ -x build/bench_pipeline && -d build/python/rvmedial ]] || { echo "build first: make" >&2; exit 1; }
+rounds=${ROUNDS:-9}
+bench=build/bench/bench_pipeline
+[[ -x $bench && -d build/python/rvmedial ]] || { echo "build first: make" >&2; exit 1; }
 phase=examples/biv-me-patient1/labels_0p39x0p39x5mm/phase_000.nii.gz
-for o in $(seq 1 "$outer"); do
-  cpp=$(build/bench_pipeline --benchmark_repetitions="$rounds" --benchmark_format=json 2>/dev/null |
-        /usr/bin/python3 -c 'import json,sys; d=json.load(sys.stdin)["benchmarks"]; print(next(b["real_time"] for b in d if b.get("aggregate_name")=="median") / 1000)')
-  py=$(PYTHONPATH=build/python /usr/bin/python3 - "$phase" "$rounds" <<'PY'
-import statistics, sys, time
+results=$(mktemp)
+trap 'rm -f "$results"' EXIT
+for r in $(seq 1 "$rounds"); do
+  cpp=$("$bench" --benchmark_repetitions=1 --benchmark_format=json 2>/dev/null |
+        /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["real_time"] / 1000)')
+  py=$(PYTHONPATH=build/python /usr/bin/python3 - "$phase" <<'PY'
+import sys, time
 import rvmedial
-path, rounds = sys.argv[1], int(sys.argv[2])
-rvmedial.run_phase_file(path)  # warm-up
-t = []
-for _ in range(rounds):
-    start = time.perf_counter()
-    rvmedial.run_phase_file(path)
-    t.append(time.perf_counter() - start)
-print(statistics.median(t))
+rvmedial.run_phase_file(sys.argv[1])  # warm-up, as the C++ benchmark's
+start = time.perf_counter()
+rvmedial.run_phase_file(sys.argv[1])
+print(time.perf_counter() - start)
 PY
 )
-  /usr/bin/python3 -c "c, p = $cpp, $py; print(f'round $o: C++ run_phase {c:.3f} s, Python run_phase_file {p:.3f} s (median of $rounds): overhead {100 * (p / c - 1):+.1f} %')"
+  echo "$cpp $py" >> "$results"
+  printf "round %d: C++ %.3f s, Python %.3f s\n" "$r" "$cpp" "$py"
 done
+/usr/bin/python3 - "$results" <<'PY'
+import statistics, sys
+rows = [tuple(map(float, l.split())) for l in open(sys.argv[1])]
+c, p = statistics.median(r[0] for r in rows), statistics.median(r[1] for r in rows)
+ratio = statistics.median(r[1] / r[0] for r in rows)
+print(f"median C++ run_phase {c:.3f} s, Python run_phase_file {p:.3f} s; "
+      f"median ratio {ratio:.3f} (overhead {100 * (ratio - 1):+.1f} %)")
+PY

@@ -260,6 +260,9 @@ std::vector<LabelImage> read_phases_as(const fs::path& path, itk::ImageIOBase* i
 }  // namespace
 
 LabelImage crop_to_labels(const LabelImage& full) {
+  for (int a = 0; a < 3; ++a)
+    if (full.size[static_cast<std::size_t>(a)] < 1)
+      throw InputError("a label volume with no voxels along axis " + std::to_string(a));
   if (full.voxels.size() != full.voxel_count())
     throw InputError("a label volume of " + std::to_string(full.voxels.size()) +
                      " voxels for a grid of " + std::to_string(full.voxel_count()));

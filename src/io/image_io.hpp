@@ -47,7 +47,8 @@ std::vector<LabelImage> read_label_phases(const std::filesystem::path& path,
                                           const ImageReadParams& params = {});
 
 // A label volume in memory cropped as read_label_phases crops a file's (the box of its labels
-// plus one voxel of background). Throws InputError when the voxels do not fill the grid.
+// plus one voxel of background). Throws InputError when the voxels do not fill the grid or
+// it has no voxels.
 LabelImage crop_to_labels(const LabelImage& full);
 
 // DICOM files go through ITK's GDCM IO, which lives in its own module

@@ -1,6 +1,9 @@
 #include "io/phases.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
+#include "io/header_checks.hpp"
 
 namespace rvmedial::io {
 
@@ -38,6 +41,14 @@ std::vector<PhaseData> read_phases(const std::filesystem::path& path,
 PhaseData label_phase(const LabelImage& full, const std::string& source) {
   PhaseData phase;
   phase.source = source;
+  // As a file's header is checked: a grid of positive, finite spacings and orthonormal axes.
+  for (double s : full.spacing)
+    if (!(std::isfinite(s) && s > 0))
+      throw InputError(source + ": voxel spacing " + std::to_string(s) +
+                       ": spacings must be positive and finite (mm)");
+  for (double x : full.origin)
+    if (!std::isfinite(x)) throw InputError(source + ": the origin must be finite (mm)");
+  checks::check_direction(source, full.direction, 3);
   try {
     phase.data = crop_to_labels(full);
   } catch (const InputError& e) {

@@ -38,7 +38,8 @@ std::vector<PhaseData> read_phases(const std::filesystem::path& path,
 
 // A phase from a label volume in memory, as read_phases makes one from a file holding it:
 // cropped to its labels (crop_to_labels), with `full` as its file grid. Throws InputError
-// (prefixed with `source`) when the voxels do not fill the grid.
+// (prefixed with `source`) when the voxels do not fill the grid, the grid has no voxels, a
+// spacing is not positive and finite, or the direction is not orthonormal (as for a file).
 PhaseData label_phase(const LabelImage& full, const std::string& source);
 
 }  // namespace rvmedial::io

@@ -111,11 +111,17 @@ TEST(ImageIO, VolumesInMemoryAreCroppedAsFilesAre) {
   std::fill(empty.voxels.begin(), empty.voxels.end(), 0);
   EXPECT_EQ(io::crop_to_labels(empty).voxel_count(), 1u);
   empty.voxels.pop_back();
-  try {
-    io::label_phase(empty, "memory");
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("memory: "), std::string::npos) << e.what();
+  LabelImage flat = img, sheared = img, none;
+  flat.spacing[2] = 0;
+  sheared.direction[1] = 0.5;
+  none.size = {4, 0, 4};
+  for (const LabelImage* bad : {&empty, &flat, &sheared, &none}) {
+    try {
+      io::label_phase(*bad, "memory");
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("memory: ", 0), 0u) << e.what();
+    }
   }
 }
 

@@ -94,6 +94,12 @@ def test_bad_arrays_raise_clear_errors(phantom):
         rvmedial.run_phase(phantom.labels, spacing=(1, 1))
     with pytest.raises(TypeError, match="run_phase_file"):
         rvmedial.run_phase("labels.nii.gz")
+    with pytest.raises(ValueError, match="3D"):
+        rvmedial.run_phase(np.zeros((4, 0, 4), np.uint8))
+    with pytest.raises(rvmedial.InputError, match="spacing"):
+        rvmedial.run_phase(phantom.labels, spacing=(1, 0, 1))
+    with pytest.raises(rvmedial.InputError, match="orthonormal"):
+        rvmedial.run_phase(phantom.labels, direction=[[1, 0.5, 0], [0, 1, 0], [0, 0, 1]])
     with pytest.raises(rvmedial.InputError, match="my-heart") as e:
         rvmedial.run_phase(np.zeros((8, 8, 8), np.uint8), name="my-heart")
     assert isinstance(e.value, ValueError) and isinstance(e.value, rvmedial.Error)

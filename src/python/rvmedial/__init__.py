@@ -45,8 +45,8 @@ def _label_voxels(labels, axes):
     if isinstance(labels, (str, bytes, os.PathLike)):
         raise TypeError("labels must be a numpy array; for a file use rvmedial.run_phase_file")
     a = np.asarray(labels)
-    if a.ndim != 3:
-        raise ValueError(f"labels must be a 3D array, not of shape {a.shape}")
+    if a.ndim != 3 or a.size == 0:
+        raise ValueError(f"labels must be a 3D array with voxels, not of shape {a.shape}")
     if axes not in ("ijk", "kji"):
         raise ValueError(f"axes must be 'ijk' (nibabel) or 'kji' (SimpleITK), not {axes!r}")
     if a.dtype == np.bool_:

@@ -4,7 +4,9 @@
 # (build/bench/bench_pipeline) and by rvmedial.run_phase_file in Python (arrays converted to
 # numpy, the report to dicts). Each process times one call after a warm-up call; the two
 # alternate ROUNDS times (default 9), so that this VM's drift from minute to minute falls on
-# both alike. Prints the medians and the median of the rounds' ratios.
+# both alike. Prints the medians and the median of the rounds' ratios; and, within the Python
+# process, the call's time against the library's own time for it (PhaseResult.seconds): the
+# binding's cost alone, apart from what differs between two processes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${ROUNDS:-9}
@@ -21,18 +23,23 @@ import sys, time
 import rvmedial
 rvmedial.run_phase_file(sys.argv[1])  # warm-up, as the C++ benchmark's
 start = time.perf_counter()
-rvmedial.run_phase_file(sys.argv[1])
-print(time.perf_counter() - start)
+r = rvmedial.run_phase_file(sys.argv[1])
+print(time.perf_counter() - start, r.seconds)
 PY
 )
   echo "$cpp $py" >> "$results"
-  printf "round %d: C++ %.3f s, Python %.3f s\n" "$r" "$cpp" "$py"
+  read -r py_wall py_lib <<< "$py"
+  printf "round %d: C++ %.3f s, Python %.3f s (of which the library %.3f s)\n" "$r" "$cpp" \
+    "$py_wall" "$py_lib"
 done
 /usr/bin/python3 - "$results" <<'PY'
 import statistics, sys
 rows = [tuple(map(float, l.split())) for l in open(sys.argv[1])]
 c, p = statistics.median(r[0] for r in rows), statistics.median(r[1] for r in rows)
 ratio = statistics.median(r[1] / r[0] for r in rows)
+own = statistics.median(r[1] / r[2] for r in rows)
 print(f"median C++ run_phase {c:.3f} s, Python run_phase_file {p:.3f} s; "
-      f"median ratio {ratio:.3f} (overhead {100 * (ratio - 1):+.1f} %)")
+      f"median ratio {ratio:.3f} (overhead {100 * (ratio - 1):+.1f} % across processes)")
+print(f"in the Python process: the call against the library's time for it, median ratio "
+      f"{own:.4f} (the binding's own cost {100 * (own - 1):+.2f} %)")
 PY

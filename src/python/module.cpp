@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/stopwatch.hpp"
 #include "io/image_io.hpp"
 #include "io/mesh_io.hpp"
 #include "io/phases.hpp"
@@ -106,11 +107,15 @@ py::dict phase_dict(const pipeline::PhaseOutputs& o) {
 }
 
 // One phase through every stage in an arena of `threads` (0: all cores), without the GIL.
+// "seconds": the library's time for the call (`earlier`, reading or cropping, and this), so
+// that the binding's own cost is the rest of the call's time (scripts/bench-python.sh).
 py::dict compute_phase(io::PhaseData phase, const pipeline::RunRequest& request, int threads,
-                       Progress& progress) {
+                       Progress& progress, double earlier) {
   pipeline::PhaseOutputs out;
+  double seconds = 0;
   {
     py::gil_scoped_release release;
+    Stopwatch clock;
     const pipeline::RunParams params = pipeline::resolved_params(request);
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
     arena.execute([&] {
@@ -121,9 +126,12 @@ py::dict compute_phase(io::PhaseData phase, const pipeline::RunRequest& request,
         });
       });
     });
+    seconds = clock.seconds();
   }
   progress.raise_if_failed();
-  return phase_dict(out);
+  py::dict d = phase_dict(out);
+  d["seconds"] = earlier + seconds;
+  return d;
 }
 
 py::dict run_phase_labels(py::array_t<std::int32_t, py::array::c_style> voxels,
@@ -141,16 +149,21 @@ py::dict run_phase_labels(py::array_t<std::int32_t, py::array::c_style> voxels,
   full.direction = direction;
   full.voxels.assign(voxels.data(), voxels.data() + voxels.size());
   Progress progress(std::move(callback));
-  return compute_phase(io::label_phase(full, source), request, threads, progress);
+  Stopwatch clock;
+  io::PhaseData phase = io::label_phase(full, source);
+  return compute_phase(std::move(phase), request, threads, progress, clock.seconds());
 }
 
 py::dict run_phase_file(const fs::path& path, int phase, const std::vector<std::string>& args,
                         int threads, py::object callback) {
   const pipeline::RunRequest request = parse_options(args, false);
   std::vector<io::PhaseData> phases;
+  double read_seconds = 0;
   {
     py::gil_scoped_release release;
+    Stopwatch clock;
     phases = io::read_phases(path, request.read);
+    read_seconds = clock.seconds();
   }
   if (phase < 0 || phase >= static_cast<int>(phases.size()))
     throw ParameterError(path.string() + ": holds " + std::to_string(phases.size()) +
@@ -158,7 +171,7 @@ py::dict run_phase_file(const fs::path& path, int phase, const std::vector<std::
                          " does not exist (phases count from 0; rvmedial.run runs them all)");
   Progress progress(std::move(callback));
   return compute_phase(std::move(phases[static_cast<std::size_t>(phase)]), request, threads,
-                       progress);
+                       progress, read_seconds);
 }
 
 py::dict run(const std::vector<std::string>& inputs, const fs::path& outdir,

@@ -56,6 +56,7 @@ def test_an_ellipsoid_from_an_array(phantom, computed):
         assert m.point_data[name].dtype == np.int32
     assert len(computed.scaffold["pieces"]) == r["partition"]["pieces"]
     assert computed.surface.normals.shape == computed.surface.points.shape
+    assert computed.seconds > 0  # the library's time for the call
 
 
 def test_array_file_and_cli_give_the_same_phase(phantom, computed, mha, tmp_path):

@@ -45,11 +45,12 @@ inline std::vector<std::uint8_t> base64_bytes(const std::string& s) {
     return -1;
   };
   std::vector<std::uint8_t> out;
-  int bits = 0, buffer = 0;
+  int bits = 0;
+  std::uint32_t buffer = 0;  // only its low `bits` (< 14) matter: unsigned, masked, no overflow
   for (char c : s) {
     const int v = value(c);
     if (v < 0) continue;  // '=' padding
-    buffer = (buffer << 6) | v;
+    buffer = ((buffer << 6) | static_cast<std::uint32_t>(v)) & 0xffffu;
     bits += 6;
     if (bits >= 8) {
       bits -= 8;

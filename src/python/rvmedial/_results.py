@@ -113,6 +113,12 @@ class PhaseResult:
         return self._get("scaffold", "scaffold.vtp", read_mesh)
 
     @property
+    def seconds(self) -> float | None:
+        """The library's time for the call that computed the phase (reading or cropping its
+        input, every stage, building the outputs), s; None for a phase read from a folder."""
+        return None if self._computed is None else self._computed["seconds"]
+
+    @property
     def notes(self) -> list:
         if self._computed is not None:
             return list(self._computed["notes"])

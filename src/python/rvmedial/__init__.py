@@ -124,8 +124,8 @@ def run(inputs, output_dir=None, threads=0, *, progress=None, **params) -> Run:
     inputs: a file, folder or glob pattern, or a list of them (one phase per 3D image or mesh,
       one per time point of a 4D image). output_dir: where the outputs go; None: a temporary
       folder, removed when the returned Run is garbage-collected.
-    threads: 0 for all cores. progress: optional callable, called (from worker threads, one at
-      a time) with {"event": "start", "phases": n}, {"event": "stage", "phase": i, "stage":
+    threads: 0 for all cores. progress: optional callable, called (from worker threads, with
+      the GIL held) with {"event": "start", "phases": n}, {"event": "stage", "phase": i, "stage":
       name}, {"event": "done", "phase": i, "seconds": s, "error": None or text} and
       {"event": "warning", "message": text}.
     A phase that fails is one failed phase (Run.errors); bad parameters raise ParameterError.

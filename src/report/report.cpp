@@ -206,9 +206,10 @@ ReportFigures write_report(const fs::path& outdir, const fs::path& html,
   fs::path named = fs::absolute(outdir).lexically_normal();
   if (named.filename().empty()) named = named.parent_path();  // "out/" names "out"
   const std::string title = html_text(named.filename().string());
+  // The bundled script is the same for every page: made safe once per process.
+  static const std::string script = script_safe(report_script());
   std::string page = std::string(kHead) + title + kBody + script_safe(data.dump()) +
-                     "</script>\n<script>" + script_safe(report_script()) +
-                     "</script>\n</body></html>\n";
+                     "</script>\n<script>" + script + "</script>\n</body></html>\n";
   io::write_text_atomically(html, page);
   figures.bytes = page.size();
   figures.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,6 +1,6 @@
 """The example heart from Python: run the cycle, print its cycle figures, plot its volume curve.
 
-    PYTHONPATH=build/python python3 examples/python_volume_curve.py [INPUT...] [-o PNG]
+    PYTHONPATH=build/python /usr/bin/python3 examples/python_volume_curve.py [INPUT...] [-o PNG]
 
 INPUT defaults to the bundled heart's label volumes (25 phases, about a minute on 2 cores);
 the figure goes to volume_curve.png. Each step is one call of the rvmedial module.

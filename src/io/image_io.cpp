@@ -173,9 +173,22 @@ std::int32_t label_of(const fs::path& path, const Pixel* px, unsigned comps) {
   return label;
 }
 
+// The first and last voxel of a row of `nx` voxels (`comps` values each) with a value that is
+// not zero (NaN counts: label_of refuses it later); -1, -1 for none.
+template <typename Pixel>
+std::pair<int, int> nonzero_span(const Pixel* row, std::size_t nx, unsigned comps) {
+  int first = -1, last = -1;
+  for (std::size_t i = 0; i < nx * comps; ++i)
+    if (row[i] != Pixel(0) || row[i] != row[i]) {
+      if (first < 0) first = static_cast<int>(i / comps);
+      last = static_cast<int>(i / comps);
+    }
+  return {first, last};
+}
+
 // The box of a volume's non-zero voxels plus one voxel of background on each side (clamped to
 // the grid); one voxel at the origin when there is none. `row(j, k)` gives the first and last
-// non-zero i of a row (-1, -1 for none).
+// non-zero i of a row (nonzero_span).
 template <typename Row>
 std::array<int, 6> label_box(const GridGeometry& full, Row row) {
   int lo[3] = {full.size[0], full.size[1], full.size[2]}, hi[3] = {-1, -1, -1};
@@ -228,15 +241,9 @@ LabelImage extract_phase(const fs::path& path, const itk::VectorImage<Pixel, Dim
   const std::size_t nx = static_cast<std::size_t>(full.size[0]),
                     ny = static_cast<std::size_t>(full.size[1]);
   const std::array<int, 6> box = label_box(full, [&](int j, int k) {
-    const Pixel* row =
-        buf + (static_cast<std::size_t>(k) * ny + static_cast<std::size_t>(j)) * nx * comps;
-    int first = -1, last = -1;
-    for (std::size_t i = 0; i < nx * comps; ++i)
-      if (row[i] != Pixel(0) || row[i] != row[i]) {  // NaN counts: it is checked below
-        if (first < 0) first = static_cast<int>(i / comps);
-        last = static_cast<int>(i / comps);
-      }
-    return std::pair<int, int>(first, last);
+    return nonzero_span(
+        buf + (static_cast<std::size_t>(k) * ny + static_cast<std::size_t>(j)) * nx * comps, nx,
+        comps);
   });
   return crop_to(full, box, [&](int i, int j, int k) {
     return label_of(path, buf + full.index(i, j, k) * comps, comps);
@@ -268,14 +275,7 @@ LabelImage crop_to_labels(const LabelImage& full) {
                      " voxels for a grid of " + std::to_string(full.voxel_count()));
   const std::size_t nx = static_cast<std::size_t>(full.size[0]);
   const std::array<int, 6> box = label_box(full, [&](int j, int k) {
-    const std::int32_t* row = full.voxels.data() + full.index(0, j, k);
-    int first = -1, last = -1;
-    for (std::size_t i = 0; i < nx; ++i)
-      if (row[i] != 0) {
-        if (first < 0) first = static_cast<int>(i);
-        last = static_cast<int>(i);
-      }
-    return std::pair<int, int>(first, last);
+    return nonzero_span(full.voxels.data() + full.index(0, j, k), nx, 1u);
   });
   return crop_to(full, box, [&](int i, int j, int k) { return full.voxels[full.index(i, j, k)]; });
 }

@@ -14,6 +14,8 @@ import numpy as np
 
 from . import _core
 
+InputError = _core.InputError
+
 
 class Mesh:
     """A .vtp's content: points (n, 3) float64 mm LPS, triangles (m, 3) int32, verts (vertex
@@ -68,9 +70,6 @@ def _read_json(path):
         raise FileNotFoundError(f"{path}: no such file (is this an rvmedial output folder?)")
     except json.JSONDecodeError as e:
         raise InputError(f"{path}: not valid JSON ({e})") from None
-
-
-InputError = _core.InputError
 
 
 class PhaseResult:

@@ -139,10 +139,11 @@ if(RVMEDIAL_SANITIZE)
 endif()
 
 # The Python package: build/python/rvmedial/ holds src/python/rvmedial/*.py, *.pyi and the
-# extension _core (module.cpp, convert.cpp); PYTHONPATH=build/python imports it.
+# extension _core (module.cpp, convert.cpp, progress.cpp); PYTHONPATH=build/python imports it.
 if(RVMEDIAL_PYTHON)
   set(RVMEDIAL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/rvmedial)
-  pybind11_add_module(rvmedial_python MODULE python/module.cpp python/convert.cpp)
+  pybind11_add_module(rvmedial_python MODULE python/module.cpp python/convert.cpp
+                      python/progress.cpp)
   target_link_libraries(rvmedial_python PRIVATE rvmedial_lib CLI11::CLI11)
   set_target_properties(rvmedial_python PROPERTIES OUTPUT_NAME _core
                         LIBRARY_OUTPUT_DIRECTORY ${RVMEDIAL_PYTHON_DIR})

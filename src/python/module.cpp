@@ -1,14 +1,12 @@
 // rvmedial._core: the library's calls for the Python package (src/python/rvmedial/), which
 // adds the keyword arguments, result classes and tables. Each call releases the GIL while the
-// library computes; a progress callback takes it back for each event.
+// library computes; a progress callback runs on the caller's thread (python/progress.hpp).
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 #include <tbb/task_arena.h>
-
-#include <optional>
 
 #include "core/error.hpp"
 #include "core/stopwatch.hpp"
@@ -20,6 +18,7 @@
 #include "pipeline/phase.hpp"
 #include "pipeline/run.hpp"
 #include "python/convert.hpp"
+#include "python/progress.hpp"
 
 namespace py = pybind11;
 namespace fs = std::filesystem;
@@ -62,39 +61,6 @@ py::list options(bool cycle) {
   return out;
 }
 
-// A progress callback, called from the library's threads with the GIL taken. The first
-// exception it raises is kept (later events are not reported) and raised when the call returns.
-// (No lock of its own: the GIL orders the events, and a lock held while the callback runs
-// could deadlock with a thread that waits for it holding the GIL.)
-class Progress {
- public:
-  explicit Progress(py::object callback) : callback_(std::move(callback)) {}
-  bool active() const { return !callback_.is_none(); }
-  // `fill(dict)` adds the event's items, with the GIL held.
-  template <typename Fill>
-  void event(const char* kind, Fill fill) {
-    if (!active()) return;
-    py::gil_scoped_acquire gil;
-    if (error_) return;
-    try {
-      py::dict d;
-      d["event"] = kind;
-      fill(d);
-      callback_(d);
-    } catch (py::error_already_set& e) {
-      error_.emplace(std::move(e));
-    }
-  }
-  // With the GIL held.
-  void raise_if_failed() {
-    if (error_) throw std::move(*error_);
-  }
-
- private:
-  py::object callback_;
-  std::optional<py::error_already_set> error_;
-};
-
 py::dict phase_dict(const pipeline::PhaseOutputs& o) {
   py::dict d;
   d["report"] = to_python(o.report);
@@ -113,22 +79,17 @@ py::dict compute_phase(io::PhaseData phase, const pipeline::RunRequest& request,
                        Progress& progress, double earlier) {
   pipeline::PhaseOutputs out;
   double seconds = 0;
-  {
-    py::gil_scoped_release release;
+  progress.run([&] {
     Stopwatch clock;
     const pipeline::RunParams params = pipeline::resolved_params(request);
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
     arena.execute([&] {
       out = pipeline::run_phase(std::move(phase), params, [&](const char* stage) {
-        progress.event("stage", [&](py::dict& d) {
-          d["phase"] = 0;
-          d["stage"] = stage;
-        });
+        progress.post({"stage", {{"phase", 0}, {"stage", std::string(stage)}}});
       });
     });
     seconds = clock.seconds();
-  }
-  progress.raise_if_failed();
+  });
   py::dict d = phase_dict(out);
   d["seconds"] = earlier + seconds;
   return d;
@@ -182,32 +143,21 @@ py::dict run(const std::vector<std::string>& inputs, const fs::path& outdir,
   Progress progress(std::move(callback));
   pipeline::RunObserver observer;
   if (progress.active()) {
-    observer.start = [&](int phases) {
-      progress.event("start", [&](py::dict& d) { d["phases"] = phases; });
-    };
+    observer.start = [&](int phases) { progress.post({"start", {{"phases", phases}}}); };
     observer.stage = [&](int phase, const char* stage) {
-      progress.event("stage", [&](py::dict& d) {
-        d["phase"] = phase;
-        d["stage"] = stage;
-      });
+      progress.post({"stage", {{"phase", phase}, {"stage", std::string(stage)}}});
     };
     observer.done = [&](const pipeline::PhaseResult& r, double seconds) {
-      progress.event("done", [&](py::dict& d) {
-        d["phase"] = r.index;
-        d["seconds"] = seconds;
-        d["error"] = r.error.empty() ? py::object(py::none()) : py::str(r.error);
-      });
+      ProgressEvent::Value error;
+      if (!r.error.empty()) error = r.error;
+      progress.post({"done", {{"phase", r.index}, {"seconds", seconds}, {"error", error}}});
     };
     observer.warning = [&](const std::string& text) {
-      progress.event("warning", [&](py::dict& d) { d["message"] = text; });
+      progress.post({"warning", {{"message", text}}});
     };
   }
   pipeline::RunOutcome out;
-  {
-    py::gil_scoped_release release;
-    out = pipeline::run(request, observer);
-  }
-  progress.raise_if_failed();
+  progress.run([&] { out = pipeline::run(request, observer); });
   py::dict d;
   py::list errors;
   for (const pipeline::PhaseResult& r : out.phases)

@@ -31,8 +31,10 @@ def test_the_example_script_plots_the_volume_curve(tmp_path):
     folder = os.path.join(EXAMPLE_DIR, "labels_0p39x0p39x5mm")
     inputs = [os.path.join(folder, f"phase_{k:03d}.nii.gz") for k in (0, 4, 9, 14)]
     png = tmp_path / "curve.png"
-    p = subprocess.run([sys.executable, script, *inputs, "-o", str(png)], capture_output=True,
-                       text=True, env=dict(os.environ, MPLCONFIGDIR=str(tmp_path / "mpl")))
-    assert p.returncode == 0, p.stderr
+    # -X faulthandler: a crash would print every thread's Python stack.
+    p = subprocess.run([sys.executable, "-X", "faulthandler", script, *inputs, "-o", str(png)],
+                       capture_output=True, text=True,
+                       env=dict(os.environ, MPLCONFIGDIR=str(tmp_path / "mpl")))
+    assert p.returncode == 0, p.stdout + p.stderr
     assert "ejection fraction" in p.stdout and "end-systole phase 2" in p.stdout
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10000

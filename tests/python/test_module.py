@@ -187,10 +187,17 @@ def test_the_gil_is_released_while_a_phase_runs(phantom, computed):
 
 
 def test_progress_is_reported_and_its_errors_raised(phantom):
-    events = []
-    rvmedial.run_phase(phantom.labels, progress=events.append, **phantom.kwargs())
+    events, callers = [], set()
+
+    def record(event):
+        events.append(event)
+        callers.add(threading.get_ident())
+
+    rvmedial.run_phase(phantom.labels, progress=record, **phantom.kwargs())
     stages = [e["stage"] for e in events]
     assert stages[0] == "surface" and "partition" in stages and "regions" in stages
+    # On the calling thread only, never on one of the library's threads.
+    assert callers == {threading.get_ident()}
 
     def fail(event):
         raise KeyError("stop")
@@ -206,9 +213,15 @@ def test_a_cycle_as_the_cli_writes_it(tmp_path):
         path = tmp_path / f"phase_{k}.mha"
         Phantom(axes=axes).write_mha(path)
         inputs.append(path)
-    events = []
-    run = rvmedial.run(inputs, tmp_path / "py", threads=2, progress=events.append,
-                       frame_time=40, report=False)
+    events, callers = [], set()
+
+    def record(event):
+        events.append(event)
+        callers.add(threading.get_ident())
+
+    run = rvmedial.run(inputs, tmp_path / "py", threads=2, progress=record, frame_time=40,
+                       report=False)
+    assert callers == {threading.get_ident()}  # the calling thread, not the library's
     assert run.outcome["failed"] == 0 and run.errors == [None, None]
     assert not (tmp_path / "py" / "report.html").exists()
     assert events[0] == {"event": "start", "phases": 2}

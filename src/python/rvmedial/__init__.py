@@ -91,7 +91,8 @@ def run_phase(labels, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), direction
       origin = diag(-1, -1, 1) A[:3, 3].
     name: the source named in the report and in error messages.
     threads: 0 for all cores; the result does not depend on it.
-    progress: optional callable, called with {"event": "stage", "phase": 0, "stage": name}.
+    progress: optional callable, called on the calling thread with {"event": "stage",
+      "phase": 0, "stage": name} as each stage starts.
     **params: the options of ``rvmedial run`` (see ``rvmedial.parameters()``).
 
     Returns a PhaseResult equal to what ``rvmedial run`` writes for this phase alone.
@@ -124,10 +125,10 @@ def run(inputs, output_dir=None, threads=0, *, progress=None, **params) -> Run:
     inputs: a file, folder or glob pattern, or a list of them (one phase per 3D image or mesh,
       one per time point of a 4D image). output_dir: where the outputs go; None: a temporary
       folder, removed when the returned Run is garbage-collected.
-    threads: 0 for all cores. progress: optional callable, called (from worker threads, with
-      the GIL held) with {"event": "start", "phases": n}, {"event": "stage", "phase": i, "stage":
-      name}, {"event": "done", "phase": i, "seconds": s, "error": None or text} and
-      {"event": "warning", "message": text}.
+    threads: 0 for all cores. progress: optional callable, called on the calling thread, in
+      order, while the library computes on its own threads, with {"event": "start", "phases":
+      n}, {"event": "stage", "phase": i, "stage": name}, {"event": "done", "phase": i,
+      "seconds": s, "error": None or text} and {"event": "warning", "message": text}.
     A phase that fails is one failed phase (Run.errors); bad parameters raise ParameterError.
     """
     if isinstance(inputs, (str, bytes, os.PathLike)):

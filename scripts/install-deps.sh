@@ -19,6 +19,7 @@ packages=(
   python3-numpy python3-pytest                       # ... its arrays and its tests
   python3-pandas python3-matplotlib                  # load() as DataFrames; examples/*.py
   python3-pip python3-venv python3-setuptools python3-wheel  # pip install . (tested)
+  snakemake                                          # cohorts (workflow/Snakefile)
 )
 # Node.js and npm bundle the report page's script (web/): Debian's packages where the machine
 # has no node of its own (a newer Node.js from elsewhere is used as it is).

@@ -67,6 +67,9 @@ add_library(rvmedial_lib STATIC
   report/viewer_mesh.cpp
   report/figures.cpp
   report/bundle.cpp
+  cohort/cohort.cpp
+  cohort/gather.cpp
+  cohort/bundle.cpp
 )
 target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Position-independent, so that the Python module (a shared object) links it as well.
@@ -78,28 +81,32 @@ target_link_libraries(rvmedial_lib
   PRIVATE CGAL::CGAL ZLIB::ZLIB ${ITK_LIBRARIES} ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rvmedial_lib MODULES ${VTK_LIBRARIES})
 
-# The report page's script: web/src bundled by esbuild (installed with the other web packages
-# by scripts/install-deps.sh, npm ci against web/package-lock.json) and embedded by
-# report/bundle.cpp.
+# The pages' scripts: web/src bundled by esbuild (installed with the other web packages by
+# scripts/install-deps.sh, npm ci against web/package-lock.json), each embedded by a
+# bundle.cpp: report.js (report/bundle.cpp) and cohort.js (cohort/bundle.cpp).
 set(RVMEDIAL_WEB ${PROJECT_SOURCE_DIR}/web)
-set(RVMEDIAL_REPORT_SCRIPT ${CMAKE_BINARY_DIR}/web/report.js)
 set(RVMEDIAL_ESBUILD ${RVMEDIAL_WEB}/node_modules/.bin/esbuild)
 if(NOT EXISTS ${RVMEDIAL_ESBUILD})
   message(FATAL_ERROR "web/node_modules is missing: run `make` (scripts/install-deps.sh "
                       "installs the web packages with npm ci)")
 endif()
 file(GLOB RVMEDIAL_WEB_SOURCES CONFIGURE_DEPENDS ${RVMEDIAL_WEB}/src/*.js)
-add_custom_command(OUTPUT ${RVMEDIAL_REPORT_SCRIPT}
-  COMMAND ${RVMEDIAL_ESBUILD} src/report.js --bundle --minify --format=iife --target=es2020
-          --log-level=warning --outfile=${RVMEDIAL_REPORT_SCRIPT}
-  DEPENDS ${RVMEDIAL_WEB_SOURCES} ${RVMEDIAL_WEB}/package-lock.json
-  WORKING_DIRECTORY ${RVMEDIAL_WEB}
-  COMMENT "Bundling the report page's script (esbuild)")
-add_custom_target(rvmedial_report_script DEPENDS ${RVMEDIAL_REPORT_SCRIPT})
-add_dependencies(rvmedial_lib rvmedial_report_script)
-set_source_files_properties(report/bundle.cpp PROPERTIES
-  OBJECT_DEPENDS ${RVMEDIAL_REPORT_SCRIPT}
-  COMPILE_DEFINITIONS RVMEDIAL_REPORT_SCRIPT="${RVMEDIAL_REPORT_SCRIPT}")
+# web/src/NAME.js -> build/web/NAME.js, embedded by SOURCE, which sees its path as DEFINE.
+function(rvmedial_page_script name source define)
+  set(bundle ${CMAKE_BINARY_DIR}/web/${name}.js)
+  add_custom_command(OUTPUT ${bundle}
+    COMMAND ${RVMEDIAL_ESBUILD} src/${name}.js --bundle --minify --format=iife --target=es2020
+            --log-level=warning --outfile=${bundle}
+    DEPENDS ${RVMEDIAL_WEB_SOURCES} ${RVMEDIAL_WEB}/package-lock.json
+    WORKING_DIRECTORY ${RVMEDIAL_WEB}
+    COMMENT "Bundling the ${name} page's script (esbuild)")
+  add_custom_target(rvmedial_${name}_script DEPENDS ${bundle})
+  add_dependencies(rvmedial_lib rvmedial_${name}_script)
+  set_source_files_properties(${source} PROPERTIES OBJECT_DEPENDS ${bundle}
+                              COMPILE_DEFINITIONS ${define}="${bundle}")
+endfunction()
+rvmedial_page_script(report report/bundle.cpp RVMEDIAL_REPORT_SCRIPT)
+rvmedial_page_script(cohort cohort/bundle.cpp RVMEDIAL_COHORT_SCRIPT)
 
 # ITK's DICOM IO as a module beside the executable (io/image_io.cpp loads it on demand).
 add_library(rvmedial_dicom MODULE io/dicom_module.cpp)
@@ -120,11 +127,15 @@ add_executable(rvmedial
   cli/cmd_phantom.cpp
   cli/cmd_run.cpp
   cli/cmd_report.cpp
+  cli/cmd_cohort.cpp
   cli/progress.cpp
   cli/messages.cpp
 )
 target_link_libraries(rvmedial PRIVATE rvmedial_lib CLI11::CLI11)
 set_target_properties(rvmedial PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# `rvmedial cohort` finds workflow/Snakefile of this source tree when not told otherwise.
+set_source_files_properties(cli/cmd_cohort.cpp PROPERTIES COMPILE_DEFINITIONS
+                            RVMEDIAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # CGAL's parallel spatial sort (before the Delaunay insertion) needs its TBB switch; only
 # this file uses it, so the rest of CGAL stays as it is.
 set_source_files_properties(voronoi/delaunay.cpp PROPERTIES COMPILE_DEFINITIONS

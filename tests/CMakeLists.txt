@@ -79,3 +79,20 @@ if(RVMEDIAL_PYTHON)
   # pip builds in the same folder: not beside another test that could be building there.
   set_tests_properties(python.install PROPERTIES RUN_SERIAL TRUE)
 endif()
+
+# The cohort workflow (workflow/Snakefile) with Snakemake on a synthetic cohort (label e2e),
+# and the cohort file's parser and tables (unit).
+rvmedial_test(test_cohort cohort/test_cohort.cpp)
+find_program(RVMEDIAL_SNAKEMAKE snakemake)
+if(NOT RVMEDIAL_SNAKEMAKE)
+  message(FATAL_ERROR "snakemake is missing: run `make` (scripts/install-deps.sh installs it)")
+endif()
+set(RVMEDIAL_PYTEST ${Python_EXECUTABLE})
+if(NOT RVMEDIAL_PYTEST)
+  set(RVMEDIAL_PYTEST /usr/bin/python3)
+endif()
+add_test(NAME cohort.workflow
+  COMMAND ${RVMEDIAL_PYTEST} -m pytest -q -p no:cacheprovider
+          ${CMAKE_CURRENT_SOURCE_DIR}/cohort/test_workflow.py)
+set_tests_properties(cohort.workflow PROPERTIES LABELS e2e TIMEOUT 900 ENVIRONMENT
+  "RVMEDIAL_CLI=$<TARGET_FILE:rvmedial>;RVMEDIAL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

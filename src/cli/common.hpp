@@ -39,5 +39,6 @@ void register_surface(CLI::App& app, int& exit_code);
 void register_phantom(CLI::App& app, int& exit_code);
 void register_run(CLI::App& app, int& exit_code);
 void register_report(CLI::App& app, int& exit_code);  // report and figures
+void register_cohort(CLI::App& app, int& exit_code);  // cohort and its workflow steps
 
 }  // namespace rvmedial::cli

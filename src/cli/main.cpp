@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   cli::register_phantom(app, exit_code);
   cli::register_run(app, exit_code);
   cli::register_report(app, exit_code);
+  cli::register_cohort(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,7 +6,9 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <cstdio>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -103,8 +105,8 @@ PvdInfo inspect_pvd(const fs::path& path) {
   return info;
 }
 
-void write_csv(const std::vector<std::string>& header,
-               const std::vector<std::vector<std::string>>& rows, const fs::path& path) {
+std::string csv_text(const std::vector<std::string>& header,
+                     const std::vector<std::vector<std::string>>& rows) {
   std::string text;
   auto line = [&](const std::vector<std::string>& fields) {
     for (std::size_t i = 0; i < fields.size(); ++i) text += (i ? "," : "") + csv_field(fields[i]);
@@ -112,7 +114,68 @@ void write_csv(const std::vector<std::string>& header,
   };
   line(header);
   for (const auto& r : rows) line(r);
-  write_text_atomically(path, text);
+  return text;
+}
+
+void write_csv(const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows, const fs::path& path) {
+  write_text_atomically(path, csv_text(header, rows));
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open the file (does it exist?)");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, any = false;  // inside quotes; the row has a field or a separator
+  int line = 1, quote_line = 0;
+  auto end_row = [&] {
+    if (any || !field.empty()) {
+      row.push_back(field);
+      rows.push_back(std::move(row));
+    }
+    row.clear();
+    field.clear();
+    any = false;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        if (c == '\n') ++line;
+        field += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+      quote_line = line;
+      any = true;
+    } else if (c == ',') {
+      row.push_back(std::move(field));
+      field.clear();
+      any = true;
+    } else if (c == '\n' || c == '\r') {
+      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      end_row();
+      ++line;
+    } else {
+      field += c;
+    }
+  }
+  if (quoted)
+    throw InputError(path.string() + ": line " + std::to_string(quote_line) +
+                     ": a quoted field is not closed (a \" is missing)");
+  end_row();
+  return rows;
 }
 
 }  // namespace rvmedial::io

@@ -26,9 +26,19 @@ struct PvdInfo {
 };
 PvdInfo inspect_pvd(const std::filesystem::path& path);
 
+// A CSV table's text (RFC 4180 quoting where needed).
+std::string csv_text(const std::vector<std::string>& header,
+                     const std::vector<std::vector<std::string>>& rows);
+
 // A CSV table (RFC 4180 quoting where needed), written atomically.
 void write_csv(const std::vector<std::string>& header,
                const std::vector<std::vector<std::string>>& rows,
                const std::filesystem::path& path);
+
+// A CSV table as written by write_csv or a spreadsheet (RFC 4180: quoted fields may hold
+// commas, quotes and line breaks; CRLF or LF; a UTF-8 byte-order mark is skipped): the rows,
+// the header first, blank lines left out. InputError naming the file when it cannot be read
+// or a quote is not closed (with its line).
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path);
 
 }  // namespace rvmedial::io

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "core/find_executable.hpp"
 #include "io/json_io.hpp"
 #include "report/report.hpp"
 
@@ -26,17 +27,9 @@ namespace {
 
 std::string find_chromium(const std::string& given) {
   if (!given.empty()) return given;
-  const char* path = std::getenv("PATH");
-  std::string dirs = path ? path : "/usr/bin:/bin";
-  for (const char* name : {"chromium", "chromium-browser", "google-chrome"}) {
-    std::size_t from = 0;
-    while (from <= dirs.size()) {
-      const std::size_t to = std::min(dirs.find(':', from), dirs.size());
-      const fs::path candidate = fs::path(dirs.substr(from, to - from)) / name;
-      if (::access(candidate.c_str(), X_OK) == 0) return candidate.string();
-      from = to + 1;
-    }
-  }
+  if (std::string found = find_executable({"chromium", "chromium-browser", "google-chrome"});
+      !found.empty())
+    return found;
   throw OutputError(
       "figures need Chromium, and none was found on PATH (chromium, chromium-browser or "
       "google-chrome): install it (Debian: apt-get install chromium) or pass --chromium PATH");

@@ -80,13 +80,6 @@ body.volume-figure #plot-volume { width: 100vw; height: 100vh; }
 <pre id="selftest" hidden></pre>
 <script type="application/json" id="rvmedial-data">)";
 
-// Inside <script>, "</" must not start "</script>": JSON and JavaScript both read "<\/" as "</".
-std::string script_safe(std::string s) {
-  for (std::size_t at = s.find("</"); at != std::string::npos; at = s.find("</", at + 3))
-    s.replace(at, 2, "<\\/");
-  return s;
-}
-
 std::string html_text(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -117,6 +110,12 @@ double curvature_scale(const std::vector<ViewerPhase>& phases, const std::vector
 }
 
 }  // namespace
+
+std::string script_safe(std::string s) {
+  for (std::size_t at = s.find("</"); at != std::string::npos; at = s.find("</", at + 3))
+    s.replace(at, 2, "<\\/");
+  return s;
+}
 
 ReportFigures write_report(const fs::path& outdir, const fs::path& html,
                            const ReportParams& params) {

@@ -36,6 +36,10 @@ ReportFigures write_report(const std::filesystem::path& outdir, const std::files
 // The embedded page script (web/src, bundled by esbuild).
 std::string report_script();
 
+// `s` made safe inside <script>: "</" must not start "</script>" (JSON and JavaScript both
+// read "<\/" as "</").
+std::string script_safe(std::string s);
+
 struct FigureParams {
   int width = 1200, height = 900;  // pixels at 96 dpi
   int dpi = 192;                   // the PNGs are width x dpi/96 by height x dpi/96 pixels

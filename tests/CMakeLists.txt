@@ -83,9 +83,11 @@ endif()
 # The cohort workflow (workflow/Snakefile) with Snakemake on a synthetic cohort (label e2e),
 # and the cohort file's parser and tables (unit).
 rvmedial_test(test_cohort cohort/test_cohort.cpp)
+# Without Snakemake the test still runs, and fails saying so (`make` installs it).
 find_program(RVMEDIAL_SNAKEMAKE snakemake)
 if(NOT RVMEDIAL_SNAKEMAKE)
-  message(FATAL_ERROR "snakemake is missing: run `make` (scripts/install-deps.sh installs it)")
+  message(WARNING "snakemake is missing (scripts/install-deps.sh installs it): the test "
+                  "cohort.workflow will fail")
 endif()
 set(RVMEDIAL_PYTEST ${Python_EXECUTABLE})
 if(NOT RVMEDIAL_PYTEST)

@@ -52,7 +52,15 @@ target_include_directories(test_e2e_heart PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_e2e_heart PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}"
   RVMEDIAL_CLI="$<TARGET_FILE:rvmedial>" RVMEDIAL_HEART_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/heart-runs")
 add_dependencies(test_e2e_heart rvmedial)
-gtest_discover_tests(test_e2e_heart DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 1800)
+# Under the sanitizers the 25-phase run takes 29 minutes beside another test (measured): more
+# time there, so that a slow run is not reported as a failure.
+if(RVMEDIAL_SANITIZE)
+  set(RVMEDIAL_E2E_TIMEOUT 5400)
+else()
+  set(RVMEDIAL_E2E_TIMEOUT 1800)
+endif()
+gtest_discover_tests(test_e2e_heart DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e
+                     TIMEOUT ${RVMEDIAL_E2E_TIMEOUT})
 target_link_libraries(test_voronoi PRIVATE CGAL::CGAL)
 if(RVMEDIAL_SANITIZE)  # as in src/CMakeLists.txt: ITK's templates offset a null pointer
   set_source_files_properties(io/itk_fixtures.cpp PROPERTIES COMPILE_OPTIONS

@@ -171,7 +171,7 @@ def test_retry_failed_reruns_a_failed_subject_whose_files_did_not_change(cohort)
 
 
 def test_the_cohort_page_draws_every_group_in_headless_chromium(cohort, tmp_path):
-    # After the fix: 6 subjects, 2 groups; every measure a box per group with 3 points each.
+    # After the fix: 6 subjects, 2 groups; every measure a strip per group with 3 points each.
     page = cohort["out"] / "cohort.html"
     dom = subprocess.run(
         ["timeout", "180", "chromium", "--headless", "--no-sandbox", "--disable-gpu",

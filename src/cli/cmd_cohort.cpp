@@ -66,6 +66,17 @@ struct CohortOptions {
 // Runs Snakemake in place of this process (its output and exit code are the command's).
 void run_workflow(const CohortOptions& o) {
   const std::vector<cohort::Subject> subjects = cohort::read_cohort(o.cohort);  // fail early
+  // Every job would fail on a bad run option: refuse it here, with CLI11's message.
+  if (!o.run_args.empty()) {
+    CLI::App probe("rvmedial cohort-subject");
+    pipeline::RunRequest request;
+    pipeline::add_run_options(probe, request);
+    try {
+      probe.parse(o.run_args, false);
+    } catch (const CLI::ParseError& e) {
+      throw ParameterError("--run-args \"" + o.run_args + "\": " + e.what());
+    }
+  }
   const std::string snakemake = find_executable({"snakemake"});
   if (snakemake.empty())
     throw OutputError(

@@ -211,6 +211,13 @@ def test_a_bad_cohort_file_is_a_clear_error(tmp_path):
     p = subprocess.run([CLI, "cohort", str(bad), "-o", str(tmp_path / "o")], capture_output=True,
                        text=True)
     assert p.returncode == 1 and "listed twice" in p.stderr and "row 3" in p.stderr
+    # A bad option for the subjects' runs: refused before any job starts (exit 2).
+    good = tmp_path / "ok.csv"
+    good.write_text("subject,group,path\nA,g,x\n")
+    p = subprocess.run([CLI, "cohort", str(good), "-o", str(tmp_path / "o"), "--run-args",
+                        "--theta 200"], capture_output=True, text=True)
+    assert p.returncode == 2 and "--run-args" in p.stderr and "theta" in p.stderr, p.stderr
+    assert not (tmp_path / "o").exists()
     # Without Snakemake on PATH: says how to get it (exit 3), runs nothing.
     bad.write_text("subject,group,path\nA,g,x\n")
     p = subprocess.run([CLI, "cohort", str(bad), "-o", str(tmp_path / "o")], capture_output=True,

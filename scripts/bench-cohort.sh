@@ -35,29 +35,25 @@ for s in $(seq 1 "$small"); do
   done
   echo "t$s,g$((s % 2)),tiny/t$s" >> "$work/small.csv"
 done
+# One comparison: the subjects of cohort file $2 (folders $3/NAME, names $4 + 1..$5) as bare
+# runs one after the other, then through the workflow; prints round $1's line, labelled $6.
+compare() {
+  local round=$1 csv=$2 data=$3 prefix=$4 n=$5 label=$6 start bare flow ok
+  rm -rf "$work/bare_$prefix" "$work/out_$prefix"
+  start=$(date +%s.%N)
+  for s in $(seq 1 "$n"); do
+    "$cli" run "$data/$prefix$s" -o "$work/bare_$prefix/$prefix$s" -j 2 -q
+  done
+  bare=$(echo "$(date +%s.%N) - $start" | bc -l)
+  start=$(date +%s.%N)
+  snakemake -s workflow/Snakefile --cores 2 --quiet --config cohort="$csv" \
+    out="$work/out_$prefix" rvmedial="$cli" threads=2 >/dev/null 2>&1
+  flow=$(echo "$(date +%s.%N) - $start" | bc -l)
+  ok=$(awk -F, 'NR > 1 && $3 == 1' "$work/out_$prefix/cohort.csv" | wc -l)
+  printf "round %d: %d %s: bare runs %.2f s, workflow %.2f s (%d ok): overhead %.3f s per subject\n" \
+    "$round" "$n" "$label" "$bare" "$flow" "$ok" "$(echo "($flow - $bare) / $n" | bc -l)"
+}
 for r in $(seq 1 "$rounds"); do
-  rm -rf "$work/bare" "$work/out" "$work/small_bare" "$work/small_out"
-  start=$(date +%s.%N)
-  for s in $(seq 1 "$small"); do
-    "$cli" run "$work/tiny/t$s" -o "$work/small_bare/t$s" -j 2 -q
-  done
-  bare=$(echo "$(date +%s.%N) - $start" | bc -l)
-  start=$(date +%s.%N)
-  snakemake -s workflow/Snakefile --cores 2 --quiet --config cohort="$work/small.csv" \
-    out="$work/small_out" rvmedial="$cli" threads=2 >/dev/null 2>&1
-  flow=$(echo "$(date +%s.%N) - $start" | bc -l)
-  printf "round %d: %d small subjects x 3 phases: bare runs %.2f s, workflow %.2f s: overhead %.3f s per subject\n" \
-    "$r" "$small" "$bare" "$flow" "$(echo "($flow - $bare) / $small" | bc -l)"
-  start=$(date +%s.%N)
-  for s in $(seq 1 "$subjects"); do
-    "$cli" run "$work/data/s$s" -o "$work/bare/s$s" -j 2 -q
-  done
-  bare=$(echo "$(date +%s.%N) - $start" | bc -l)
-  start=$(date +%s.%N)
-  snakemake -s workflow/Snakefile --cores 2 --quiet --config cohort="$work/cohort.csv" \
-    out="$work/out" rvmedial="$cli" threads=2 >/dev/null 2>&1
-  flow=$(echo "$(date +%s.%N) - $start" | bc -l)
-  ok=$(awk -F, 'NR > 1 && $3 == 1' "$work/out/cohort.csv" | wc -l)
-  printf "round %d: %d subjects x %d phases: bare runs %.1f s, workflow %.1f s (%d ok): overhead %.2f s per subject\n" \
-    "$r" "$subjects" "$phases" "$bare" "$flow" "$ok" "$(echo "($flow - $bare) / $subjects" | bc -l)"
+  compare "$r" "$work/small.csv" "$work/tiny" t "$small" "small subjects x 3 phases"
+  compare "$r" "$work/cohort.csv" "$work/data" s "$subjects" "subjects x $phases phases"
 done

@@ -9,3 +9,6 @@ target_link_libraries(bench_phase_delaunay PRIVATE rvmedial_lib benchmark::bench
 add_executable(bench_pipeline bench_pipeline.cpp)
 target_link_libraries(bench_pipeline PRIVATE rvmedial_lib benchmark::benchmark)
 target_compile_definitions(bench_pipeline PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}")
+add_executable(bench_curvature bench_curvature.cpp)
+target_link_libraries(bench_curvature PRIVATE rvmedial_lib benchmark::benchmark)
+target_compile_definitions(bench_curvature PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}")

@@ -393,15 +393,23 @@ void release(PhaseResult& r) {
 }  // namespace
 
 void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
-                  const std::vector<int>& sheet_ids, const fs::path& dir) {
+                  const std::vector<int>& sheet_ids, const fs::path& dir,
+                  const ReportParams* viewer) {
   const bool same_ids = r.resumed && r.report.contains("tracking") &&
                         r.report["tracking"]["piece_ids"] == piece_ids &&
                         r.report["tracking"]["sheet_ids"] == sheet_ids;
   if (!r.resumed) {
-    io::write_surface(r.surface, dir / "surface.vtp", surface_arrays(r, piece_ids, sheet_ids));
-    io::write_medial(r.scaffold, r.field, &r.partition, dir / "medial.vtp", &piece_ids,
-                     &r.surface.mesh);
+    const io::PolyDataContent surface =
+        io::surface_content(r.surface, surface_arrays(r, piece_ids, sheet_ids));
+    io::write_vtp(surface, dir / "surface.vtp");
+    const io::PolyDataContent medial =
+        io::medial_content(r.scaffold, r.field, &r.partition, &piece_ids, &r.surface.mesh);
+    io::write_vtp(medial, dir / "medial.vtp");
     write_region_image(r, piece_ids, {}, dir);
+    if (viewer)
+      r.viewer = report_detail::viewer_phase(surface, medial,
+                                             io::scaffold_content(r.scaffold, &r.partition),
+                                             viewer->surface_cell_mm, viewer->medial_cell_mm, dir);
   } else if (!same_ids) {
     io::map_vtp_array(dir / "surface.vtp", "piece", "region", piece_ids);
     io::map_vtp_array(dir / "surface.vtp", "sheet", "tracked_sheet", sheet_ids);

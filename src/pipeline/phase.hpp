@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "partition/partition.hpp"
 #include "regions/anatomy.hpp"
 #include "regions/volumes.hpp"
+#include "report/viewer_mesh.hpp"
 #include "scaffold/scaffold.hpp"
 #include "sequence/sequence.hpp"
 #include "surface/surface.hpp"
@@ -105,6 +107,9 @@ struct PhaseResult {
   DelaunayGraph sample_graph;        // of the surface samples, until the region image is labelled
   LabelRuns region_runs;             // the region image by piece, until the tracked ids are known
   std::string region_image;          // its file name in the phase folder
+  // The report viewer's meshes, built from the files' content as they are written (with
+  // finish_phase's `viewer`), so that the report need not read them back.
+  std::optional<report_detail::ViewerPhase> viewer;
 };
 
 // Called with the stage's name as each one starts ("surface", "medial", ...).
@@ -138,8 +143,10 @@ std::vector<int> ids_per_piece(const PhaseResult& r, const std::vector<int>& par
 
 // After tracking (`piece_ids` per piece): surface.vtp (region = tracked piece id), medial.vtp
 // (tracked_piece) and, last, report.json with the tracked ids. Releases the stage data kept in `r`.
+// With `viewer` (of a computed phase): r.viewer, the report's meshes of those files.
 void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
-                  const std::vector<int>& sheet_ids, const std::filesystem::path& dir);
+                  const std::vector<int>& sheet_ids, const std::filesystem::path& dir,
+                  const ReportParams* viewer = nullptr);
 
 // One phase in memory: what `rvmedial run` on this phase alone (one input, so partitioned on
 // its own) writes into its phase folder, as data. The region image and junction markups are

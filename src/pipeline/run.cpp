@@ -125,6 +125,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   tbb::global_control control(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
   const RunParams params = resolved_params(o);
+  const ReportParams report_params;  // the report's defaults, as `rvmedial report` has them
   const fs::path& outdir = o.outdir;
   Inputs inputs;
   std::vector<PhaseResult> results = read_inputs(o, inputs);
@@ -203,8 +204,8 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
     });
     auto finish_ready = [&] {
       for (std::size_t k = 0; k < ready.size(); ++k)
-        finish_phase(results[ready[k]], ids[k].first, ids[k].second,
-                     outdir / results[ready[k]].dir);
+        finish_phase(results[ready[k]], ids[k].first, ids[k].second, outdir / results[ready[k]].dir,
+                     o.report ? &report_params : nullptr);
     };
     // The cycle's closing correspondence beside the last files: nothing else is left to run.
     if (!all_tracked || !closes() || ready.empty()) return finish_ready();
@@ -365,7 +366,14 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   out.untracked = untracked;
   out.threads = threads;
   if (o.report && failed < static_cast<int>(results.size())) {
-    out.report = write_report(outdir, outdir / "report.html");
+    // The phases' viewer meshes were built as their files were written: not read back.
+    std::map<std::string, report_detail::ViewerPhase> built;
+    for (PhaseResult& r : results)
+      if (r.viewer) {
+        built.emplace(r.dir, std::move(*r.viewer));
+        r.viewer.reset();
+      }
+    out.report = report_detail::write_report(outdir, outdir / "report.html", report_params, built);
     out.report_written = true;
   }
   for (const PhaseResult& r : results) {

@@ -119,6 +119,12 @@ std::string script_safe(std::string s) {
 
 ReportFigures write_report(const fs::path& outdir, const fs::path& html,
                            const ReportParams& params) {
+  return report_detail::write_report(outdir, html, params, {});
+}
+
+ReportFigures report_detail::write_report(const fs::path& outdir, const fs::path& html,
+                                          const ReportParams& params,
+                                          const std::map<std::string, ViewerPhase>& built) {
   const auto start = std::chrono::steady_clock::now();
   if (!(params.surface_cell_mm > 0) || !(params.medial_cell_mm > 0))
     throw ParameterError("the report's mesh cells must be > 0 mm");
@@ -139,8 +145,14 @@ ReportFigures write_report(const fs::path& outdir, const fs::path& html,
   tbb::parallel_for(std::size_t{0}, n, std::size_t{1}, [&](std::size_t i) {
     const nlohmann::json& p = phases[i];
     if (!p.value("ok", false)) return;
-    const fs::path dir = outdir / p.at("dir").get<std::string>();
+    const std::string name = p.at("dir").get<std::string>();
+    const fs::path dir = outdir / name;
     if (fs::exists(dir / "report.json")) reports[i] = io::read_json(dir / "report.json");
+    if (const auto it = built.find(name); it != built.end()) {
+      meshes[i] = it->second;
+      have[i] = 1;
+      return;
+    }
     if (!fs::exists(dir / "surface.vtp") || !fs::exists(dir / "medial.vtp") ||
         !fs::exists(dir / "scaffold.vtp"))
       return;

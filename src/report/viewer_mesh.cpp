@@ -6,6 +6,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -51,19 +52,26 @@ std::vector<std::uint16_t> quantise(const std::vector<float>& xyz, const Bounds&
 // Triangles with one value per triangle for each of `arrays`, simplified by vertex clustering
 // on cells of `cell_mm`; each output triangle keeps the values of one input triangle it
 // comes from (vtkQuadricClustering's CopyCellData).
-Part simplify(const RowMatrix3d& points, const std::vector<std::array<int, 3>>& triangles,
+Part simplify(const TriangleMesh& mesh,
               const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
               double cell_mm) {
+  Part out;
+  if (mesh.triangles.rows() == 0) return out;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(points.rows());
-  for (Eigen::Index i = 0; i < points.rows(); ++i)
-    pts->SetPoint(i, points(i, 0), points(i, 1), points(i, 2));
+  pts->SetNumberOfPoints(mesh.vertices.rows());
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
+    pts->SetPoint(i, mesh.vertices(i, 0), mesh.vertices(i, 1), mesh.vertices(i, 2));
+  // The triangles as VTK's offsets and connectivity arrays at once, not a cell at a time.
+  const vtkIdType nt = mesh.triangles.rows();
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(nt + 1);
+  connectivity->SetNumberOfValues(3 * nt);
+  for (vtkIdType t = 0; t <= nt; ++t) offsets->SetValue(t, 3 * t);
+  for (vtkIdType t = 0; t < nt; ++t)
+    for (int c = 0; c < 3; ++c) connectivity->SetValue(3 * t + c, mesh.triangles(t, c));
   vtkNew<vtkCellArray> polys;
-  for (const auto& t : triangles) {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
-    polys->InsertNextCell(3, ids);
-  }
+  polys->SetData(offsets, connectivity);
   vtkNew<vtkPolyData> in;
   in->SetPoints(pts);
   in->SetPolys(polys);
@@ -75,8 +83,6 @@ Part simplify(const RowMatrix3d& points, const std::vector<std::array<int, 3>>& 
       a->SetValue(static_cast<vtkIdType>(k), static_cast<float>(values[k]));
     in->GetCellData()->AddArray(a);
   }
-  Part out;
-  if (triangles.empty()) return out;
   double b[6];
   in->GetBounds(b);
   vtkNew<vtkQuadricClustering> cluster;
@@ -128,101 +134,150 @@ void check_cells(const io::VtpData& d, const std::filesystem::path& file) {
                            " of " + std::to_string(n) + " (a damaged file? run again)");
 }
 
-std::size_t cell_count(const io::VtpData& d) {
-  return d.verts.size() + d.lines.size() + d.polys.size() + d.strips.size();
-}
-
-// The polygons of a .vtp as triangles (fans), and which cell each came from.
-std::vector<std::array<int, 3>> fan_triangles(const io::VtpData& d,
-                                              std::vector<std::size_t>* cell) {
-  std::vector<std::array<int, 3>> out;
-  const std::size_t first = d.verts.size() + d.lines.size();
-  for (std::size_t p = 0; p < d.polys.size(); ++p)
-    for (std::size_t k = 2; k < d.polys[p].size(); ++k) {
-      out.push_back({d.polys[p][0], d.polys[p][k - 1], d.polys[p][k]});
-      if (cell) cell->push_back(first + p);
+// A .vtp file as the content the writers made of it: polygons as triangle fans, a vertex
+// cell of several points as one per point; each cell array's value goes to every cell made
+// of the file's cell. (rvmedial writes triangles and single vertices: then nothing changes.)
+io::PolyDataContent as_content(io::VtpData&& d) {
+  io::PolyDataContent c;
+  std::vector<std::size_t> from;  // per content cell: the file's cell
+  std::size_t cell = 0;
+  for (const auto& v : d.verts) {
+    for (int p : v) {
+      c.verts.push_back(p);
+      from.push_back(cell);
     }
-  return out;
+    ++cell;
+  }
+  for (auto& l : d.lines) {
+    c.lines.push_back(std::move(l));
+    from.push_back(cell++);
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (const auto& p : d.polys) {
+    for (std::size_t k = 2; k < p.size(); ++k) {
+      triangles.push_back({p[0], p[k - 1], p[k]});
+      from.push_back(cell);
+    }
+    ++cell;
+  }
+  c.mesh.vertices = std::move(d.points);
+  c.mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      c.mesh.triangles(static_cast<Eigen::Index>(t), k) = triangles[t][static_cast<std::size_t>(k)];
+  for (auto& [name, a] : d.point_data)
+    c.point_data.push_back({name, std::move(a.values), a.components});
+  for (const auto& [name, a] : d.cell_data) {
+    io::NamedArray out{name, {}, a.components};
+    const auto n = static_cast<std::size_t>(a.components);
+    if (a.values.size() == n * cell + n * d.strips.size()) {
+      out.values.reserve(n * from.size());
+      for (std::size_t f : from)
+        out.values.insert(out.values.end(), a.values.begin() + static_cast<std::ptrdiff_t>(n * f),
+                          a.values.begin() + static_cast<std::ptrdiff_t>(n * (f + 1)));
+    } else {
+      out.values = a.values;  // the wrong size: array_of says so
+    }
+    c.cell_data.push_back(std::move(out));
+  }
+  return c;
 }
 
 // One value per point or cell (`count` of them) of the array `name`.
-const std::vector<double>& array_of(const std::map<std::string, io::VtpData::Array>& arrays,
+const std::vector<double>& array_of(const std::vector<io::NamedArray>& arrays,
                                     const std::string& name, std::size_t count,
                                     const std::filesystem::path& file) {
-  const auto it = arrays.find(name);
+  const auto it = std::find_if(arrays.begin(), arrays.end(),
+                               [&](const io::NamedArray& a) { return a.name == name; });
   if (it == arrays.end())
     throw InputError(file.string() + ": has no array '" + name +
                      "' (not written by this version of rvmedial? run it again)");
-  if (it->second.components != 1 || it->second.values.size() != count)
+  if (it->components != 1 || it->values.size() != count)
     throw InputError(file.string() + ": its array '" + name + "' has " +
-                     std::to_string(it->second.values.size()) + " values for " +
-                     std::to_string(count) + " (a damaged file? run again)");
-  return it->second.values;
+                     std::to_string(it->values.size()) + " values for " + std::to_string(count) +
+                     " (a damaged file? run again)");
+  return it->values;
+}
+
+std::size_t cell_count(const io::PolyDataContent& c) {
+  return c.verts.size() + c.lines.size() + static_cast<std::size_t>(c.mesh.triangles.rows());
 }
 
 }  // namespace
 
 ViewerPhase viewer_phase(const std::filesystem::path& dir, double surface_cell_mm,
                          double medial_cell_mm) {
+  auto read = [&](const char* name) {
+    const std::filesystem::path file = dir / name;
+    io::VtpData d = io::read_vtp(file);
+    check_cells(d, file);
+    return as_content(std::move(d));
+  };
+  return viewer_phase(read("surface.vtp"), read("medial.vtp"), read("scaffold.vtp"),
+                      surface_cell_mm, medial_cell_mm, dir);
+}
+
+ViewerPhase viewer_phase(const io::PolyDataContent& surface, const io::PolyDataContent& medial,
+                         const io::PolyDataContent& scaffold, double surface_cell_mm,
+                         double medial_cell_mm, const std::filesystem::path& dir) {
   ViewerPhase out;
   {
-    const std::filesystem::path file = dir / "surface.vtp";
-    const io::VtpData d = io::read_vtp(file);
-    check_cells(d, file);
-    const std::vector<double>& region =
-        array_of(d.point_data, "region", static_cast<std::size_t>(d.points.rows()), file);
-    const auto triangles = fan_triangles(d, nullptr);
+    const RowMatrix3d& points = surface.mesh.vertices;
+    const RowMatrix3i& triangles = surface.mesh.triangles;
+    const std::vector<double>& region = array_of(
+        surface.point_data, "region", static_cast<std::size_t>(points.rows()), dir / "surface.vtp");
     // A triangle's region: the one most of its corners have (the first corner's on a tie).
-    std::vector<double> value(triangles.size());
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
-      const double a = region[static_cast<std::size_t>(triangles[t][0])],
-                   b = region[static_cast<std::size_t>(triangles[t][1])],
-                   c = region[static_cast<std::size_t>(triangles[t][2])];
-      value[t] = (b == c && a != b) ? b : a;
+    std::vector<double> value(static_cast<std::size_t>(triangles.rows()));
+    for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
+      const double a = region[static_cast<std::size_t>(triangles(t, 0))],
+                   b = region[static_cast<std::size_t>(triangles(t, 1))],
+                   c = region[static_cast<std::size_t>(triangles(t, 2))];
+      value[static_cast<std::size_t>(t)] = (b == c && a != b) ? b : a;
     }
-    out.surface = simplify(d.points, triangles, {{"region", value}}, surface_cell_mm);
-    for (int k = 0; k < 3; ++k) {
-      out.bounds[static_cast<std::size_t>(k)] = d.points.col(k).minCoeff();
-      out.bounds[static_cast<std::size_t>(k) + 3] = d.points.col(k).maxCoeff();
-    }
+    out.surface = simplify(surface.mesh, {{"region", value}}, surface_cell_mm);
+    if (points.rows() > 0)
+      for (int k = 0; k < 3; ++k) {
+        out.bounds[static_cast<std::size_t>(k)] = points.col(k).minCoeff();
+        out.bounds[static_cast<std::size_t>(k) + 3] = points.col(k).maxCoeff();
+      }
   }
   {
     const std::filesystem::path file = dir / "medial.vtp";
-    const io::VtpData d = io::read_vtp(file);
-    check_cells(d, file);
-    std::vector<std::size_t> cell;
-    const auto triangles = fan_triangles(d, &cell);
-    const auto points = static_cast<std::size_t>(d.points.rows());
-    const std::vector<double>& radius = array_of(d.point_data, "radius", points, file);
+    const RowMatrix3i& triangles = medial.mesh.triangles;
+    const auto points = static_cast<std::size_t>(medial.mesh.vertices.rows());
+    const std::vector<double>& radius = array_of(medial.point_data, "radius", points, file);
     const std::vector<double>& curvature =
-        array_of(d.point_data, "gaussian_curvature", points, file);
-    const std::vector<double>& piece = array_of(d.cell_data, "tracked_piece", cell_count(d), file);
-    std::vector<double> r(triangles.size()), k(triangles.size()), id(triangles.size());
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
+        array_of(medial.point_data, "gaussian_curvature", points, file);
+    const std::vector<double>& piece =
+        array_of(medial.cell_data, "tracked_piece", cell_count(medial), file);
+    const std::size_t first = medial.verts.size() + medial.lines.size();
+    const auto nt = static_cast<std::size_t>(triangles.rows());
+    std::vector<double> r(nt), k(nt), id(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
       for (int c = 0; c < 3; ++c) {
-        r[t] += radius[static_cast<std::size_t>(triangles[t][static_cast<std::size_t>(c)])] / 3;
-        k[t] += curvature[static_cast<std::size_t>(triangles[t][static_cast<std::size_t>(c)])] / 3;
+        const auto v = static_cast<std::size_t>(triangles(static_cast<Eigen::Index>(t), c));
+        r[t] += radius[v] / 3;
+        k[t] += curvature[v] / 3;
       }
-      id[t] = piece[cell[t]];
+      id[t] = piece[first + t];
     }
-    out.medial = simplify(d.points, triangles, {{"piece", id}, {"radius", r}, {"curvature", k}},
-                          medial_cell_mm);
+    out.medial =
+        simplify(medial.mesh, {{"piece", id}, {"radius", r}, {"curvature", k}}, medial_cell_mm);
   }
   {
-    const std::filesystem::path file = dir / "scaffold.vtp";
-    const io::VtpData d = io::read_vtp(file);
-    check_cells(d, file);
-    const std::vector<double>& kind = array_of(d.cell_data, "kind", cell_count(d), file);
-    for (std::size_t v = 0; v < d.verts.size(); ++v)
-      for (int p : d.verts[v]) {
-        for (int k = 0; k < 3; ++k) out.points.push_back(static_cast<float>(d.points(p, k)));
-        out.point_kind.push_back(static_cast<std::uint8_t>(kind[v]));
-      }
-    for (std::size_t l = 0; l < d.lines.size(); ++l)
-      for (std::size_t s = 1; s < d.lines[l].size(); ++s) {
-        for (int e : {d.lines[l][s - 1], d.lines[l][s]})
-          for (int k = 0; k < 3; ++k) out.segments.push_back(static_cast<float>(d.points(e, k)));
-        out.segment_kind.push_back(static_cast<std::uint8_t>(kind[d.verts.size() + l]));
+    const RowMatrix3d& points = scaffold.mesh.vertices;
+    const std::vector<double>& kind =
+        array_of(scaffold.cell_data, "kind", cell_count(scaffold), dir / "scaffold.vtp");
+    for (std::size_t v = 0; v < scaffold.verts.size(); ++v) {
+      for (int k = 0; k < 3; ++k)
+        out.points.push_back(static_cast<float>(points(scaffold.verts[v], k)));
+      out.point_kind.push_back(static_cast<std::uint8_t>(kind[v]));
+    }
+    for (std::size_t l = 0; l < scaffold.lines.size(); ++l)
+      for (std::size_t s = 1; s < scaffold.lines[l].size(); ++s) {
+        for (int e : {scaffold.lines[l][s - 1], scaffold.lines[l][s]})
+          for (int k = 0; k < 3; ++k) out.segments.push_back(static_cast<float>(points(e, k)));
+        out.segment_kind.push_back(static_cast<std::uint8_t>(kind[scaffold.verts.size() + l]));
       }
   }
   return out;

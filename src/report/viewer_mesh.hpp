@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "io/mesh_io.hpp"
+#include "report/report.hpp"
 
 namespace rvmedial::report_detail {
 
@@ -35,6 +37,20 @@ struct ViewerPhase {
 // the file when one is unreadable or lacks an array.
 ViewerPhase viewer_phase(const std::filesystem::path& dir, double surface_cell_mm,
                          double medial_cell_mm);
+
+// The same from the files' content as the writers make it (io/outputs.hpp): what a run
+// builds in memory as it writes a phase, so that its report need not read the files back.
+// surface: point data region; medial: point data radius and gaussian_curvature, cell data
+// tracked_piece; scaffold: cell data kind. Errors name the files in `dir` they stand for.
+ViewerPhase viewer_phase(const io::PolyDataContent& surface, const io::PolyDataContent& medial,
+                         const io::PolyDataContent& scaffold, double surface_cell_mm,
+                         double medial_cell_mm, const std::filesystem::path& dir);
+
+// write_report (report.hpp) with some phases' meshes built already, by phase folder name
+// (summary.json's "dir"); the other phases' are read from their files.
+ReportFigures write_report(const std::filesystem::path& outdir, const std::filesystem::path& html,
+                           const ReportParams& params,
+                           const std::map<std::string, ViewerPhase>& built);
 
 // As the page's script decodes it (web/src/decode.js): positions quantised to 16 bits over
 // `bounds`, triangles 16 or 32 bits, ids int32, scalars float32, each base64.

@@ -38,6 +38,7 @@ rvmedial_test(test_surfacemap surfacemap/test_surfacemap.cpp)
 rvmedial_test(test_regions regions/test_volumes.cpp regions/test_function.cpp regions/test_anatomy.cpp)
 rvmedial_test(test_sequence sequence/test_track.cpp sequence/test_nearest_grid.cpp)
 rvmedial_test(test_report report/test_report.cpp)
+rvmedial_test(test_pipeline pipeline/test_run.cpp)
 add_dependencies(test_report rvmedial)
 target_link_libraries(test_report PRIVATE ZLIB::ZLIB)
 
@@ -76,9 +77,10 @@ if(RVMEDIAL_PYTHON)
     "RVMEDIAL_EXAMPLE_DIR=${RVMEDIAL_EXAMPLE_DIR}"
     "RVMEDIAL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "RVMEDIAL_BUILD_DIR=${CMAKE_BINARY_DIR}")
+  # faulthandler_timeout: a test that hangs prints every thread's stack before CTest kills it.
   foreach(suite module heart install)
     add_test(NAME python.${suite}
-      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -o faulthandler_timeout=300
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
     set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${RVMEDIAL_PYTEST_ENV}"
                          TIMEOUT 900)

@@ -37,6 +37,13 @@ class InternalError : public Error {
   using Error::Error;
 };
 
+// The caller stopped the computation (Ctrl-C in Python, a progress callback that raised): it
+// ends the whole call, not one phase; the files written so far stay (each one whole).
+class Cancelled : public Error {
+ public:
+  using Error::Error;
+};
+
 // Re-raises `e` with `context` (usually the input file) in front of its message, keeping
 // its type, so that stage errors, which do not know file names, still name the file.
 [[noreturn]] inline void rethrow_with_context(const Error& e, const std::string& context) {
@@ -45,6 +52,7 @@ class InternalError : public Error {
   if (dynamic_cast<const ParameterError*>(&e)) throw ParameterError(msg);
   if (dynamic_cast<const OutputError*>(&e)) throw OutputError(msg);
   if (dynamic_cast<const InternalError*>(&e)) throw InternalError(msg);
+  if (dynamic_cast<const Cancelled*>(&e)) throw Cancelled(msg);
   throw Error(msg);
 }
 

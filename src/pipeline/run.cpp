@@ -114,7 +114,32 @@ RunParams resolved_params(const RunRequest& request) {
 
 RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   Stopwatch total;
+  // No exception may leave a parallel loop over the phases: TBB would cancel the other
+  // phases' tasks, and their stages' own parallel loops would return with work skipped (a
+  // phase then went on with half-filled arrays: a segfault, seen when Python's Ctrl-C
+  // stopped a run). The first exception that ends the run (an unusable output folder, the
+  // caller's Cancelled, a fault while tracking) is kept: phases not begun are skipped, those
+  // begun stop at their next stage, and it is rethrown once the loop is over.
+  std::mutex stop_mutex;
+  std::exception_ptr stop;
+  std::atomic<bool> stopped{false};
+  auto each_phase = [&](auto body) {
+    return [&, body](std::size_t) {
+      if (stopped) return;
+      try {
+        body();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(stop_mutex);
+        if (!stop) stop = std::current_exception();
+        stopped = true;
+      }
+    };
+  };
+  auto stop_if_stopped = [&] {
+    if (stop) std::rethrow_exception(stop);
+  };
   auto stage = [&](int phase, const char* name) {
+    if (stopped) throw Cancelled("stopped");  // another phase ended the run
     if (observer.stage) observer.stage(phase, name);
   };
   auto warn = [&](const std::string& text) {
@@ -222,6 +247,8 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       stage();
     } catch (const OutputError&) {
       throw;  // the output folder is unusable: nothing else can succeed either
+    } catch (const Cancelled&) {
+      throw;  // the caller stopped the run (an observer threw it)
     } catch (const ParameterError& e) {
       r.error = e.what();
       r.parameter_error = true;
@@ -284,7 +311,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       results = std::move(loaded);
       cycle_json = results.front().report["partition"].value("cycle", nlohmann::json());
     } else {
-      tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t) {
+      auto prepare_next = [&] {
         const std::size_t i = next++;
         PhaseResult& r = results[i];
         clocks[i] = Stopwatch();
@@ -296,7 +323,9 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
                 [&](const char* name) { stage(r.index, name); }, r);
           });
         earlier_seconds[i] = clocks[i].seconds();
-      });
+      };
+      tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, each_phase(prepare_next));
+      stop_if_stopped();
       next = 0;
       for (PhaseResult& r : results)
         if (r.error.empty()) stage(r.index, "partition");
@@ -311,7 +340,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       });
     }
   }
-  tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, [&](std::size_t) {
+  auto finish_next = [&] {
     const std::size_t i = next++;
     PhaseResult& r = results[i];
     if (!cycle) {
@@ -333,7 +362,9 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
     }
     if (observer.done) observer.done(r, earlier_seconds[i] + clocks[i].seconds());
     track_ready(i);
-  });
+  };
+  tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, each_phase(finish_next));
+  stop_if_stopped();
   {
     Stopwatch clock;
     const bool closes_cycle = closes();

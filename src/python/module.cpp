@@ -142,11 +142,13 @@ py::dict run(const std::vector<std::string>& inputs, const fs::path& outdir,
   request.outdir = outdir;
   Progress progress(std::move(callback));
   pipeline::RunObserver observer;
+  // Every stage's start posts (or only checks, without a callback): where an interruption
+  // stops the run.
+  observer.stage = [&](int phase, const char* stage) {
+    progress.post({"stage", {{"phase", phase}, {"stage", std::string(stage)}}});
+  };
   if (progress.active()) {
     observer.start = [&](int phases) { progress.post({"start", {{"phases", phases}}}); };
-    observer.stage = [&](int phase, const char* stage) {
-      progress.post({"stage", {{"phase", phase}, {"stage", std::string(stage)}}});
-    };
     observer.done = [&](const pipeline::PhaseResult& r, double seconds) {
       ProgressEvent::Value error;
       if (!r.error.empty()) error = r.error;

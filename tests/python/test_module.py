@@ -4,6 +4,7 @@ right exceptions naming the file; the GIL is released; the stubs list every para
 
 from __future__ import annotations
 
+import _thread
 import os
 import sys
 import threading
@@ -166,16 +167,16 @@ def test_the_gil_is_released_while_a_phase_runs(phantom, computed):
     def work(key):
         results[key] = rvmedial.run_phase(phantom.labels, **phantom.kwargs())
 
-    # While a phase computes, this thread keeps running Python: with the GIL held for the
-    # call it could not step (a few steps at most, around the call's ends).
+    # While a phase computes, this thread keeps running Python: spinning, it takes tens of
+    # thousands of steps; with the GIL held for the call it could take only a few, around the
+    # call's ends. (Counting 1 ms sleeps instead depended on the machine's speed and load.)
     worker = threading.Thread(target=work, args=("alone",))
     steps = 0
     worker.start()
     while worker.is_alive():
         steps += 1
-        time.sleep(0.001)
     worker.join()
-    assert steps > 50, f"only {steps} steps of Python ran beside the phase"
+    assert steps > 2000, f"only {steps} steps of Python ran beside the phase"
     # Two phases at once, in two threads: each as the one computed alone.
     threads = [threading.Thread(target=work, args=(k,)) for k in ("a", "b")]
     for t in threads:
@@ -204,6 +205,58 @@ def test_progress_is_reported_and_its_errors_raised(phantom):
 
     with pytest.raises(KeyError, match="stop"):
         rvmedial.run_phase(phantom.labels, progress=fail, **phantom.kwargs())
+
+
+def twelve_phases(tmp_path):
+    inputs = []
+    for k in range(12):
+        path = tmp_path / f"in/phase_{k:02d}.mha"
+        path.parent.mkdir(exist_ok=True)
+        Phantom(axes=(20.0 - 0.4 * k, 12.0, 8.0)).write_mha(path)
+        inputs.append(path)
+    return inputs
+
+
+def finished_phases(folder):
+    return sum((d / "report.json").exists() for d in folder.glob("phase_*"))
+
+
+def test_ctrl_c_stops_a_run_and_the_module_goes_on(tmp_path):
+    # Ctrl-C, simulated as soon as the first of 12 phases is written (each phase on its own,
+    # so that phase 0 is finished first): the call raises KeyboardInterrupt at the next stage
+    # a phase starts, the phases not begun are never computed, and no summary is written.
+    inputs = twelve_phases(tmp_path)
+    out = tmp_path / "stopped"
+
+    def interrupt_after_the_first_phase():
+        while finished_phases(out) == 0:
+            time.sleep(0.002)
+        _thread.interrupt_main()
+
+    watcher = threading.Thread(target=interrupt_after_the_first_phase, daemon=True)
+    watcher.start()
+    with pytest.raises(KeyboardInterrupt):
+        rvmedial.run(inputs, out, threads=2, partition="per-phase", report=False)
+    watcher.join()
+    assert not (out / "summary.json").exists()
+    assert 1 <= finished_phases(out) < 6, finished_phases(out)
+    # The module goes on: the next call runs to its end.
+    run = rvmedial.run(inputs[:2], tmp_path / "after", threads=2, report=False)
+    assert run.outcome["failed"] == 0 and (tmp_path / "after" / "summary.json").exists()
+
+
+def test_a_callback_that_raises_stops_the_run(tmp_path):
+    inputs = twelve_phases(tmp_path)
+    out = tmp_path / "stopped"
+
+    def stop(event):
+        if event["event"] == "done":
+            raise ValueError("enough")
+
+    with pytest.raises(ValueError, match="enough"):
+        rvmedial.run(inputs, out, threads=2, partition="per-phase", report=False, progress=stop)
+    assert not (out / "summary.json").exists()
+    assert finished_phases(out) < 6, finished_phases(out)
 
 
 def test_a_cycle_as_the_cli_writes_it(tmp_path):

@@ -92,7 +92,8 @@ def run_phase(labels, spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), direction
     name: the source named in the report and in error messages.
     threads: 0 for all cores; the result does not depend on it.
     progress: optional callable, called on the calling thread with {"event": "stage",
-      "phase": 0, "stage": name} as each stage starts.
+      "phase": 0, "stage": name} as each stage starts. An exception it raises, or Ctrl-C,
+      stops the computation at the next stage and is raised by the call.
     **params: the options of ``rvmedial run`` (see ``rvmedial.parameters()``).
 
     Returns a PhaseResult equal to what ``rvmedial run`` writes for this phase alone.
@@ -128,7 +129,9 @@ def run(inputs, output_dir=None, threads=0, *, progress=None, **params) -> Run:
     threads: 0 for all cores. progress: optional callable, called on the calling thread, in
       order, while the library computes on its own threads, with {"event": "start", "phases":
       n}, {"event": "stage", "phase": i, "stage": name}, {"event": "done", "phase": i,
-      "seconds": s, "error": None or text} and {"event": "warning", "message": text}.
+      "seconds": s, "error": None or text} and {"event": "warning", "message": text}. An
+      exception it raises, or Ctrl-C, stops the run at the next stage a phase starts (the
+      files written so far stay, without summary.json) and is raised by the call.
     A phase that fails is one failed phase (Run.errors); bad parameters raise ParameterError.
     """
     if isinstance(inputs, (str, bytes, os.PathLike)):

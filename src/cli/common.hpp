@@ -20,7 +20,6 @@
 namespace rvmedial::cli {
 
 using io::read_targets;
-using io::write_medial;
 using io::write_scaffold;
 using io::write_surface;
 using pipeline::surface_of;

@@ -109,12 +109,6 @@ PolyDataContent medial_content(const Scaffold& s, const CurvatureField& field,
   return content;
 }
 
-void write_medial(const Scaffold& s, const CurvatureField& field, const Partition* partition,
-                  const std::filesystem::path& path, const std::vector<int>* tracked,
-                  const TriangleMesh* samples) {
-  io::write_vtp(medial_content(s, field, partition, tracked, samples), path);
-}
-
 PolyDataContent scaffold_content(const Scaffold& s, const Partition* partition) {
   const RowMatrix3d& at = s.complex.vertices;
   io::PolyDataContent content;

@@ -38,9 +38,6 @@ PolyDataContent medial_content(const Scaffold& s, const CurvatureField& c,
                                const Partition* partition,
                                const std::vector<int>* tracked = nullptr,
                                const TriangleMesh* samples = nullptr);
-void write_medial(const Scaffold& s, const CurvatureField& c, const Partition* partition,
-                  const std::filesystem::path& path, const std::vector<int>* tracked = nullptr,
-                  const TriangleMesh* samples = nullptr);
 
 // scaffold.vtp: the junction points as vertex cells (kind 3 A1A3 or 4 A1^4, point id), then
 // the rim and seam curves as polylines (kind 1 rim or 2 seam, curve id), over the medial-axis

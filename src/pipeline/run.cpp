@@ -404,7 +404,8 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
         built.emplace(r.dir, std::move(*r.viewer));
         r.viewer.reset();
       }
-    out.report = report_detail::write_report(outdir, outdir / "report.html", report_params, built);
+    out.report = report_detail::write_report(outdir, outdir / "report.html", report_params,
+                                             std::move(built));
     out.report_written = true;
   }
   for (const PhaseResult& r : results) {

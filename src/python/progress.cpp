@@ -1,11 +1,11 @@
 // Progress: the event queue between the library's threads and the caller's (progress.hpp).
 #include "python/progress.hpp"
 
-#include "core/error.hpp"
-
 #include <chrono>
 #include <exception>
 #include <thread>
+
+#include "core/error.hpp"
 
 namespace py = pybind11;
 

@@ -27,7 +27,8 @@ struct ProgressEvent {
 // A progress callback, called on the thread that made the call, in the order of the events;
 // and Ctrl-C. The library posts events from its worker threads into a queue (no Python
 // there); `run` computes on a thread of its own while the caller's thread, with the GIL
-// released between events, hands them to the callback and (on the main thread) checks for signals every 20 ms.
+// released between events, hands them to the callback and (on the main thread) checks for
+// signals every 20 ms.
 // Python code so never runs on a library thread: a callback from a thread that Python did not
 // start would need a thread state of its own for each event, and the module's first design
 // that did so crashed once in several hundred runs (a segfault in CI while four heart phases

@@ -124,7 +124,7 @@ ReportFigures write_report(const fs::path& outdir, const fs::path& html,
 
 ReportFigures report_detail::write_report(const fs::path& outdir, const fs::path& html,
                                           const ReportParams& params,
-                                          const std::map<std::string, ViewerPhase>& built) {
+                                          std::map<std::string, ViewerPhase> built) {
   const auto start = std::chrono::steady_clock::now();
   if (!(params.surface_cell_mm > 0) || !(params.medial_cell_mm > 0))
     throw ParameterError("the report's mesh cells must be > 0 mm");
@@ -149,7 +149,7 @@ ReportFigures report_detail::write_report(const fs::path& outdir, const fs::path
     const fs::path dir = outdir / name;
     if (fs::exists(dir / "report.json")) reports[i] = io::read_json(dir / "report.json");
     if (const auto it = built.find(name); it != built.end()) {
-      meshes[i] = it->second;
+      meshes[i] = std::move(it->second);  // each task its own element: no race
       have[i] = 1;
       return;
     }

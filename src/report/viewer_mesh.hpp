@@ -49,8 +49,7 @@ ViewerPhase viewer_phase(const io::PolyDataContent& surface, const io::PolyDataC
 // write_report (report.hpp) with some phases' meshes built already, by phase folder name
 // (summary.json's "dir"); the other phases' are read from their files.
 ReportFigures write_report(const std::filesystem::path& outdir, const std::filesystem::path& html,
-                           const ReportParams& params,
-                           const std::map<std::string, ViewerPhase>& built);
+                           const ReportParams& params, std::map<std::string, ViewerPhase> built);
 
 // As the page's script decodes it (web/src/decode.js): positions quantised to 16 bits over
 // `bounds`, triangles 16 or 32 bits, ids int32, scalars float32, each base64.

@@ -61,6 +61,7 @@ add_library(rvmedial_lib STATIC
   pipeline/series.cpp
   pipeline/series_regions.cpp
   pipeline/cycle.cpp
+  pipeline/cycle_flow.cpp
   pipeline/run.cpp
   pipeline/options.cpp
   report/report.cpp

@@ -38,7 +38,7 @@ rvmedial_test(test_surfacemap surfacemap/test_surfacemap.cpp)
 rvmedial_test(test_regions regions/test_volumes.cpp regions/test_function.cpp regions/test_anatomy.cpp)
 rvmedial_test(test_sequence sequence/test_track.cpp sequence/test_nearest_grid.cpp)
 rvmedial_test(test_report report/test_report.cpp)
-rvmedial_test(test_pipeline pipeline/test_run.cpp)
+rvmedial_test(test_pipeline pipeline/test_run.cpp pipeline/test_ready_queue.cpp)
 add_dependencies(test_report rvmedial)
 target_link_libraries(test_report PRIVATE ZLIB::ZLIB)
 

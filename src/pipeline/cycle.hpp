@@ -1,9 +1,7 @@
-// The partition of `rvmedial run` for a whole cycle (sequence/cycle_partition.hpp) over the
-// phases prepared up to their curvature: picks the reference, partitions, and says what
-// persists. A library call: the CLI makes it between the phases' two halves.
+// The partition of `rvmedial run` for a whole cycle (sequence/cycle_partition.hpp): which
+// phase is the reference, and what persists. run() walks the phases itself (each as soon as
+// it and the phase before it on its way are ready); these are the decisions it makes.
 #pragma once
-#include <exception>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -11,13 +9,15 @@
 
 namespace rvmedial::pipeline {
 
-// Partitions every phase of `results` without an error (each prepared by prepare_phase) as
-// one cycle: the reference is the phase of largest volume (end-diastole; ties: the first).
-// Sets each such phase's partition and `cycle`; a phase whose partition failed goes to `fail`
-// with its exception (the reference's failure is every phase's). Returns the cycle's figures
-// for summary.json (`reference_phase`, `parts`, `parts_in_every_phase`), null if none.
-nlohmann::json partition_as_cycle(
-    std::vector<PhaseResult>& results, const RunParams& params,
-    const std::function<void(PhaseResult&, std::exception_ptr)>& fail);
+// The reference of a cycle partition among the phases of `results` marked `eligible` (their
+// surface made): the largest volume (end-diastole; ties: the first). -1 if none.
+int cycle_reference(const std::vector<PhaseResult>& results, const std::vector<char>& eligible);
+
+// Once every phase is partitioned: the cycle's figures for summary.json and each partitioned
+// phase's `cycle`: `reference_phase` (its index), `parts` (the reference's pieces) and
+// `parts_in_every_phase`, from `piece_parts`: per phase whose cycle partition succeeded, the
+// part of each of its pieces.
+nlohmann::json cycle_figures(int reference_phase, int parts,
+                             const std::vector<std::vector<int>>& piece_parts);
 
 }  // namespace rvmedial::pipeline

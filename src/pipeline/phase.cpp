@@ -157,9 +157,9 @@ nlohmann::json parameters_json(const RunParams& p, int phase_index) {
           {"manual_targets", targets}};
 }
 
-void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
+void surface_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
                    const StageCallback& on_stage, PhaseResult& out) {
-  const std::string& source = phase.source;
+  if (out.source.empty()) out.source = phase.source;  // medial_phase names it in its errors
   PreparedFigures& f = out.prepared;
   f.kind = phase.data.index() == 0 ? "labels" : "mesh";
   f.read_seconds = read_seconds;
@@ -170,6 +170,11 @@ void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   phase.data = TriangleMesh{};  // the input is no longer needed; free it early
   out.notes = out.surface.notes;
   f.t_surface = clock.seconds();
+}
+
+void medial_phase(const RunParams& params, const StageCallback& on_stage, PhaseResult& out) {
+  const std::string& source = out.source;
+  PreparedFigures& f = out.prepared;
   const TriangleMesh& mesh = out.surface.mesh;
   on_stage("medial");
   Stopwatch medial_clock;
@@ -188,6 +193,12 @@ void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_s
   ma = {};
   on_stage("curvature");
   out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
+}
+
+void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
+                   const StageCallback& on_stage, PhaseResult& out) {
+  surface_phase(std::move(phase), params, read_seconds, on_stage, out);
+  medial_phase(params, on_stage, out);
 }
 
 void process_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
@@ -392,9 +403,9 @@ void release(PhaseResult& r) {
 
 }  // namespace
 
-void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
-                  const std::vector<int>& sheet_ids, const fs::path& dir,
-                  const ReportParams* viewer) {
+void write_phase_files(PhaseResult& r, const std::vector<int>& piece_ids,
+                       const std::vector<int>& sheet_ids, const fs::path& dir,
+                       const ReportParams* viewer) {
   const bool same_ids = r.resumed && r.report.contains("tracking") &&
                         r.report["tracking"]["piece_ids"] == piece_ids &&
                         r.report["tracking"]["sheet_ids"] == sheet_ids;
@@ -421,8 +432,18 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                        dir);
   }
   add_tracking(r, piece_ids, sheet_ids);
-  io::write_json(r.report, dir / "report.json");
   release(r);
+}
+
+void write_phase_report(const PhaseResult& r, const fs::path& dir) {
+  io::write_json(r.report, dir / "report.json");
+}
+
+void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
+                  const std::vector<int>& sheet_ids, const fs::path& dir,
+                  const ReportParams* viewer) {
+  write_phase_files(r, piece_ids, sheet_ids, dir, viewer);
+  write_phase_report(r, dir);
 }
 
 PhaseOutputs run_phase(io::PhaseData&& phase, const RunParams& params,

@@ -116,7 +116,11 @@ struct PhaseResult {
 using StageCallback = std::function<void(const char* stage)>;
 
 // The stages before the partition: surface, Voronoi and medial axis, scaffold, curvature.
-// Throws Error (with the phase's source in the message) on failure.
+// Throws Error (with the phase's source in the message) on failure. In two halves: the
+// surface, and the rest (on the surface in `out`).
+void surface_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
+                   const StageCallback& on_stage, PhaseResult& out);
+void medial_phase(const RunParams& params, const StageCallback& on_stage, PhaseResult& out);
 void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
                    const StageCallback& on_stage, PhaseResult& out);
 
@@ -147,6 +151,12 @@ std::vector<int> ids_per_piece(const PhaseResult& r, const std::vector<int>& par
 void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                   const std::vector<int>& sheet_ids, const std::filesystem::path& dir,
                   const ReportParams* viewer = nullptr);
+// finish_phase in two halves: every file but report.json (the tracked ids added to r.report;
+// the stage data released), and report.json, which a run may still add to in between.
+void write_phase_files(PhaseResult& r, const std::vector<int>& piece_ids,
+                       const std::vector<int>& sheet_ids, const std::filesystem::path& dir,
+                       const ReportParams* viewer = nullptr);
+void write_phase_report(const PhaseResult& r, const std::filesystem::path& dir);
 
 // One phase in memory: what `rvmedial run` on this phase alone (one input, so partitioned on
 // its own) writes into its phase folder, as data. The region image and junction markups are

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 
 #include "core/error.hpp"
@@ -18,6 +19,7 @@
 #include "io/mesh_io.hpp"
 #include "io/outputs.hpp"
 #include "pipeline/cycle.hpp"
+#include "pipeline/cycle_flow.hpp"
 
 namespace rvmedial::pipeline {
 
@@ -123,15 +125,18 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   std::mutex stop_mutex;
   std::exception_ptr stop;
   std::atomic<bool> stopped{false};
+  auto record_stop = [&](std::exception_ptr e) {
+    std::lock_guard<std::mutex> lock(stop_mutex);
+    if (!stop) stop = e;
+    stopped = true;
+  };
   auto each_phase = [&](auto body) {
     return [&, body](std::size_t) {
       if (stopped) return;
       try {
         body();
       } catch (...) {
-        std::lock_guard<std::mutex> lock(stop_mutex);
-        if (!stop) stop = std::current_exception();
-        stopped = true;
+        record_stop(std::current_exception());
       }
     };
   };
@@ -189,6 +194,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   std::mutex frontier_mutex;
   std::size_t frontier = 0;  // phases before it are tracked
   std::vector<char> done(results.size(), 0);
+  std::vector<std::pair<std::vector<int>, std::vector<int>>> ids(results.size());  // tracked
   std::atomic<std::size_t> next{0};
   double t_track = 0;
   // Pieces and sheets label the same samples: one correspondence per pair of phases serves
@@ -198,10 +204,10 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   SampleMatches closing;
   bool closed = false;  // `closing` is computed
   double t_closing = 0;
-  auto track_ready = [&](std::size_t i) {
+  // Tracks every phase up to the first not done yet (in phase order, `i` now done): returns
+  // those tracked by this call without an error, whose last files can be written.
+  auto track = [&](std::size_t i, bool& all_tracked) {
     std::vector<std::size_t> ready;
-    bool all_tracked = false;  // by this call: the last phases' files are what is left
-    std::vector<std::pair<std::vector<int>, std::vector<int>>> ids;
     // Isolated: while the tracker's own parallel loops wait, this thread must not pick up
     // another phase's task, which would come back here for the mutex it holds.
     tbb::this_task_arena::isolate([&] {
@@ -216,8 +222,8 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
         const SampleMatches m = first ? SampleMatches{}
                                       : match_samples(last_samples, r.piece_labels.positions,
                                                       params.tracking.max_distance_mm);
-        ids.emplace_back(ids_per_piece(r, piece_tracker.add(r.piece_labels, first ? nullptr : &m)),
-                         sheet_tracker.add(r.sheet_labels, first ? nullptr : &m));
+        ids[frontier] = {ids_per_piece(r, piece_tracker.add(r.piece_labels, first ? nullptr : &m)),
+                         sheet_tracker.add(r.sheet_labels, first ? nullptr : &m)};
         if (first) first_samples = r.piece_labels.positions;
         last_samples = std::move(r.piece_labels.positions);
         r.piece_labels = {};
@@ -227,19 +233,27 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       t_track += clock.seconds();
       all_tracked = frontier == results.size();
     });
+    return ready;
+  };
+  auto finish = [&](std::size_t k) {
+    finish_phase(results[k], ids[k].first, ids[k].second, outdir / results[k].dir,
+                 o.report ? &report_params : nullptr);
+  };
+  auto close_cycle = [&] {
+    Stopwatch clock;
+    closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
+    closed = true;
+    t_closing = clock.seconds();
+  };
+  auto track_ready = [&](std::size_t i) {
+    bool all_tracked = false;  // by this call: the last phases' files are what is left
+    const std::vector<std::size_t> ready = track(i, all_tracked);
     auto finish_ready = [&] {
-      for (std::size_t k = 0; k < ready.size(); ++k)
-        finish_phase(results[ready[k]], ids[k].first, ids[k].second, outdir / results[ready[k]].dir,
-                     o.report ? &report_params : nullptr);
+      for (std::size_t k : ready) finish(k);
     };
     // The cycle's closing correspondence beside the last files: nothing else is left to run.
     if (!all_tracked || !closes() || ready.empty()) return finish_ready();
-    tbb::parallel_invoke(finish_ready, [&] {
-      Stopwatch clock;
-      closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
-      closed = true;
-      t_closing = clock.seconds();
-    });
+    tbb::parallel_invoke(finish_ready, close_cycle);
   };
   // A phase's failure is its own: every exception but an unusable output folder ends it.
   auto guarded = [&](PhaseResult& r, auto&& stage) {
@@ -288,14 +302,12 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       return false;  // an unreadable earlier output: the phase is computed again
     }
   };
-  // One partition for the beat: every phase up to its curvature first (in parallel), then the
-  // cycle's partition from the reference (the largest volume: end-diastole), then the rest of
-  // each phase below. Its phases depend on each other, so --resume reuses them all or none.
-  // A phase's own time: its stages (with a cycle partition, the passes before and after the
-  // cycle's partition, not the wait between them).
+  // One partition for the beat: the phases depend on each other, so --resume reuses them all
+  // or none. A phase's own time: its stages, not the waits between them.
   std::vector<Stopwatch> clocks(results.size());
   std::vector<double> earlier_seconds(results.size(), 0.0);
   nlohmann::json cycle_json;
+  bool flowed = false;  // the phases went through the cycle's tasks below, tracked and written
   if (cycle) {
     bool all = o.resume;
     std::vector<PhaseResult> loaded(results.size());
@@ -311,33 +323,29 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       results = std::move(loaded);
       cycle_json = results.front().report["partition"].value("cycle", nlohmann::json());
     } else {
-      auto prepare_next = [&] {
-        const std::size_t i = next++;
+      // The phases as tasks, each run as soon as what it needs is done (cycle_flow.hpp).
+      flowed = true;
+      CycleFlow flow{results,  params, outdir, o.report ? &report_params : nullptr,
+                     observer, stopped};
+      flow.surface = [&](std::size_t i) {
         PhaseResult& r = results[i];
-        clocks[i] = Stopwatch();
         read_input(i);
         if (r.error.empty())
           guarded(r, [&] {
-            prepare_phase(
+            surface_phase(
                 std::move(inputs.data[i]), params, inputs.read_seconds[i],
                 [&](const char* name) { stage(r.index, name); }, r);
           });
-        earlier_seconds[i] = clocks[i].seconds();
       };
-      tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, each_phase(prepare_next));
+      flow.stage = stage;
+      flow.guarded = [&](PhaseResult& r, const std::function<void()>& f) { guarded(r, f); };
+      flow.track = track;
+      flow.ids = &ids;
+      flow.closes = closes;
+      flow.close_cycle = close_cycle;
+      flow.stop = record_stop;
+      cycle_json = run_cycle(flow);
       stop_if_stopped();
-      next = 0;
-      for (PhaseResult& r : results)
-        if (r.error.empty()) stage(r.index, "partition");
-      cycle_json = partition_as_cycle(results, params, [&](PhaseResult& r, std::exception_ptr e) {
-        guarded(r, [&] {
-          try {
-            std::rethrow_exception(e);
-          } catch (const Error& x) {
-            rethrow_with_context(x, r.source);
-          }
-        });
-      });
     }
   }
   auto finish_next = [&] {
@@ -363,7 +371,8 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
     if (observer.done) observer.done(r, earlier_seconds[i] + clocks[i].seconds());
     track_ready(i);
   };
-  tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, each_phase(finish_next));
+  if (!flowed)
+    tbb::parallel_for(std::size_t{0}, results.size(), std::size_t{1}, each_phase(finish_next));
   stop_if_stopped();
   {
     Stopwatch clock;

@@ -76,20 +76,58 @@ void walk(const std::vector<CyclePhaseInput>& phases, const std::vector<int>& or
           const SurfaceMapParams& map_params, CyclePartition& out) {
   for (int t : order) {
     const CyclePhaseInput& in = phases[static_cast<std::size_t>(t)];
-    parts = carry_parts(*from, parts, in.surface->vertices);
-    from = &in.surface->vertices;
     try {
-      Partition& p = out.phases[static_cast<std::size_t>(t)];
-      p = partition_from_labels(*in.scaffold, *in.curvature, face_parts(*in.scaffold, parts),
-                                params);
-      parts = handed_on(p, surface_regions(*in.scaffold, p, *in.surface, map_params), parts);
+      out.phases[static_cast<std::size_t>(t)] = cycle_step(in, *from, parts, params, map_params);
     } catch (...) {
       out.errors[static_cast<std::size_t>(t)] = std::current_exception();
     }
+    from = &in.surface->vertices;
   }
 }
 
 }  // namespace
+
+CycleStart start_cycle(const CyclePhaseInput& ref, const PartitionParams& params,
+                       const std::vector<ManualTarget>& manual,
+                       const SurfaceMapParams& map_params) {
+  if (!ref.scaffold || !ref.curvature || !ref.surface)
+    throw ParameterError("start_cycle: the reference needs its scaffold, curvature and surface");
+  CycleStart out;
+  out.partition = partition(*ref.scaffold, *ref.curvature, params, manual);
+  out.partition.piece_part.resize(out.partition.pieces.size());
+  std::iota(out.partition.piece_part.begin(), out.partition.piece_part.end(), 0);
+  out.parts = static_cast<int>(out.partition.pieces.size());
+  out.sample_part =
+      surface_regions(*ref.scaffold, out.partition, *ref.surface, map_params).sample_piece;
+  return out;
+}
+
+std::array<std::vector<int>, 2> cycle_ways(int n, int reference, bool periodic) {
+  // Around a periodic cycle each way goes halfway round (the last phase is next to the first),
+  // which halves the longer chain.
+  std::vector<int> up, down;
+  if (periodic) {
+    for (int k = 1; k < n; ++k) (k <= (n - 1) / 2 ? up : down).push_back(k);
+    for (int& t : up) t = (reference + t) % n;
+    std::reverse(down.begin(), down.end());
+    for (int& t : down) t = (reference + t) % n;
+  } else {
+    for (int t = reference + 1; t < n; ++t) up.push_back(t);
+    for (int t = reference - 1; t >= 0; --t) down.push_back(t);
+  }
+  return {std::move(up), std::move(down)};
+}
+
+Partition cycle_step(const CyclePhaseInput& in, const RowMatrix3d& from, std::vector<int>& parts,
+                     const PartitionParams& params, const SurfaceMapParams& map_params) {
+  if (!in.scaffold || !in.curvature || !in.surface)
+    throw ParameterError("cycle_step: the phase needs its scaffold, curvature and surface");
+  parts = carry_parts(from, parts, in.surface->vertices);
+  Partition p =
+      partition_from_labels(*in.scaffold, *in.curvature, face_parts(*in.scaffold, parts), params);
+  parts = handed_on(p, surface_regions(*in.scaffold, p, *in.surface, map_params), parts);
+  return p;
+}
 
 CyclePartition partition_cycle(const std::vector<CyclePhaseInput>& phases, int reference,
                                const PartitionParams& params,
@@ -107,29 +145,14 @@ CyclePartition partition_cycle(const std::vector<CyclePhaseInput>& phases, int r
   out.phases.resize(phases.size());
   out.errors.resize(phases.size());
   const CyclePhaseInput& ref = phases[static_cast<std::size_t>(reference)];
-  Partition& first = out.phases[static_cast<std::size_t>(reference)];
-  first = partition(*ref.scaffold, *ref.curvature, params, manual);
-  first.piece_part.resize(first.pieces.size());
-  std::iota(first.piece_part.begin(), first.piece_part.end(), 0);
-  out.parts = static_cast<int>(first.pieces.size());
-  const SurfaceRegions regions = surface_regions(*ref.scaffold, first, *ref.surface, map_params);
-  const std::vector<int>& parts = regions.sample_piece;
-  // The two ways out of the reference: to the last phase and to the first; around a periodic
-  // cycle, each way goes halfway round (the last phase is next to the first), which halves
-  // the longer chain.
-  std::vector<int> up, down;
-  if (periodic) {
-    for (int k = 1; k < n; ++k) (k <= (n - 1) / 2 ? up : down).push_back(k);
-    for (int& t : up) t = (reference + t) % n;
-    std::reverse(down.begin(), down.end());
-    for (int& t : down) t = (reference + t) % n;
-  } else {
-    for (int t = reference + 1; t < n; ++t) up.push_back(t);
-    for (int t = reference - 1; t >= 0; --t) down.push_back(t);
-  }
+  CycleStart start = start_cycle(ref, params, manual, map_params);
+  out.phases[static_cast<std::size_t>(reference)] = std::move(start.partition);
+  out.parts = start.parts;
+  const auto ways = cycle_ways(n, reference, periodic);
   const RowMatrix3d* from = &ref.surface->vertices;
-  tbb::parallel_invoke([&] { walk(phases, up, from, parts, params, map_params, out); },
-                       [&] { walk(phases, down, from, parts, params, map_params, out); });
+  const std::vector<int>& parts = start.sample_part;
+  tbb::parallel_invoke([&] { walk(phases, ways[0], from, parts, params, map_params, out); },
+                       [&] { walk(phases, ways[1], from, parts, params, map_params, out); });
   return out;
 }
 

@@ -3,6 +3,7 @@
 // phase's medial axis then follows within its own sheets (docs/sequence.md, "One partition
 // for the beat").
 #pragma once
+#include <array>
 #include <exception>
 #include <vector>
 
@@ -45,6 +46,25 @@ CyclePartition partition_cycle(const std::vector<CyclePhaseInput>& phases, int r
                                const PartitionParams& params = {},
                                const std::vector<ManualTarget>& manual = {},
                                const SurfaceMapParams& map_params = {}, bool periodic = true);
+
+// The steps of partition_cycle, for a caller that runs each phase as soon as it and the phase
+// before it on its way are ready (pipeline::run): the same results.
+struct CycleStart {
+  Partition partition;           // the reference's, piece_part 0, 1, ...: its pieces are the parts
+  std::vector<int> sample_part;  // per surface sample of the reference: its region's part
+  int parts = 0;
+};
+// The reference's partition (with `manual`, the user's targets for it).
+CycleStart start_cycle(const CyclePhaseInput& reference, const PartitionParams& params = {},
+                       const std::vector<ManualTarget>& manual = {},
+                       const SurfaceMapParams& map_params = {});
+// The two ways out of the reference among phases 0 .. n-1, each in the order it is walked.
+std::array<std::vector<int>, 2> cycle_ways(int n, int reference, bool periodic);
+// One phase on a way: carries `parts` (per sample of `from`, the phase before it on its way)
+// onto its samples and partitions it; `parts` becomes what it hands on. What its partition
+// throws is thrown with `parts` left the carried parts (they go on past a failed phase).
+Partition cycle_step(const CyclePhaseInput& phase, const RowMatrix3d& from, std::vector<int>& parts,
+                     const PartitionParams& params = {}, const SurfaceMapParams& map_params = {});
 
 // The parts carried onto `to` from the samples `from` labelled `from_part`: each sample of
 // `to` takes the part of its nearest sample of `from`.

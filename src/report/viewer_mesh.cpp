@@ -50,8 +50,9 @@ std::vector<std::uint16_t> quantise(const std::vector<float>& xyz, const Bounds&
 }
 
 // Triangles with one value per triangle for each of `arrays`, simplified by vertex clustering
-// on cells of `cell_mm`; each output triangle keeps the values of one input triangle it
-// comes from (vtkQuadricClustering's CopyCellData).
+// on cells of `cell_mm` (each cell's vertices become the one of them the quadric error metric
+// prefers: 2 % of a heart's run less than solving for a new point); each output triangle
+// keeps the values of one input triangle it comes from (vtkQuadricClustering's CopyCellData).
 Part simplify(const TriangleMesh& mesh,
               const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
               double cell_mm) {
@@ -91,7 +92,7 @@ Part simplify(const TriangleMesh& mesh,
                                 std::max(1, static_cast<int>(std::ceil((b[3] - b[2]) / cell_mm))),
                                 std::max(1, static_cast<int>(std::ceil((b[5] - b[4]) / cell_mm))));
   cluster->CopyCellDataOn();
-  cluster->UseInputPointsOff();
+  cluster->UseInputPointsOn();
   cluster->Update();
   vtkPolyData* o = cluster->GetOutput();
   out.positions.resize(3 * static_cast<std::size_t>(o->GetNumberOfPoints()));

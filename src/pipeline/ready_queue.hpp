@@ -19,7 +19,9 @@ class ReadyQueue {
 
   // Queues `task`; a TBB task is spawned for it, which runs whichever queued task is then of
   // highest priority (so what runs next is chosen when a thread is free, not when pushed).
-  // Safe from any thread, including from inside a task.
+  // Safe from any thread of the arena the queue runs in, including from inside a task (not
+  // from another arena: its tasks would be spawned there, where wait() does not run them).
+  // A task must not throw.
   void push(Priority priority, std::function<void()> task) {
     {
       std::lock_guard<std::mutex> lock(mutex_);

@@ -1,6 +1,7 @@
 // `rvmedial run` on the whole example heart (25 phases), from labels and from meshes: every
 // phase done, volumes within 3 % of the listed mesh volumes, regions covering every surface
-// sample, series.pvd readable by VTK, tracking consistent with the per-phase outputs.
+// sample, series.pvd readable by VTK, tracking consistent with the per-phase outputs; and the
+// run's partitions equal to partition_cycle's.
 // Slow: CTest label "e2e".
 #include <gtest/gtest.h>
 
@@ -8,7 +9,11 @@
 
 #include "io/json_io.hpp"
 #include "io/mesh_io.hpp"
+#include "io/phases.hpp"
 #include "io/series.hpp"
+#include "pipeline/phase.hpp"
+#include "pipeline/run.hpp"
+#include "sequence/cycle_partition.hpp"
 #include "support/heart.hpp"
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
@@ -83,6 +88,47 @@ TEST_P(HeartSeries, WholeCycleInOneRun) {
 
 INSTANTIATE_TEST_SUITE_P(Inputs, HeartSeries,
                          ::testing::Values("labels_0p39x0p39x5mm", "meshes_closed"));
+
+// The run's phases as tasks (pipeline/cycle_flow.cpp) give each phase the partition that
+// partition_cycle, the walk as one sequential call, gives the same prepared phases: 8 heart
+// phases around end-diastole (the reference, the 6th file), each way with its cuts.
+TEST(HeartSeries, TheRunPartitionsAsPartitionCycleDoes) {
+  testing::TempDir dir;
+  std::vector<std::string> files;
+  for (int phase : {20, 21, 22, 23, 24, 0, 1, 2})
+    files.push_back(testing::phase_file("labels_0p39x0p39x5mm", phase, "nii.gz"));
+  pipeline::RunRequest request;
+  request.inputs = files;
+  request.outdir = dir / "out";
+  request.threads = 2;
+  request.report = false;
+  const pipeline::RunOutcome out = pipeline::run(request);
+  ASSERT_EQ(out.failed, 0);
+  std::vector<pipeline::PhaseResult> prepared(files.size());
+  std::vector<CyclePhaseInput> in;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    pipeline::prepare_phase(
+        std::move(io::read_phases(files[k], request.read).front()), request.params, 0.0,
+        [](const char*) {}, prepared[k]);
+    in.push_back({&prepared[k].scaffold, &prepared[k].field, &prepared[k].surface.mesh});
+  }
+  const CyclePartition cp =
+      partition_cycle(in, 5, request.params.partition, {}, request.params.surfacemap);
+  std::size_t cuts = 0;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    SCOPED_TRACE("file " + std::to_string(k));
+    ASSERT_FALSE(cp.errors[k]);
+    const auto report = io::read_json(dir / "out" / out.phases[k].dir / "report.json");
+    EXPECT_EQ(report["partition"]["cycle"]["reference_phase"], 5);
+    std::vector<int> parts;
+    for (const auto& piece : report["partition"]["piece_details"])
+      parts.push_back(piece["part"].get<int>());
+    EXPECT_EQ(parts, cp.phases[k].piece_part);
+    EXPECT_EQ(report["partition"]["cuts"], cp.phases[k].cuts.size());
+    cuts += cp.phases[k].cuts.size();
+  }
+  EXPECT_GT(cuts, files.size());  // the ways carry cuts, not only whole sheets
+}
 
 }  // namespace
 }  // namespace rvmedial

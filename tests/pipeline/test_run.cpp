@@ -1,16 +1,22 @@
-// pipeline::run stopped from outside: an observer that throws Cancelled at a stage (as the
-// Python module does on Ctrl-C) ends the run with that exception, never a crash, whichever
-// pass of the cycle partition it lands in and whatever the other phases are doing.
+// pipeline::run's phases as tasks (pipeline/cycle_flow.cpp): stopped from outside (an
+// observer that throws Cancelled at a stage, as the Python module does on Ctrl-C), the run
+// ends with that exception, never a crash, wherever it lands and whatever the other phases
+// are doing; a phase that fails after its surface is passed over; and the partitions are
+// those of partition_cycle, the walk as one sequential call.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <string>
 
 #include "core/error.hpp"
 #include "io/image_io.hpp"
 #include "io/json_io.hpp"
+#include "io/phases.hpp"
 #include "phantom/phantom.hpp"
+#include "pipeline/phase.hpp"
 #include "pipeline/run.hpp"
+#include "sequence/cycle_partition.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rvmedial {
@@ -114,6 +120,59 @@ TEST(Run, ACyclePassesOverAPhaseThatFailsAfterItsSurface) {
     const nlohmann::json summary = io::read_json(request.outdir / "summary.json");
     EXPECT_EQ(summary["partition"]["cycle"]["reference_phase"], failing == 0 ? 1 : 0);
     EXPECT_EQ(summary["failed"], 1);
+  }
+}
+
+// The run's tasks give each phase the partition that partition_cycle (the walk as one
+// sequential call) gives the same prepared phases, around a closed cycle and along an open
+// one, with the reference (the largest volume) in the middle.
+TEST(Run, ACycleRunPartitionsAsPartitionCycleDoes) {
+  const testing::TempDir dir;
+  std::vector<fs::path> files;
+  for (int k = 0; k < 6; ++k) {  // a rounded box (13 sheets: 13 parts), the largest at phase 2
+    PhantomParams p;
+    p.shape = PhantomShape::RoundedBox;
+    p.spacing = {0.8, 0.8, 0.8};
+    const double s = 0.7 * (1 - 0.03 * std::abs(k - 2));
+    p.box_half *= s;
+    p.box_radius *= s;
+    files.push_back(dir / ("in/p" + std::to_string(100 + k) + ".nii.gz"));
+    io::write_label_image(make_phantom(p), files.back());
+  }
+  for (const bool closed : {true, false}) {
+    SCOPED_TRACE(closed ? "closed cycle" : "open cycle");
+    pipeline::RunRequest request;
+    request.inputs = {(dir / "in").string()};
+    request.outdir = dir / (closed ? "closed" : "open");
+    request.threads = 2;
+    request.report = false;
+    request.params.tracking.closed_cycle = closed;
+    const pipeline::RunOutcome out = pipeline::run(request);
+    ASSERT_EQ(out.failed, 0);
+    // The same phases prepared one by one, and walked by partition_cycle.
+    std::vector<pipeline::PhaseResult> prepared(files.size());
+    std::vector<CyclePhaseInput> in;
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      pipeline::prepare_phase(
+          std::move(io::read_phases(files[k], request.read).front()), request.params, 0.0,
+          [](const char*) {}, prepared[k]);
+      in.push_back({&prepared[k].scaffold, &prepared[k].field, &prepared[k].surface.mesh});
+    }
+    const CyclePartition cp =
+        partition_cycle(in, 2, request.params.partition, {}, request.params.surfacemap, closed);
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      SCOPED_TRACE("phase " + std::to_string(k));
+      ASSERT_FALSE(cp.errors[k]);
+      const nlohmann::json report =
+          io::read_json(request.outdir / out.phases[k].dir / "report.json");
+      EXPECT_EQ(report["partition"]["cycle"]["reference_phase"], 2);
+      EXPECT_EQ(report["partition"]["cycle"]["parts"], cp.parts);
+      std::vector<int> parts;
+      for (const auto& piece : report["partition"]["piece_details"])
+        parts.push_back(piece["part"].get<int>());
+      EXPECT_EQ(parts, cp.phases[k].piece_part);
+      EXPECT_EQ(report["partition"]["cuts"], cp.phases[k].cuts.size());
+    }
   }
 }
 

@@ -2,15 +2,32 @@
 // only, and only by those that include no Eigen header (see core/label_image.hpp).
 #pragma once
 #include <itkImage.h>
+#include <itkMultiThreaderBase.h>
 
 #include <algorithm>
+#include <mutex>
 
 #include "core/label_image.hpp"
 
 namespace rvmedial::detail {
 
+// ITK 5.2 (Debian 12's) makes its global singletons (the object factories, SingletonIndex,
+// the global release-data flag, the threader's defaults) on first use without a lock: threads
+// that use ITK for the first time at once can crash the process (ITK issue #5493: about 1 in
+// 300 such starts inside a TBB parallel_for; fixed after 5.2). Every use of ITK here starts
+// with this (make_itk_image, io's image readers and writers): the first use, made once on one
+// thread while any other waits (call_once).
+inline void initialize_itk_globals() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    itk::Image<unsigned char, 3>::New()->ShouldIReleaseData();
+    itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads();
+  });
+}
+
 template <typename Pixel>
 typename itk::Image<Pixel, 3>::Pointer make_itk_image(const GridGeometry& g, Pixel fill = Pixel{}) {
+  initialize_itk_globals();
   using Image = itk::Image<Pixel, 3>;
   auto img = Image::New();
   typename Image::RegionType region;

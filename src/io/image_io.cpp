@@ -61,6 +61,23 @@ bool load_dicom_io() {
   return false;
 }
 
+// Every use of ITK's image IO starts with this: ITK's globals made on one thread
+// (detail::initialize_itk_globals, core/itk_bridge.hpp, which says why), and so is the first
+// image IO lookup, which constructs every image IO once. A run reads its inputs' headers in
+// parallel as its first use of ITK: the likely cause (not proven: neither recurred) of the two
+// runs in several hundred seen to die at their start with nothing said (once SIGABRT).
+void initialize_itk() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    detail::initialize_itk_globals();
+    {
+      std::shared_lock lock(factories);
+      itk::ImageIOFactory::CreateImageIO("rvmedial-first-use.nii.gz",
+                                         itk::ImageIOFactory::FileModeEnum::ReadMode);
+    }
+  });
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -95,6 +112,7 @@ std::string itk_text(const itk::ExceptionObject& e) {
 }
 
 itk::ImageIOBase::Pointer open_image_io(const fs::path& path) {
+  initialize_itk();
   if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
   if (fs::is_directory(path)) throw InputError(path.string() + ": is a folder, not an image file");
   checks::check_nifti_header(path, false);
@@ -411,6 +429,7 @@ void write_label_image(const LabelImage& image, const fs::path& path,
                       "(rebuild, or keep it next to the rvmedial executable)");
   const auto [lo, hi] = std::minmax_element(image.voxels.begin(), image.voxels.end());
   const bool small = image.voxels.empty() || (*lo >= 0 && *hi <= 255);
+  initialize_itk();
   write_files_atomically(path, [&](const fs::path& tmp) {
     auto write = [&](auto itk_image) {
       using Image = typename decltype(itk_image)::ObjectType;
@@ -455,10 +474,12 @@ void write_label_image(const LabelImage& image, const fs::path& path,
 }
 
 void set_itk_threads(int threads) {
+  initialize_itk();
   itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(std::max(1, threads));
 }
 
 void silence_itk_output() {
+  initialize_itk();
   itk::Object::GlobalWarningDisplayOff();
 }
 

@@ -9,6 +9,7 @@
 #include "pipeline/cycle.hpp"
 #include "pipeline/ready_queue.hpp"
 #include "sequence/cycle_partition.hpp"
+#include "sequence/sequence.hpp"
 
 namespace rvmedial::pipeline {
 
@@ -18,8 +19,9 @@ nlohmann::json run_cycle(CycleFlow& f) {
   // largest volume: end-diastole); every phase to its curvature, in the order of the walk
   // (the reference, then its two ways alternately); a phase's cycle partition once it
   // and the phase before it on its way are (cycle_step); its completion; tracking in
-  // phase order; its files, which release its stage data; and its report.json once every
-  // phase is partitioned (the figures of what persists are in it, and in the phase's
+  // phase order; its files (medial.vtp, the region image and the viewer's meshes as soon as
+  // it is complete: they need its parts only), which release its stage data; and its report.json
+  // once every phase is partitioned (the figures of what persists are in it, and in the phase's
   // line). Before, every phase was held to its curvature, the walk ran alone, and then
   // the rest: 10 heart phases on 2 threads took 3.14-3.41 s at a peak of 380 MiB, now
   // 2.89-2.90 s at 216 MiB (one thread: 5.27 -> 5.18 s, 328 -> 176 MiB; alternated
@@ -143,7 +145,12 @@ nlohmann::json run_cycle(CycleFlow& f) {
     task({kComplete, 0}, [&, i] {
       PhaseResult& r = results[i];
       Stopwatch clock;
-      guarded(r, [&] { complete_phase(params, outdir / r.dir, on_stage(i), r); });
+      guarded(r, [&] {
+        complete_phase(params, outdir / r.dir, on_stage(i), r);
+        // A cycle's piece ids are its parts: the files that need no sheet ids are written
+        // now, not when the phases before this one are tracked.
+        write_piece_files(r, ids_per_piece(r, label_ids(r.piece_labels)), outdir / r.dir, f.viewer);
+      });
       own_seconds[i] += clock.seconds();
       if (!r.error.empty()) {
         std::lock_guard<std::mutex> lock(flow_mutex);

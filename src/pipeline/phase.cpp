@@ -403,6 +403,26 @@ void release(PhaseResult& r) {
 
 }  // namespace
 
+void write_piece_files(PhaseResult& r, const std::vector<int>& piece_ids, const fs::path& dir,
+                       const ReportParams* viewer) {
+  const io::PolyDataContent medial =
+      io::medial_content(r.scaffold, r.field, &r.partition, &piece_ids, &r.surface.mesh);
+  io::write_vtp(medial, dir / "medial.vtp");
+  write_region_image(r, piece_ids, {}, dir);
+  if (viewer)  // the viewer's surface needs only the region of each sample
+    r.viewer = report_detail::viewer_phase(
+        io::surface_content(r.surface,
+                            {{"region", map_ids(r.regions.sample_piece, piece_ids), 1, true}}),
+        medial, io::scaffold_content(r.scaffold, &r.partition), viewer->surface_cell_mm,
+        viewer->medial_cell_mm, dir);
+  r.piece_file_ids = piece_ids;
+  r.scaffold = {};  // what surface.vtp does not need
+  r.field = {};
+  r.partition = {};
+  r.region_runs = {};
+  r.sample_graph = {};
+}
+
 void write_phase_files(PhaseResult& r, const std::vector<int>& piece_ids,
                        const std::vector<int>& sheet_ids, const fs::path& dir,
                        const ReportParams* viewer) {
@@ -410,17 +430,13 @@ void write_phase_files(PhaseResult& r, const std::vector<int>& piece_ids,
                         r.report["tracking"]["piece_ids"] == piece_ids &&
                         r.report["tracking"]["sheet_ids"] == sheet_ids;
   if (!r.resumed) {
-    const io::PolyDataContent surface =
-        io::surface_content(r.surface, surface_arrays(r, piece_ids, sheet_ids));
-    io::write_vtp(surface, dir / "surface.vtp");
-    const io::PolyDataContent medial =
-        io::medial_content(r.scaffold, r.field, &r.partition, &piece_ids, &r.surface.mesh);
-    io::write_vtp(medial, dir / "medial.vtp");
-    write_region_image(r, piece_ids, {}, dir);
-    if (viewer)
-      r.viewer = report_detail::viewer_phase(surface, medial,
-                                             io::scaffold_content(r.scaffold, &r.partition),
-                                             viewer->surface_cell_mm, viewer->medial_cell_mm, dir);
+    if (!r.piece_file_ids)
+      write_piece_files(r, piece_ids, dir, viewer);
+    else if (*r.piece_file_ids != piece_ids)
+      throw InternalError(r.source + ": the tracked piece ids differ from those medial.vtp and " +
+                          "the region image were written with (please report this)");
+    io::write_vtp(io::surface_content(r.surface, surface_arrays(r, piece_ids, sheet_ids)),
+                  dir / "surface.vtp");
   } else if (!same_ids) {
     io::map_vtp_array(dir / "surface.vtp", "piece", "region", piece_ids);
     io::map_vtp_array(dir / "surface.vtp", "sheet", "tracked_sheet", sheet_ids);

@@ -110,6 +110,9 @@ struct PhaseResult {
   // The report viewer's meshes, built from the files' content as they are written (with
   // finish_phase's `viewer`), so that the report need not read them back.
   std::optional<report_detail::ViewerPhase> viewer;
+  // The piece ids medial.vtp and the region image were written with before the phase was
+  // tracked (write_piece_files), if they were.
+  std::optional<std::vector<int>> piece_file_ids;
 };
 
 // Called with the stage's name as each one starts ("surface", "medial", ...).
@@ -153,6 +156,12 @@ void finish_phase(PhaseResult& r, const std::vector<int>& piece_ids,
                   const ReportParams* viewer = nullptr);
 // finish_phase in two halves: every file but report.json (the tracked ids added to r.report;
 // the stage data released), and report.json, which a run may still add to in between.
+// write_piece_files, before them, writes what needs only the tracked piece ids (medial.vtp,
+// the region image, r.viewer) and frees the stage data only those need: with a cycle
+// partition the ids are the parts (sequence's label_ids), known before the phase is tracked.
+// write_phase_files then checks the tracked ids are those.
+void write_piece_files(PhaseResult& r, const std::vector<int>& piece_ids,
+                       const std::filesystem::path& dir, const ReportParams* viewer = nullptr);
 void write_phase_files(PhaseResult& r, const std::vector<int>& piece_ids,
                        const std::vector<int>& sheet_ids, const std::filesystem::path& dir,
                        const ReportParams* viewer = nullptr);

@@ -171,6 +171,14 @@ void add_events(const Links& l, const std::vector<int>& id_a, const std::vector<
 
 }  // namespace
 
+std::vector<int> label_ids(const PhaseLabels& p) {
+  const std::vector<double> area = label_areas(p);
+  std::vector<int> ids(area.size(), -1);
+  for (std::size_t l = 0; l < ids.size(); ++l)
+    if (area[l] > 0) ids[l] = static_cast<int>(l);
+  return ids;
+}
+
 SampleMatches match_samples(const RowMatrix3d& earlier, const RowMatrix3d& later,
                             double max_distance_mm) {
   if (!(max_distance_mm > 0)) throw ParameterError("tracking distance must be > 0 mm");
@@ -194,12 +202,10 @@ const std::vector<int>& Tracker::add(const PhaseLabels& p, const SampleMatches* 
     return seen->area[static_cast<std::size_t>(label)] > 0 ? out_.ids++ : -1;
   };
   std::vector<int> ids(static_cast<std::size_t>(p.labels), -1);
-  if (params_.labels_are_ids)
-    for (int l = 0; l < p.labels; ++l)
-      if (seen->area[static_cast<std::size_t>(l)] > 0) {
-        ids[static_cast<std::size_t>(l)] = l;
-        out_.ids = std::max(out_.ids, l + 1);
-      }
+  if (params_.labels_are_ids) {
+    ids = label_ids(p);
+    for (int id : ids) out_.ids = std::max(out_.ids, id + 1);
+  }
   if (!first_) {
     if (!params_.labels_are_ids)
       for (int l = 0; l < p.labels; ++l) ids[static_cast<std::size_t>(l)] = fresh(l);

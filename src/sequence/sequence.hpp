@@ -52,6 +52,10 @@ struct SampleMatches {
   std::vector<int> backward;  // per sample of the later phase: the nearest of the earlier one
 };
 
+// The ids a Tracker with labels_are_ids gives a phase's labels: each label with an area its
+// own, -1 for a label without one (known before the phase is tracked).
+std::vector<int> label_ids(const PhaseLabels& phase);
+
 // Nearest samples (NearestGrid) on each side. Throws ParameterError for a distance <= 0.
 SampleMatches match_samples(const RowMatrix3d& earlier, const RowMatrix3d& later,
                             double max_distance_mm);

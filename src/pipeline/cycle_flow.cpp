@@ -17,15 +17,15 @@ nlohmann::json run_cycle(CycleFlow& f) {
   // Each phase's stages are tasks, each run as soon as what it needs is done (ReadyQueue,
   // the walk first, then what frees memory): every surface first (the reference is the
   // largest volume: end-diastole); every phase to its curvature, in the order of the walk
-  // (the reference, then its two ways alternately); a phase's cycle partition once it
-  // and the phase before it on its way are (cycle_step); its completion; tracking in
-  // phase order; its files (medial.vtp, the region image and the viewer's meshes as soon as
-  // it is complete: they need its parts only), which release its stage data; and its report.json
-  // once every phase is partitioned (the figures of what persists are in it, and in the phase's
-  // line). Before, every phase was held to its curvature, the walk ran alone, and then
-  // the rest: 10 heart phases on 2 threads took 3.14-3.41 s at a peak of 380 MiB, now
-  // 2.89-2.90 s at 216 MiB (one thread: 5.27 -> 5.18 s, 328 -> 176 MiB; alternated
-  // runs, 2026-12-22). The results are the same, whatever order the tasks run in.
+  // (the reference, then its two ways alternately); a phase's cycle partition once it and the
+  // phase before it on its way are (cycle_step); its completion, and at once the files that
+  // need only its parts (medial.vtp, the region image, the viewer's meshes), which frees most
+  // of its stage data; tracking in phase order, then surface.vtp (tracked sheet ids); and its
+  // report.json once every phase is partitioned (the figures of what persists are in it, and
+  // in the phase's line). Before, every phase was held to its curvature, the walk ran alone,
+  // then the rest: 10 heart phases on 2 threads took 3.06-3.21 s at a peak of 385 MiB, now
+  // 2.79-2.88 s at 205 MiB (alternated runs, 2026-12-22). The results are the same, whatever
+  // order the tasks run in.
   // The walk's state and each phase's progress are under flow_mutex; a task's own phase is
   // its own while it runs (no other task of that phase is queued before it ends).
   std::vector<PhaseResult>& results = f.results;

@@ -221,6 +221,18 @@ nlohmann::json run_cycle(CycleFlow& f) {
       advance();
     });
   };
+  // With flow_mutex held: the reference's partition failed, and so does phase t with it.
+  auto fail_with_reference = [&](std::size_t t) {
+    PhaseResult& r = results[t];
+    guarded(r, [&] {
+      try {
+        std::rethrow_exception(reference_error);
+      } catch (const Error& x) {
+        rethrow_with_context(x, r.source);
+      }
+    });
+    fail_phase(t);
+  };
   // With flow_mutex held: starts what has become ready on the walk.
   advance = [&] {
     while (!started) {
@@ -241,15 +253,8 @@ nlohmann::json run_cycle(CycleFlow& f) {
       plan();
     }
     const auto ref = static_cast<std::size_t>(reference);
-    if (reference_error && !walked[ref]) {  // the reference's failure is every phase's
-      guarded(results[ref], [&] {
-        try {
-          std::rethrow_exception(reference_error);
-        } catch (const Error& x) {
-          rethrow_with_context(x, results[ref].source);
-        }
-      });
-      fail_phase(ref);
+    if (reference_error && !walked[ref]) {
+      fail_with_reference(ref);
       walk_done(ref);
     }
     if (!reference_done && !reference_error) return;
@@ -262,17 +267,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
       Way& w = ways[static_cast<std::size_t>(k)];
       while (!w.busy && w.next < w.order.size() && prepared[w.order[w.next]]) {
         const std::size_t t = w.order[w.next];
-        if (reference_error && !failed[t]) {
-          PhaseResult& r = results[t];
-          guarded(r, [&] {
-            try {
-              std::rethrow_exception(reference_error);
-            } catch (const Error& x) {
-              rethrow_with_context(x, r.source);
-            }
-          });
-          fail_phase(t);
-        }
+        if (reference_error && !failed[t]) fail_with_reference(t);
         if (failed[t]) {  // failed before its turn: the way goes on past it
           walk_done(t);
           ++w.next;

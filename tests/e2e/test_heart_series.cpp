@@ -14,6 +14,7 @@
 #include "pipeline/phase.hpp"
 #include "pipeline/run.hpp"
 #include "sequence/cycle_partition.hpp"
+#include "support/cycle_run.hpp"
 #include "support/heart.hpp"
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
@@ -104,26 +105,16 @@ TEST(HeartSeries, TheRunPartitionsAsPartitionCycleDoes) {
   request.report = false;
   const pipeline::RunOutcome out = pipeline::run(request);
   ASSERT_EQ(out.failed, 0);
-  std::vector<pipeline::PhaseResult> prepared(files.size());
-  std::vector<CyclePhaseInput> in;
-  for (std::size_t k = 0; k < files.size(); ++k) {
-    pipeline::prepare_phase(
-        std::move(io::read_phases(files[k], request.read).front()), request.params, 0.0,
-        [](const char*) {}, prepared[k]);
-    in.push_back({&prepared[k].scaffold, &prepared[k].field, &prepared[k].surface.mesh});
-  }
-  const CyclePartition cp =
-      partition_cycle(in, 5, request.params.partition, {}, request.params.surfacemap);
+  testing::PreparedCycle one_call;
+  testing::partition_in_one_call(files, request, 5, one_call);
+  const CyclePartition& cp = one_call.partition;
   std::size_t cuts = 0;
   for (std::size_t k = 0; k < files.size(); ++k) {
     SCOPED_TRACE("file " + std::to_string(k));
     ASSERT_FALSE(cp.errors[k]);
     const auto report = io::read_json(dir / "out" / out.phases[k].dir / "report.json");
     EXPECT_EQ(report["partition"]["cycle"]["reference_phase"], 5);
-    std::vector<int> parts;
-    for (const auto& piece : report["partition"]["piece_details"])
-      parts.push_back(piece["part"].get<int>());
-    EXPECT_EQ(parts, cp.phases[k].piece_part);
+    EXPECT_EQ(testing::report_parts(report), cp.phases[k].piece_part);
     EXPECT_EQ(report["partition"]["cuts"], cp.phases[k].cuts.size());
     cuts += cp.phases[k].cuts.size();
   }

@@ -17,6 +17,7 @@
 #include "pipeline/phase.hpp"
 #include "pipeline/run.hpp"
 #include "sequence/cycle_partition.hpp"
+#include "support/cycle_run.hpp"
 #include "support/temp_dir.hpp"
 
 namespace rvmedial {
@@ -128,7 +129,7 @@ TEST(Run, ACyclePassesOverAPhaseThatFailsAfterItsSurface) {
 // one, with the reference (the largest volume) in the middle.
 TEST(Run, ACycleRunPartitionsAsPartitionCycleDoes) {
   const testing::TempDir dir;
-  std::vector<fs::path> files;
+  std::vector<std::string> files;
   for (int k = 0; k < 6; ++k) {  // a rounded box (13 sheets: 13 parts), the largest at phase 2
     PhantomParams p;
     p.shape = PhantomShape::RoundedBox;
@@ -136,7 +137,7 @@ TEST(Run, ACycleRunPartitionsAsPartitionCycleDoes) {
     const double s = 0.7 * (1 - 0.03 * std::abs(k - 2));
     p.box_half *= s;
     p.box_radius *= s;
-    files.push_back(dir / ("in/p" + std::to_string(100 + k) + ".nii.gz"));
+    files.push_back((dir / ("in/p" + std::to_string(100 + k) + ".nii.gz")).string());
     io::write_label_image(make_phantom(p), files.back());
   }
   for (const bool closed : {true, false}) {
@@ -150,16 +151,9 @@ TEST(Run, ACycleRunPartitionsAsPartitionCycleDoes) {
     const pipeline::RunOutcome out = pipeline::run(request);
     ASSERT_EQ(out.failed, 0);
     // The same phases prepared one by one, and walked by partition_cycle.
-    std::vector<pipeline::PhaseResult> prepared(files.size());
-    std::vector<CyclePhaseInput> in;
-    for (std::size_t k = 0; k < files.size(); ++k) {
-      pipeline::prepare_phase(
-          std::move(io::read_phases(files[k], request.read).front()), request.params, 0.0,
-          [](const char*) {}, prepared[k]);
-      in.push_back({&prepared[k].scaffold, &prepared[k].field, &prepared[k].surface.mesh});
-    }
-    const CyclePartition cp =
-        partition_cycle(in, 2, request.params.partition, {}, request.params.surfacemap, closed);
+    testing::PreparedCycle one_call;
+    testing::partition_in_one_call(files, request, 2, one_call);
+    const CyclePartition& cp = one_call.partition;
     for (std::size_t k = 0; k < files.size(); ++k) {
       SCOPED_TRACE("phase " + std::to_string(k));
       ASSERT_FALSE(cp.errors[k]);
@@ -167,10 +161,7 @@ TEST(Run, ACycleRunPartitionsAsPartitionCycleDoes) {
           io::read_json(request.outdir / out.phases[k].dir / "report.json");
       EXPECT_EQ(report["partition"]["cycle"]["reference_phase"], 2);
       EXPECT_EQ(report["partition"]["cycle"]["parts"], cp.parts);
-      std::vector<int> parts;
-      for (const auto& piece : report["partition"]["piece_details"])
-        parts.push_back(piece["part"].get<int>());
-      EXPECT_EQ(parts, cp.phases[k].piece_part);
+      EXPECT_EQ(testing::report_parts(report), cp.phases[k].piece_part);
       EXPECT_EQ(report["partition"]["cuts"], cp.phases[k].cuts.size());
     }
   }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -71,8 +72,11 @@ void check_nifti_header(const fs::path& path, bool data_too) {
   unsigned char h[540] = {};
   gzFile f = gzopen(path.string().c_str(), "rb");  // reads uncompressed files as they are
   if (!f) throw InputError(path.string() + ": cannot open the file");
+  // Closed on every way out; a compressed file's data is read on before it is (below).
+  std::unique_ptr<gzFile_s, int (*)(gzFile)> file(f, gzclose_r);
   const int got = gzread(f, h, sizeof h);
-  gzclose_r(f);
+  const bool single_gz = gz && ends_with(name, ".nii.gz");
+  if (!(single_gz && data_too)) file.reset();
   const std::string where = path.string() + ": ";
   if (got < 348)
     throw InputError(where + "too short for a NIfTI header (" + std::to_string(std::max(got, 0)) +
@@ -116,7 +120,30 @@ void check_nifti_header(const fs::path& path, bool data_too) {
   if (bytes == 0)
     throw InputError(where + "unknown NIfTI data type " + std::to_string(datatype) +
                      "; the header is damaged");
-  if (gz || !data_too) return;  // check_gzip_complete sees to compressed data
+  if (!data_too || (gz && !single_gz)) return;  // .hdr.gz: check_gzip_complete, for the .img.gz
+  if (single_gz) {
+    // Decompressed to the end: zlib checks the stream's length and CRC there, so a truncated
+    // or damaged file fails; and the data must hold every voxel (one pass, no image made).
+    std::vector<unsigned char> buf(1 << 16);
+    double total = std::max(got, 0);
+    int n = 0;
+    while ((n = gzread(f, buf.data(), static_cast<unsigned>(buf.size()))) > 0) total += n;
+    int err = Z_OK;
+    const std::string msg = n < 0 ? gzerror(f, &err) : "";
+    const int close = gzclose_r(file.release());
+    if (n < 0 || close != Z_OK)
+      throw InputError(where + "the compressed file is truncated or corrupt (" +
+                       (msg.empty() ? "unexpected end of file" : msg) +
+                       "); copy or export it again");
+    const double need = std::max(vox_offset, static_cast<double>(sizeof_hdr)) + voxels * bytes;
+    if (total < need)
+      throw InputError(where + "the file is truncated: its header declares " +
+                       std::to_string(static_cast<long long>(voxels)) + " voxels (" +
+                       std::to_string(static_cast<long long>(need)) + " bytes) but it holds " +
+                       std::to_string(static_cast<long long>(total)) +
+                       " bytes; copy or export it again");
+    return;
+  }
   // Uncompressed: the voxels follow the header (.nii) or sit in the .img beside the .hdr.
   const bool pair = ends_with(name, ".hdr");
   fs::path data = path;

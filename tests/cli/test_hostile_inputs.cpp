@@ -5,6 +5,7 @@
 // others down.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <zlib.h>
 
 #include <fstream>
 
@@ -31,6 +32,21 @@ struct Hostile {
 
 void write(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary) << bytes;
+}
+
+// `bytes` as one gzip member (what a .nii.gz holds).
+std::string gzip(const std::string& bytes) {
+  z_stream z{};
+  deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+  std::string out(deflateBound(&z, static_cast<uLong>(bytes.size())), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  z.avail_in = static_cast<uInt>(bytes.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
 }
 
 long max_child_rss_kb() {
@@ -132,6 +148,12 @@ TEST(HostileInputs, ImagesFailCleanly) {
       {"inf_spacing.nii", with_pixdim(nii, 1, INFINITY), "", 1, "spacing"},
       {"bad_dim.nii", bad_dim, "", 1, "header is damaged"},
       {"empty.nii.gz", "", "", 1, "empty.nii.gz"},
+      // A compressed file cut short (also by its length and CRC only), and a whole gzip
+      // stream of half the voxels.
+      {"cut.nii.gz", gzip(nii).substr(0, gzip(nii).size() / 2), "", 1, "truncated or corrupt"},
+      {"short.nii.gz", gzip(nii.substr(0, nii.size() / 2)), "", 1, "the file is truncated"},
+      {"no_trailer.nii.gz", gzip(nii).substr(0, gzip(nii).size() - 4), "", 1,
+       "truncated or corrupt"},
       {"sheared.mha", metaimage(nii, n, "1 0 0 0.5 1 0 0 0 1", "1 1 1"), "", 1, "orthonormal"},
       {"scaled.mha", metaimage(nii, n, "2 0 0 0 1 0 0 0 1", "1 1 1"), "", 1, "orthonormal"},
       {"zero_spacing.mha", metaimage(nii, n, id, "1 0 1"), "", 1, "spacing"},

@@ -53,6 +53,10 @@ std::vector<std::uint16_t> quantise(const std::vector<float>& xyz, const Bounds&
 // on cells of `cell_mm` (each cell's vertices become the one of them the quadric error metric
 // prefers: 2 % of a heart's run less than solving for a new point); each output triangle
 // keeps the values of one input triangle it comes from (vtkQuadricClustering's CopyCellData).
+// The quadrics are of the triangles that cross cells only (UseInternalTriangles off, VTK's
+// faster mode): 2 % less CPU on 10 heart phases; the same triangle counts, and the simplified
+// test surfaces' volumes within 0.1 % of what the full quadrics gave (98.0-98.6 % of the
+// phase's volume either way).
 Part simplify(const TriangleMesh& mesh,
               const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
               double cell_mm) {
@@ -93,6 +97,7 @@ Part simplify(const TriangleMesh& mesh,
                                 std::max(1, static_cast<int>(std::ceil((b[5] - b[4]) / cell_mm))));
   cluster->CopyCellDataOn();
   cluster->UseInputPointsOn();
+  cluster->UseInternalTrianglesOff();
   cluster->Update();
   vtkPolyData* o = cluster->GetOutput();
   out.positions.resize(3 * static_cast<std::size_t>(o->GetNumberOfPoints()));

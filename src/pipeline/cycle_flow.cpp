@@ -53,10 +53,11 @@ nlohmann::json run_cycle(CycleFlow& f) {
   std::size_t walks_left = 0;
   struct Way {
     std::vector<std::size_t> order;
-    std::size_t next = 0;    // the next phase of `order` to partition
-    RowMatrix3d from;        // the samples of the phase before it (a copy: finish_phase
-    std::vector<int> parts;  // frees them); per sample, its part
-    bool busy = false;       // a phase of it is being partitioned
+    std::size_t next = 0;        // the next phase of `order` to partition
+    RowMatrix3d from;            // the samples of the phase before it (a copy: finish_phase
+    std::vector<int> parts;      // frees them); per sample, its part
+    std::size_t from_phase = 0;  // that phase
+    bool busy = false;           // a phase of it is being partitioned
   };
   std::array<Way, 2> ways;
   std::vector<std::vector<int>> piece_part(n);  // of each partitioned phase, for cycle_json
@@ -166,18 +167,21 @@ nlohmann::json run_cycle(CycleFlow& f) {
       Stopwatch clock;
       stage(r.index, "partition");
       std::vector<int> carried = std::move(w.parts);  // w is this task's while busy
+      std::vector<int> nearest;
       guarded(r, [&] {
         try {
           r.partition = cycle_step({&r.scaffold, &r.field, &r.surface.mesh}, w.from, carried,
-                                   params.partition, params.surfacemap);
+                                   params.partition, params.surfacemap, &nearest);
         } catch (const Error& x) {
           rethrow_with_context(x, r.source);
         }
       });
+      if (r.error.empty() && f.keep_nearest) f.keep_nearest(t, w.from_phase, std::move(nearest));
       own_seconds[t] += clock.seconds();
       std::lock_guard<std::mutex> lock(flow_mutex);
       w.parts = std::move(carried);
       w.from = r.surface.mesh.vertices;
+      w.from_phase = t;
       w.busy = false;
       ++w.next;
       if (r.error.empty()) {
@@ -216,6 +220,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
         for (Way& w : ways) {
           w.parts = start.sample_part;
           w.from = r.surface.mesh.vertices;
+          w.from_phase = t;
         }
       }
       advance();

@@ -1,5 +1,7 @@
 #include "pipeline/phase.hpp"
 
+#include <tbb/parallel_invoke.h>
+
 #include "core/error.hpp"
 #include "core/mesh_measures.hpp"
 #include "core/stopwatch.hpp"
@@ -407,14 +409,19 @@ void write_piece_files(PhaseResult& r, const std::vector<int>& piece_ids, const 
                        const ReportParams* viewer) {
   const io::PolyDataContent medial =
       io::medial_content(r.scaffold, r.field, &r.partition, &piece_ids, &r.surface.mesh);
-  io::write_vtp(medial, dir / "medial.vtp");
-  write_region_image(r, piece_ids, {}, dir);
-  if (viewer)  // the viewer's surface needs only the region of each sample
-    r.viewer = report_detail::viewer_phase(
-        io::surface_content(r.surface,
-                            {{"region", map_ids(r.regions.sample_piece, piece_ids), 1, true}}),
-        medial, io::scaffold_content(r.scaffold, &r.partition), viewer->surface_cell_mm,
-        viewer->medial_cell_mm, dir);
+  // Three independent writers side by side: on a busy run each runs after the other on its
+  // own thread, but a run's last phase, which nothing else waits beside, has a thread free.
+  tbb::parallel_invoke(
+      [&] { io::write_vtp(medial, dir / "medial.vtp"); },
+      [&] { write_region_image(r, piece_ids, {}, dir); },
+      [&] {
+        if (viewer)  // the viewer's surface needs only each sample's region
+          r.viewer = report_detail::viewer_phase(
+              io::surface_content(
+                  r.surface, {{"region", map_ids(r.regions.sample_piece, piece_ids), 1, true}}),
+              medial, io::scaffold_content(r.scaffold, &r.partition), viewer->surface_cell_mm,
+              viewer->medial_cell_mm, dir);
+      });
   r.piece_file_ids = piece_ids;
   r.scaffold = {};  // what surface.vtp does not need
   r.field = {};

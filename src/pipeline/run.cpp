@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <mutex>
 
 #include "core/error.hpp"
@@ -203,6 +204,30 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   auto closes = [&] { return params.tracking.closed_cycle && tracking.phase_of.size() >= 3; };
   SampleMatches closing;
   bool closed = false;  // `closing` is computed
+  // Half of many correspondences, found by a cycle partition's walk (CycleFlow::keep_nearest):
+  // per sample of phase q (results index) its nearest sample of phase p, keyed (q, p); taken
+  // when tracking pairs the two phases. On 10 heart phases this leaves tracking a third of
+  // its nearest-sample searches, which ran in the chain of the run's last phases.
+  std::mutex nearest_mutex;
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> walk_nearest;
+  auto take_nearest = [&](std::size_t q, std::size_t p) {
+    std::lock_guard<std::mutex> lock(nearest_mutex);
+    std::vector<int> out;
+    const auto it = walk_nearest.find({q, p});
+    if (it != walk_nearest.end()) {
+      out = std::move(it->second);
+      walk_nearest.erase(it);
+    }
+    return out;
+  };
+  std::size_t first_tracked = 0, last_tracked = 0;  // results indices
+  // The correspondence of phases a and b (results indices; their samples given).
+  auto matches = [&](std::size_t a, const RowMatrix3d& a_samples, std::size_t b,
+                     const RowMatrix3d& b_samples) {
+    const std::vector<int> forward = take_nearest(a, b), backward = take_nearest(b, a);
+    return match_samples(a_samples, b_samples, params.tracking.max_distance_mm, &forward,
+                         &backward);
+  };
   double t_closing = 0;
   // Tracks every phase up to the first not done yet (in phase order, `i` now done): returns
   // those tracked by this call without an error, whose last files can be written.
@@ -219,9 +244,11 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
         if (!r.error.empty()) continue;
         const bool first = tracking.phase_of.empty();
         tracking.phase_of.push_back(r.index);
-        const SampleMatches m = first ? SampleMatches{}
-                                      : match_samples(last_samples, r.piece_labels.positions,
-                                                      params.tracking.max_distance_mm);
+        const SampleMatches m =
+            first ? SampleMatches{}
+                  : matches(last_tracked, last_samples, frontier, r.piece_labels.positions);
+        if (first) first_tracked = frontier;
+        last_tracked = frontier;
         ids[frontier] = {ids_per_piece(r, piece_tracker.add(r.piece_labels, first ? nullptr : &m)),
                          sheet_tracker.add(r.sheet_labels, first ? nullptr : &m)};
         if (first) first_samples = r.piece_labels.positions;
@@ -241,7 +268,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   };
   auto close_cycle = [&] {
     Stopwatch clock;
-    closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
+    closing = matches(last_tracked, last_samples, first_tracked, first_samples);
     closed = true;
     t_closing = clock.seconds();
   };
@@ -343,6 +370,10 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       flow.ids = &ids;
       flow.closes = closes;
       flow.close_cycle = close_cycle;
+      flow.keep_nearest = [&](std::size_t q, std::size_t p, std::vector<int>&& nearest) {
+        std::lock_guard<std::mutex> lock(nearest_mutex);
+        walk_nearest[{q, p}] = std::move(nearest);
+      };
       flow.stop = record_stop;
       cycle_json = run_cycle(flow);
       stop_if_stopped();
@@ -378,7 +409,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
     Stopwatch clock;
     const bool closes_cycle = closes();
     if (closes_cycle && !closed)  // the last phases failed: no files were left to write
-      closing = match_samples(last_samples, first_samples, params.tracking.max_distance_mm);
+      closing = matches(last_tracked, last_samples, first_tracked, first_samples);
     tbb::parallel_invoke(
         [&] {
           tracking.pieces = piece_tracker.finish(closes_cycle ? &closing : nullptr);

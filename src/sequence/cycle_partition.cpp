@@ -1,5 +1,6 @@
 #include "sequence/cycle_partition.hpp"
 
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
@@ -11,15 +12,25 @@
 
 namespace rvmedial {
 
-std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& from_part,
-                             const RowMatrix3d& to) {
+std::vector<int> nearest_samples(const RowMatrix3d& from, const RowMatrix3d& to) {
   std::vector<int> out(static_cast<std::size_t>(to.rows()), -1);
   if (from.rows() == 0) return out;
   const NearestGrid grid(from);
   const double any = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < to.rows(); ++i)
-    out[static_cast<std::size_t>(i)] =
-        from_part[static_cast<std::size_t>(grid.nearest(to.row(i), any))];
+  // In parallel (each sample its own): a walk step is on the run's critical path.
+  tbb::parallel_for(Eigen::Index{0}, to.rows(), [&](Eigen::Index i) {
+    out[static_cast<std::size_t>(i)] = grid.nearest(to.row(i), any);
+  });
+  return out;
+}
+
+std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& from_part,
+                             const RowMatrix3d& to, std::vector<int>* nearest) {
+  std::vector<int> near = nearest_samples(from, to);
+  std::vector<int> out(near.size(), -1);
+  for (std::size_t i = 0; i < near.size(); ++i)
+    if (near[i] >= 0) out[i] = from_part[static_cast<std::size_t>(near[i])];
+  if (nearest) *nearest = std::move(near);
   return out;
 }
 
@@ -119,10 +130,11 @@ std::array<std::vector<int>, 2> cycle_ways(int n, int reference, bool periodic) 
 }
 
 Partition cycle_step(const CyclePhaseInput& in, const RowMatrix3d& from, std::vector<int>& parts,
-                     const PartitionParams& params, const SurfaceMapParams& map_params) {
+                     const PartitionParams& params, const SurfaceMapParams& map_params,
+                     std::vector<int>* nearest) {
   if (!in.scaffold || !in.curvature || !in.surface)
     throw ParameterError("cycle_step: the phase needs its scaffold, curvature and surface");
-  parts = carry_parts(from, parts, in.surface->vertices);
+  parts = carry_parts(from, parts, in.surface->vertices, nearest);
   Partition p =
       partition_from_labels(*in.scaffold, *in.curvature, face_parts(*in.scaffold, parts), params);
   parts = handed_on(p, surface_regions(*in.scaffold, p, *in.surface, map_params), parts);

@@ -179,10 +179,35 @@ std::vector<int> label_ids(const PhaseLabels& p) {
   return ids;
 }
 
+// `near` (per point of `from`, its nearest point of `to` at any distance) cut at
+// max_distance: the squared distance is NearestGrid's expression (its packets compute
+// (x - qx)^2 + (y - qy)^2 + (z - qz)^2 per entry), compared as its bounded search compares,
+// so a point is kept exactly when that search would have found it.
+std::vector<int> within(const std::vector<int>& near, const RowMatrix3d& from,
+                        const RowMatrix3d& to, double max_distance) {
+  if (near.size() != static_cast<std::size_t>(from.rows()))
+    throw InternalError("match_samples: a given correspondence does not fit its phase");
+  const double best = max_distance * max_distance;
+  std::vector<int> out(near.size(), -1);
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    const int j = near[i];
+    if (j < 0) continue;
+    const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(j);
+    const double dx = to(b, 0) - from(a, 0), dy = to(b, 1) - from(a, 1), dz = to(b, 2) - from(a, 2);
+    if (!(dx * dx + dy * dy + dz * dz > best)) out[i] = j;
+  }
+  return out;
+}
+
 SampleMatches match_samples(const RowMatrix3d& earlier, const RowMatrix3d& later,
-                            double max_distance_mm) {
+                            double max_distance_mm, const std::vector<int>* earlier_nearest,
+                            const std::vector<int>* later_nearest) {
   if (!(max_distance_mm > 0)) throw ParameterError("tracking distance must be > 0 mm");
-  return {nearest(earlier, later, max_distance_mm), nearest(later, earlier, max_distance_mm)};
+  auto side = [&](const RowMatrix3d& from, const RowMatrix3d& to, const std::vector<int>* known) {
+    return known && !known->empty() ? within(*known, from, to, max_distance_mm)
+                                    : nearest(from, to, max_distance_mm);
+  };
+  return {side(earlier, later, earlier_nearest), side(later, earlier, later_nearest)};
 }
 
 Tracker::Tracker(const TrackParams& params) : params_(params) {

@@ -57,8 +57,14 @@ struct SampleMatches {
 std::vector<int> label_ids(const PhaseLabels& phase);
 
 // Nearest samples (NearestGrid) on each side. Throws ParameterError for a distance <= 0.
+// Either side may be given as found already at any distance (nearest_samples: per sample of
+// the earlier phase its nearest of the later one, `earlier_nearest`; the other way,
+// `later_nearest`; null or empty: searched here): it is then only cut at max_distance_mm,
+// with the distance computed as the search computes it, so the result is the same.
 SampleMatches match_samples(const RowMatrix3d& earlier, const RowMatrix3d& later,
-                            double max_distance_mm);
+                            double max_distance_mm,
+                            const std::vector<int>* earlier_nearest = nullptr,
+                            const std::vector<int>* later_nearest = nullptr);
 
 enum class TrackEventKind { Split, Merge, Appear, Vanish };
 const char* to_string(TrackEventKind kind);

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "core/error.hpp"
+#include "sequence/cycle_partition.hpp"
 #include "sequence/sequence.hpp"
 
 namespace rvmedial {
@@ -150,6 +151,42 @@ TEST(Track, SharedSampleMatchesGiveTheSameIds) {
   const SampleMatches wrong = match_samples(phases[2].positions, phases[1].positions, 5.0);
   EXPECT_THROW(other.add(phases[1], &wrong), ParameterError);
   EXPECT_THROW(match_samples(phases[0].positions, phases[1].positions, 0), ParameterError);
+}
+
+// A correspondence half of which a cycle partition's walk found (nearest at any distance, cut
+// at the limit here) equals one searched for whole: spheres whose gap straddles the limit,
+// and a lattice whose samples lie exactly at the limit and tie.
+TEST(Track, GivenNearestSamplesGiveTheSameMatches) {
+  auto check = [](const RowMatrix3d& a, const RowMatrix3d& b, double limit) {
+    const SampleMatches whole = match_samples(a, b, limit);
+    const std::vector<int> ab = nearest_samples(b, a), ba = nearest_samples(a, b);
+    using Given = std::pair<const std::vector<int>*, const std::vector<int>*>;
+    for (const auto& [forward, backward] :
+         {Given{&ab, &ba}, Given{&ab, nullptr}, Given{nullptr, &ba}}) {
+      const SampleMatches given = match_samples(a, b, limit, forward, backward);
+      EXPECT_EQ(given.forward, whole.forward);
+      EXPECT_EQ(given.backward, whole.backward);
+    }
+    const auto misses = std::count(whole.forward.begin(), whole.forward.end(), -1);
+    EXPECT_GT(misses, 0);  // both kept and cut samples are exercised
+    EXPECT_LT(misses, static_cast<long>(whole.forward.size()));
+  };
+  // Samples 4.9 and 5.1 mm out, and a lobe 35 mm away.
+  PhaseLabels small = halves(0, 20), large = halves(1, 24.9);
+  add_sphere(small, Eigen::Vector3d(60, 0, 0), 6, 300, [](const Eigen::Vector3d&) { return 0; });
+  add_sphere(large, Eigen::Vector3d(0, 0, 0), 25.1, 500, [](const Eigen::Vector3d&) { return 0; });
+  check(small.positions, large.positions, 5.0);
+  // Each lattice point between two shifted ones 1 mm either side (a tie at exactly the limit,
+  // 1 mm: d^2 = 1 exactly), and one far point.
+  RowMatrix3d lattice(126, 3), shifted(125, 3);
+  for (int i = 0; i < 125; ++i) {
+    lattice.row(i) << (i % 5) * 2.0, (i / 5 % 5) * 2.0, (i / 25) * 2.0;
+    shifted.row(i) = lattice.row(i) + Eigen::RowVector3d(1, 0, 0);
+  }
+  lattice.row(125) << 50, 50, 50;
+  check(lattice, shifted, 1.0);
+  const std::vector<int> wrong(3, 0);
+  EXPECT_THROW(match_samples(lattice, shifted, 1.0, &wrong, nullptr), InternalError);
 }
 
 TEST(Track, RejectsInconsistentInput) {

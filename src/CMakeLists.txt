@@ -66,6 +66,7 @@ add_library(rvmedial_lib STATIC
   pipeline/options.cpp
   report/report.cpp
   report/viewer_mesh.cpp
+  report/clustering.cpp
   report/figures.cpp
   report/bundle.cpp
   cohort/cohort.cpp

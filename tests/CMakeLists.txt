@@ -37,10 +37,10 @@ rvmedial_test(test_partition partition/test_partition.cpp)
 rvmedial_test(test_surfacemap surfacemap/test_surfacemap.cpp)
 rvmedial_test(test_regions regions/test_volumes.cpp regions/test_function.cpp regions/test_anatomy.cpp)
 rvmedial_test(test_sequence sequence/test_track.cpp sequence/test_nearest_grid.cpp)
-rvmedial_test(test_report report/test_report.cpp)
+rvmedial_test(test_report report/test_report.cpp report/test_clustering.cpp)
 rvmedial_test(test_pipeline pipeline/test_run.cpp pipeline/test_ready_queue.cpp)
 add_dependencies(test_report rvmedial)
-target_link_libraries(test_report PRIVATE ZLIB::ZLIB)
+target_link_libraries(test_report PRIVATE ZLIB::ZLIB ${VTK_LIBRARIES})
 
 # End-to-end: every phase of the example heart (slow, label "e2e"; `make test` runs them).
 add_executable(test_e2e_heart e2e/test_heart_surface.cpp e2e/test_heart_medial.cpp

@@ -11,7 +11,7 @@
 namespace rvmedial {
 
 struct ReportParams {
-  // The viewer's meshes are simplified by VTK's vertex clustering (vtkQuadricClustering) on
+  // The viewer's meshes are simplified by vertex clustering (report/clustering.hpp) on
   // a grid of these cells, mm, so that a 25-phase heart stays a page of a few MB: about
   // 15 MB at the defaults, against 150 MB for the full meshes. The files keep every vertex.
   double surface_cell_mm = 2.0;

@@ -1,18 +1,8 @@
 // A phase's meshes for the report's viewer: read from the run's .vtp files, simplified by
-// VTK's vertex clustering, quantised and base64-encoded.
+// vertex clustering (report/clustering.hpp), quantised and base64-encoded.
 #include "report/viewer_mesh.hpp"
 
 #include <vtkBase64Utilities.h>
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkFloatArray.h>
-#include <vtkIdTypeArray.h>
-#include <vtkIntArray.h>
-#include <vtkNew.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkQuadricClustering.h>
-#include <vtkSmartPointer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -47,85 +37,6 @@ std::vector<std::uint16_t> quantise(const std::vector<float>& xyz, const Bounds&
     q[i] = static_cast<std::uint16_t>(std::lround(std::clamp(t, 0.0, 1.0) * 65535));
   }
   return q;
-}
-
-// Triangles with one value per triangle for each of `arrays`, simplified by vertex clustering
-// on cells of `cell_mm` (each cell's vertices become the one of them the quadric error metric
-// prefers: 2 % of a heart's run less than solving for a new point); each output triangle
-// keeps the values of one input triangle it comes from (vtkQuadricClustering's CopyCellData).
-// The quadrics are of the triangles that cross cells only (UseInternalTriangles off, VTK's
-// faster mode): 2 % less CPU on 10 heart phases; the same triangle counts, and the simplified
-// test surfaces' volumes within 0.1 % of what the full quadrics gave (98.0-98.6 % of the
-// phase's volume either way).
-Part simplify(const TriangleMesh& mesh,
-              const std::vector<std::pair<std::string, std::vector<double>>>& arrays,
-              double cell_mm) {
-  Part out;
-  if (mesh.triangles.rows() == 0) return out;
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(mesh.vertices.rows());
-  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
-    pts->SetPoint(i, mesh.vertices(i, 0), mesh.vertices(i, 1), mesh.vertices(i, 2));
-  // The triangles as VTK's offsets and connectivity arrays at once, not a cell at a time.
-  const vtkIdType nt = mesh.triangles.rows();
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfValues(nt + 1);
-  connectivity->SetNumberOfValues(3 * nt);
-  for (vtkIdType t = 0; t <= nt; ++t) offsets->SetValue(t, 3 * t);
-  for (vtkIdType t = 0; t < nt; ++t)
-    for (int c = 0; c < 3; ++c) connectivity->SetValue(3 * t + c, mesh.triangles(t, c));
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  vtkNew<vtkPolyData> in;
-  in->SetPoints(pts);
-  in->SetPolys(polys);
-  for (const auto& [name, values] : arrays) {
-    vtkNew<vtkFloatArray> a;
-    a->SetName(name.c_str());
-    a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-    for (std::size_t k = 0; k < values.size(); ++k)
-      a->SetValue(static_cast<vtkIdType>(k), static_cast<float>(values[k]));
-    in->GetCellData()->AddArray(a);
-  }
-  double b[6];
-  in->GetBounds(b);
-  vtkNew<vtkQuadricClustering> cluster;
-  cluster->SetInputData(in);
-  cluster->SetNumberOfDivisions(std::max(1, static_cast<int>(std::ceil((b[1] - b[0]) / cell_mm))),
-                                std::max(1, static_cast<int>(std::ceil((b[3] - b[2]) / cell_mm))),
-                                std::max(1, static_cast<int>(std::ceil((b[5] - b[4]) / cell_mm))));
-  cluster->CopyCellDataOn();
-  cluster->UseInputPointsOn();
-  cluster->UseInternalTrianglesOff();
-  cluster->Update();
-  vtkPolyData* o = cluster->GetOutput();
-  out.positions.resize(3 * static_cast<std::size_t>(o->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < o->GetNumberOfPoints(); ++i) {
-    double p[3];
-    o->GetPoint(i, p);
-    for (int k = 0; k < 3; ++k)
-      out.positions[3 * static_cast<std::size_t>(i) + k] = static_cast<float>(p[k]);
-  }
-  vtkCellArray* cells = o->GetPolys();
-  const vtkIdType first =
-      o->GetNumberOfVerts() + o->GetNumberOfLines();  // cell data runs over all cells
-  vtkIdType n = 0;
-  const vtkIdType* ids = nullptr;
-  vtkIdType c = 0;
-  std::vector<vtkIdType> kept;
-  for (cells->InitTraversal(); cells->GetNextCell(n, ids); ++c) {
-    if (n != 3) continue;
-    for (int k = 0; k < 3; ++k) out.triangles.push_back(static_cast<std::uint32_t>(ids[k]));
-    kept.push_back(first + c);
-  }
-  for (const auto& [name, values] : arrays) {
-    vtkDataArray* a = o->GetCellData()->GetArray(name.c_str());
-    std::vector<float>& v = out.values[name];
-    v.reserve(kept.size());
-    for (vtkIdType cell : kept) v.push_back(a ? static_cast<float>(a->GetTuple1(cell)) : 0.0f);
-  }
-  return out;
 }
 
 // The file's cells all index its points; throws InputError naming the file otherwise (a
@@ -240,7 +151,7 @@ ViewerPhase viewer_phase(const io::PolyDataContent& surface, const io::PolyDataC
                    c = region[static_cast<std::size_t>(triangles(t, 2))];
       value[static_cast<std::size_t>(t)] = (b == c && a != b) ? b : a;
     }
-    out.surface = simplify(surface.mesh, {{"region", value}}, surface_cell_mm);
+    out.surface = cluster_vertices(surface.mesh, {{"region", value}}, surface_cell_mm);
     if (points.rows() > 0)
       for (int k = 0; k < 3; ++k) {
         out.bounds[static_cast<std::size_t>(k)] = points.col(k).minCoeff();
@@ -267,8 +178,8 @@ ViewerPhase viewer_phase(const io::PolyDataContent& surface, const io::PolyDataC
       }
       id[t] = piece[first + t];
     }
-    out.medial =
-        simplify(medial.mesh, {{"piece", id}, {"radius", r}, {"curvature", k}}, medial_cell_mm);
+    out.medial = cluster_vertices(medial.mesh, {{"piece", id}, {"radius", r}, {"curvature", k}},
+                                  medial_cell_mm);
   }
   {
     const RowMatrix3d& points = scaffold.mesh.vertices;

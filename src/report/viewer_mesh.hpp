@@ -10,18 +10,12 @@
 
 #include "core/types.hpp"
 #include "io/mesh_io.hpp"
+#include "report/clustering.hpp"
 #include "report/report.hpp"
 
 namespace rvmedial::report_detail {
 
 using Bounds = std::array<double, 6>;  // x0 y0 z0 x1 y1 z1, mm
-
-// A simplified triangle mesh with values per triangle.
-struct Part {
-  std::vector<float> positions;  // xyz per vertex, mm
-  std::vector<std::uint32_t> triangles;
-  std::map<std::string, std::vector<float>> values;  // per triangle
-};
 
 struct ViewerPhase {
   Part surface;                 // values: region (tracked id)

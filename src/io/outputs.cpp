@@ -46,6 +46,9 @@ PolyDataContent medial_content(const Scaffold& s, const CurvatureField& field,
   for (const auto& e : c.bare_edges) content.lines.push_back({e[0], e[1]});
   const std::size_t extra_cells = content.verts.size() + content.lines.size();
   std::vector<double> kind, sheet, cell_sheet(extra_cells, -1.0);
+  kind.reserve(static_cast<std::size_t>(c.vertex_count()));
+  sheet.reserve(static_cast<std::size_t>(c.vertex_count()));
+  cell_sheet.reserve(extra_cells + triangle_face.size());
   for (int v = 0; v < c.vertex_count(); ++v) {
     kind.push_back(static_cast<double>(s.vertex_kind[static_cast<std::size_t>(v)]));
     sheet.push_back(s.vertex_sheet(v));
@@ -63,6 +66,7 @@ PolyDataContent medial_content(const Scaffold& s, const CurvatureField& field,
   if (partition) {
     std::vector<double> vertex_piece(static_cast<std::size_t>(c.vertex_count()), -1),
         cell_piece(extra_cells, -1.0);
+    cell_piece.reserve(extra_cells + triangle_face.size());
     for (int f = c.face_count() - 1; f >= 0; --f)  // the first face's piece wins
       for (int k = c.face_offsets[static_cast<std::size_t>(f)];
            k < c.face_offsets[static_cast<std::size_t>(f) + 1]; ++k)
@@ -90,7 +94,10 @@ PolyDataContent medial_content(const Scaffold& s, const CurvatureField& field,
   content.cell_data.push_back({"sheet", cell_sheet, 1, true});
   if (samples) {
     std::vector<double> spoke[2];
-    for (auto& sp : spoke) sp.assign(3 * extra_cells, 0.0);
+    for (auto& sp : spoke) {
+      sp.reserve(3 * (extra_cells + static_cast<std::size_t>(mesh.triangles.rows())));
+      sp.assign(3 * extra_cells, 0.0);
+    }
     for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
       const Eigen::RowVector3d centre =
           (c.vertices.row(mesh.triangles(t, 0)) + c.vertices.row(mesh.triangles(t, 1)) +

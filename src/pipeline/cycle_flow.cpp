@@ -171,7 +171,8 @@ nlohmann::json run_cycle(CycleFlow& f) {
       guarded(r, [&] {
         try {
           r.partition = cycle_step({&r.scaffold, &r.field, &r.surface.mesh}, w.from, carried,
-                                   params.partition, params.surfacemap, &nearest);
+                                   params.partition, params.surfacemap, &nearest, &r.regions);
+          r.regions_made = true;
         } catch (const Error& x) {
           rethrow_with_context(x, r.source);
         }
@@ -215,6 +216,8 @@ nlohmann::json run_cycle(CycleFlow& f) {
       reference_error = error;
       if (!error) {
         r.partition = std::move(start.partition);
+        r.regions = std::move(start.regions);
+        r.regions_made = true;
         piece_part[t] = r.partition.piece_part;
         parts = start.parts;
         for (Way& w : ways) {

@@ -222,9 +222,11 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
   const std::size_t manual = targets_of(params, out.index).size();
   on_stage("surface map");
   Stopwatch map_clock;
-  out.regions = with_context(source, [&] {
-    return surface_regions(out.scaffold, out.partition, mesh, params.surfacemap);
-  });
+  // A cycle's walk made them already (its time is then the partition's).
+  if (!out.regions_made)
+    out.regions = with_context(source, [&] {
+      return surface_regions(out.scaffold, out.partition, mesh, params.surfacemap);
+    });
   const double t_map = map_clock.seconds();
   out.pieces = piece_figures(out.scaffold, out.partition, out.regions);
   out.piece_part = out.partition.piece_part;

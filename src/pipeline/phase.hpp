@@ -99,6 +99,7 @@ struct PhaseResult {
   CurvatureField field;
   Partition partition;
   SurfaceRegions regions;
+  bool regions_made = false;  // `regions` are those of `partition` (a cycle's walk made them)
   std::vector<Anatomy> sample_tags;  // per surface sample, from the input's landmarks
   GridGeometry input_grid;           // label input: its grid (as read: cropped), RV voxels
   std::vector<std::uint8_t> input_rv;

@@ -108,8 +108,8 @@ CycleStart start_cycle(const CyclePhaseInput& ref, const PartitionParams& params
   out.partition.piece_part.resize(out.partition.pieces.size());
   std::iota(out.partition.piece_part.begin(), out.partition.piece_part.end(), 0);
   out.parts = static_cast<int>(out.partition.pieces.size());
-  out.sample_part =
-      surface_regions(*ref.scaffold, out.partition, *ref.surface, map_params).sample_piece;
+  out.regions = surface_regions(*ref.scaffold, out.partition, *ref.surface, map_params);
+  out.sample_part = out.regions.sample_piece;
   return out;
 }
 
@@ -131,13 +131,15 @@ std::array<std::vector<int>, 2> cycle_ways(int n, int reference, bool periodic) 
 
 Partition cycle_step(const CyclePhaseInput& in, const RowMatrix3d& from, std::vector<int>& parts,
                      const PartitionParams& params, const SurfaceMapParams& map_params,
-                     std::vector<int>* nearest) {
+                     std::vector<int>* nearest, SurfaceRegions* regions) {
   if (!in.scaffold || !in.curvature || !in.surface)
     throw ParameterError("cycle_step: the phase needs its scaffold, curvature and surface");
   parts = carry_parts(from, parts, in.surface->vertices, nearest);
   Partition p =
       partition_from_labels(*in.scaffold, *in.curvature, face_parts(*in.scaffold, parts), params);
-  parts = handed_on(p, surface_regions(*in.scaffold, p, *in.surface, map_params), parts);
+  SurfaceRegions made = surface_regions(*in.scaffold, p, *in.surface, map_params);
+  parts = handed_on(p, made, parts);
+  if (regions) *regions = std::move(made);
   return p;
 }
 

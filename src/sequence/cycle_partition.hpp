@@ -53,6 +53,7 @@ struct CycleStart {
   Partition partition;           // the reference's, piece_part 0, 1, ...: its pieces are the parts
   std::vector<int> sample_part;  // per surface sample of the reference: its region's part
   int parts = 0;
+  SurfaceRegions regions;  // the reference's surface regions (surface_regions of `partition`)
 };
 // The reference's partition (with `manual`, the user's targets for it).
 CycleStart start_cycle(const CyclePhaseInput& reference, const PartitionParams& params = {},
@@ -64,10 +65,11 @@ std::array<std::vector<int>, 2> cycle_ways(int n, int reference, bool periodic);
 // onto its samples and partitions it; `parts` becomes what it hands on. What its partition
 // throws is thrown with `parts` left the carried parts (they go on past a failed phase).
 // `nearest`, if given, gets what the carry found: nearest_samples(from, its samples), half of
-// the correspondence tracking needs between the two phases (match_samples).
+// the correspondence tracking needs between the two phases (match_samples); `regions` the
+// surface regions of the partition returned (surface_regions, made for what it hands on).
 Partition cycle_step(const CyclePhaseInput& phase, const RowMatrix3d& from, std::vector<int>& parts,
                      const PartitionParams& params = {}, const SurfaceMapParams& map_params = {},
-                     std::vector<int>* nearest = nullptr);
+                     std::vector<int>* nearest = nullptr, SurfaceRegions* regions = nullptr);
 
 // Per point of `to`, the index of its nearest point of `from` at any distance (the lowest
 // index among equally near ones; -1 if `from` is empty): NearestGrid, in parallel.

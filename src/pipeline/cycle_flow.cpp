@@ -23,9 +23,10 @@ nlohmann::json run_cycle(CycleFlow& f) {
   // of its stage data; tracking in phase order, then surface.vtp (tracked sheet ids); and its
   // report.json once every phase is partitioned (the figures of what persists are in it, and
   // in the phase's line). Before, every phase was held to its curvature, the walk ran alone,
-  // then the rest: 10 heart phases on 2 threads took 3.06-3.21 s at a peak of 385 MiB, now
+  // then the rest: 10 heart phases on 2 threads took 3.06-3.21 s at a peak of 385 MiB, then
   // 2.79-2.88 s at 205 MiB (alternated runs, 2026-12-22). The results are the same, whatever
-  // order the tasks run in.
+  // order the tasks run in. A step hands tracking its carry's nearest samples (keep_nearest)
+  // and the phase its surface regions, which nothing makes again.
   // The walk's state and each phase's progress are under flow_mutex; a task's own phase is
   // its own while it runs (no other task of that phase is queued before it ends).
   std::vector<PhaseResult>& results = f.results;

@@ -1,10 +1,8 @@
 #include "surface/voxelize.hpp"
 
-#include <vtkCellArray.h>
 #include <vtkImageData.h>
 #include <vtkImageStencilToImage.h>
 #include <vtkNew.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataToImageStencil.h>
 
@@ -12,6 +10,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/vtk_bridge.hpp"
 
 namespace rvmedial {
 
@@ -47,19 +46,7 @@ LabelImage voxelize(const TriangleMesh& mesh, const VoxelizeParams& params) {
   for (int a = 0; a < 3; ++a)
     img.size[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) / params.spacing_mm)) + 1;
 
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
-    pts->InsertNextPoint(mesh.vertices(i, 0), mesh.vertices(i, 1), mesh.vertices(i, 2));
-  vtkNew<vtkCellArray> cells;
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const vtkIdType ids[3] = {mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2)};
-    cells->InsertNextCell(3, ids);
-  }
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(pts);
-  poly->SetPolys(cells);
-
+  const vtkSmartPointer<vtkPolyData> poly = detail::vtk_polydata(mesh);
   vtkNew<vtkPolyDataToImageStencil> stencil;
   stencil->SetInputData(poly);
   stencil->SetOutputOrigin(img.origin.data());

@@ -7,13 +7,13 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkQuadricClustering.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "core/vtk_bridge.hpp"
 #include "io/image_io.hpp"
 #include "medial/medial.hpp"
 #include "report/clustering.hpp"
@@ -26,18 +26,7 @@ namespace {
 
 // VTK's filter on the same mesh and one value per triangle, as a Part.
 Part vtk_clustering(const TriangleMesh& mesh, const std::vector<double>& value, double cell_mm) {
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
-    pts->InsertNextPoint(mesh.vertices(i, 0), mesh.vertices(i, 1), mesh.vertices(i, 2));
-  vtkNew<vtkCellArray> polys;
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    const vtkIdType ids[3] = {mesh.triangles(t, 0), mesh.triangles(t, 1), mesh.triangles(t, 2)};
-    polys->InsertNextCell(3, ids);
-  }
-  vtkNew<vtkPolyData> in;
-  in->SetPoints(pts);
-  in->SetPolys(polys);
+  const vtkSmartPointer<vtkPolyData> in = detail::vtk_polydata(mesh);
   vtkNew<vtkDoubleArray> a;
   a->SetName("value");
   for (double v : value) a->InsertNextValue(v);

@@ -9,32 +9,33 @@ namespace rvmedial::report_detail {
 
 namespace {
 
-// The set of sorted cell triples already made a triangle: open addressing on 64-bit keys
-// (a triangle's three cells, smallest first, in one number as VTK forms it).
-class KeySet {
+// The set of sorted cell triples already made a triangle: open addressing on a triple's
+// cells, smallest first, as two numbers ((smallest, middle) in one, the largest the other:
+// exact below 4 billion cells, where VTK's one 64-bit number overflows beyond 2 million).
+class TripleSet {
  public:
-  explicit KeySet(std::size_t expected) {
+  explicit TripleSet(std::size_t expected) {
     std::size_t n = 16;
     while (n < 2 * expected) n *= 2;
-    slots_.assign(n, kEmpty);
+    slots_.assign(n, {kEmpty, 0});
   }
-  bool insert(std::int64_t key) {  // false if it was there
+  bool insert(std::uint64_t low, std::uint64_t high) {  // false if it was there
     const std::size_t mask = slots_.size() - 1;
-    std::size_t i =
-        static_cast<std::size_t>(static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull >> 20) &
-        mask;
+    std::size_t i = static_cast<std::size_t>(
+                        ((low ^ (high * 0xC2B2AE3D27D4EB4Full)) * 0x9E3779B97F4A7C15ull) >> 20) &
+                    mask;
     for (;; i = (i + 1) & mask) {
-      if (slots_[i] == key) return false;
-      if (slots_[i] == kEmpty) {
-        slots_[i] = key;
+      if (slots_[i][0] == low && slots_[i][1] == high) return false;
+      if (slots_[i][0] == kEmpty) {
+        slots_[i] = {low, high};
         return true;
       }
     }
   }
 
  private:
-  static constexpr std::int64_t kEmpty = -1;
-  std::vector<std::int64_t> slots_;
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  std::vector<std::array<std::uint64_t, 2>> slots_;
 };
 
 }  // namespace
@@ -58,17 +59,17 @@ Part cluster_vertices(const TriangleMesh& mesh,
         lo[k] = std::min(lo[k], mesh.vertices(v, k));
         hi[k] = std::max(hi[k], mesh.vertices(v, k));
       }
-  std::int64_t n[3];
-  for (int k = 0; k < 3; ++k)
-    n[k] =
-        std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((hi[k] - lo[k]) / cell_mm)));
-  const std::int64_t half = n[0] * n[1] * n[2] / 2;
-  if (half > nv) {  // AutoAdjustNumberOfDivisions
-    const double factor = std::pow(static_cast<double>(half) / static_cast<double>(nv), 0.33333);
-    for (auto& d : n)
-      d = std::max<std::int64_t>(1,
-                                 static_cast<std::int64_t>(0.5 + static_cast<double>(d) / factor));
+  // Counted in doubles (whole numbers, exact below 2^53), so that a tiny cell cannot overflow
+  // before the adjustment brings the grid back to about twice the vertex count.
+  double d[3];
+  for (int k = 0; k < 3; ++k) d[k] = std::max(1.0, std::ceil((hi[k] - lo[k]) / cell_mm));
+  const double half = std::floor(d[0] * d[1] * d[2] / 2);
+  if (half > static_cast<double>(nv)) {  // AutoAdjustNumberOfDivisions
+    const double factor = std::pow(half / static_cast<double>(nv), 0.33333);
+    for (double& x : d) x = std::max(1.0, std::floor(0.5 + x / factor));
   }
+  std::int64_t n[3];
+  for (int k = 0; k < 3; ++k) n[k] = static_cast<std::int64_t>(d[k]);
   double step[3];
   for (int k = 0; k < 3; ++k) {
     const double size = (hi[k] - lo[k]) / static_cast<double>(n[k]);
@@ -88,8 +89,8 @@ Part cluster_vertices(const TriangleMesh& mesh,
   // Output vertices: the cells in the order a crossing triangle first reaches them.
   std::vector<int> vertex_of_bin(static_cast<std::size_t>(bins), -1);
   std::vector<std::array<double, 9>> quadric;
-  std::vector<std::size_t> source;  // per output triangle, its input triangle
-  KeySet made(static_cast<std::size_t>(nt) / 2);
+  std::vector<std::size_t> source;               // per output triangle, its input triangle
+  TripleSet made(static_cast<std::size_t>(nt));  // a triple per triangle at most: half full
   for (Eigen::Index t = 0; t < nt; ++t) {
     const std::int64_t b[3] = {bin[static_cast<std::size_t>(mesh.triangles(t, 0))],
                                bin[static_cast<std::size_t>(mesh.triangles(t, 1))],
@@ -130,7 +131,10 @@ Part cluster_vertices(const TriangleMesh& mesh,
     }
     const std::int64_t s0 = std::min({b[0], b[1], b[2]}), s2 = std::max({b[0], b[1], b[2]});
     const std::int64_t s1 = b[0] + b[1] + b[2] - s0 - s2;
-    if (!made.insert(s0 + bins * s1 + bins * bins * s2)) continue;
+    if (!made.insert(static_cast<std::uint64_t>(s0) +
+                         static_cast<std::uint64_t>(bins) * static_cast<std::uint64_t>(s1),
+                     static_cast<std::uint64_t>(s2)))
+      continue;
     out.triangles.insert(out.triangles.end(), corner, corner + 3);
     source.push_back(static_cast<std::size_t>(t));
   }

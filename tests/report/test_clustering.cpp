@@ -108,6 +108,13 @@ TEST(Report, ClusteringIsVtks) {
             2.0 * static_cast<double>(s.vertices.rows()));
   expect_same(s, 0.7);
   EXPECT_TRUE(cluster_vertices(TriangleMesh{}, {}, 1.0).triangles.empty());
+  // Cells far below the sampling: the grid is brought back to about twice the vertex count,
+  // as VTK's is (0.01 mm: 10^11 cells before), and a cell count that would overflow a 64-bit
+  // integer (1e-9 mm) ends the same way.
+  expect_same(s, 0.01);
+  const Part fine = cluster_vertices(s, {}, 1e-9);
+  EXPECT_EQ(fine.triangles, cluster_vertices(s, {}, 1e-6).triangles);
+  EXPECT_GT(fine.triangles.size(), 0u);
 }
 
 }  // namespace

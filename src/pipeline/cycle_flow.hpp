@@ -34,7 +34,7 @@ struct CycleFlow {
   std::function<bool()> closes;       // the cycle is closed (tracked last to first)
   std::function<void()> close_cycle;  // the closing correspondence
   // What a walk step found: per sample of phase q, its nearest sample of phase p (results
-  // indices; nearest_samples), for tracking to use. May be empty.
+  // indices; nearest_points), for tracking to use. May be empty.
   std::function<void(std::size_t q, std::size_t p, std::vector<int>&& nearest)> keep_nearest;
   std::function<void(std::exception_ptr)> stop;  // ends the run with this exception
 };

@@ -1,10 +1,8 @@
 #include "sequence/cycle_partition.hpp"
 
-#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
-#include <limits>
 #include <numeric>
 
 #include "core/error.hpp"
@@ -12,21 +10,10 @@
 
 namespace rvmedial {
 
-std::vector<int> nearest_samples(const RowMatrix3d& from, const RowMatrix3d& to) {
-  std::vector<int> out(static_cast<std::size_t>(to.rows()), -1);
-  if (from.rows() == 0) return out;
-  const NearestGrid grid(from);
-  const double any = std::numeric_limits<double>::infinity();
-  // In parallel (each sample its own): a walk step is on the run's critical path.
-  tbb::parallel_for(Eigen::Index{0}, to.rows(), [&](Eigen::Index i) {
-    out[static_cast<std::size_t>(i)] = grid.nearest(to.row(i), any);
-  });
-  return out;
-}
-
 std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& from_part,
                              const RowMatrix3d& to, std::vector<int>* nearest) {
-  std::vector<int> near = nearest_samples(from, to);
+  // In parallel (each sample its own): a walk step is on the run's critical path.
+  std::vector<int> near = nearest_points(to, from);
   std::vector<int> out(near.size(), -1);
   for (std::size_t i = 0; i < near.size(); ++i)
     if (near[i] >= 0) out[i] = from_part[static_cast<std::size_t>(near[i])];

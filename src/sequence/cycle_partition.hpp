@@ -64,20 +64,16 @@ std::array<std::vector<int>, 2> cycle_ways(int n, int reference, bool periodic);
 // One phase on a way: carries `parts` (per sample of `from`, the phase before it on its way)
 // onto its samples and partitions it; `parts` becomes what it hands on. What its partition
 // throws is thrown with `parts` left the carried parts (they go on past a failed phase).
-// `nearest`, if given, gets what the carry found: nearest_samples(from, its samples), half of
+// `nearest`, if given, gets what the carry found: nearest_points(its samples, from), half of
 // the correspondence tracking needs between the two phases (match_samples); `regions` the
 // surface regions of the partition returned (surface_regions, made for what it hands on).
 Partition cycle_step(const CyclePhaseInput& phase, const RowMatrix3d& from, std::vector<int>& parts,
                      const PartitionParams& params = {}, const SurfaceMapParams& map_params = {},
                      std::vector<int>* nearest = nullptr, SurfaceRegions* regions = nullptr);
 
-// Per point of `to`, the index of its nearest point of `from` at any distance (the lowest
-// index among equally near ones; -1 if `from` is empty): NearestGrid, in parallel.
-std::vector<int> nearest_samples(const RowMatrix3d& from, const RowMatrix3d& to);
-
 // The parts carried onto `to` from the samples `from` labelled `from_part`: each sample of
-// `to` takes the part of its nearest sample of `from` (nearest_samples, into `nearest` if
-// given).
+// `to` takes the part of its nearest sample of `from` (nearest_points(to, from), into
+// `nearest` if given).
 std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& from_part,
                              const RowMatrix3d& to, std::vector<int>* nearest = nullptr);
 

@@ -1,5 +1,7 @@
 #include "sequence/nearest_grid.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -141,6 +143,17 @@ void NearestGrid::within(const Eigen::RowVector3d& q, double radius, std::vector
           if (dx * dx + dy * dy + dz * dz <= r2) out.push_back(index_[k]);
         }
       }
+}
+
+std::vector<int> nearest_points(const RowMatrix3d& queries, const RowMatrix3d& points,
+                                double max_distance) {
+  std::vector<int> out(static_cast<std::size_t>(queries.rows()), -1);
+  if (points.rows() == 0) return out;
+  const NearestGrid grid(points);
+  tbb::parallel_for(Eigen::Index{0}, queries.rows(), [&](Eigen::Index i) {
+    out[static_cast<std::size_t>(i)] = grid.nearest(queries.row(i), max_distance);
+  });
+  return out;
 }
 
 }  // namespace rvmedial

@@ -1,5 +1,6 @@
 // Nearest-point queries between the surface samples of two phases, on a uniform bucket grid.
 #pragma once
+#include <limits>
 #include <vector>
 
 #include "core/types.hpp"
@@ -33,5 +34,11 @@ class NearestGrid {
   std::vector<int> index_;         // per sorted entry: the point's index
   std::vector<double> x_, y_, z_;  // per sorted entry: its coordinates, one array per axis
 };
+
+// Per point of `queries`, the index of its nearest point of `points` within max_distance (mm;
+// NearestGrid::nearest: the lowest index among equally near ones, -1 when none is that near),
+// in parallel.
+std::vector<int> nearest_points(const RowMatrix3d& queries, const RowMatrix3d& points,
+                                double max_distance = std::numeric_limits<double>::infinity());
 
 }  // namespace rvmedial

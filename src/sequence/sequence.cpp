@@ -1,7 +1,5 @@
 #include "sequence/sequence.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 
 #include "core/error.hpp"
@@ -24,17 +22,6 @@ const char* to_string(TrackEventKind kind) {
 }
 
 namespace {
-
-// Per sample of `from`: the nearest sample of `to` within max_distance, else -1.
-std::vector<int> nearest(const RowMatrix3d& from, const RowMatrix3d& to, double max_distance) {
-  std::vector<int> out(static_cast<std::size_t>(from.rows()), -1);
-  if (to.rows() == 0) return out;
-  const NearestGrid grid(to);
-  tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
-    out[i] = grid.nearest(from.row(static_cast<Eigen::Index>(i)), max_distance);
-  });
-  return out;
-}
 
 // Links between the labels of two phases: weight = area of a mapped onto b plus area of b
 // mapped onto a; 0 = not linked.
@@ -169,16 +156,6 @@ void add_events(const Links& l, const std::vector<int>& id_a, const std::vector<
   }
 }
 
-}  // namespace
-
-std::vector<int> label_ids(const PhaseLabels& p) {
-  const std::vector<double> area = label_areas(p);
-  std::vector<int> ids(area.size(), -1);
-  for (std::size_t l = 0; l < ids.size(); ++l)
-    if (area[l] > 0) ids[l] = static_cast<int>(l);
-  return ids;
-}
-
 // `near` (per point of `from`, its nearest point of `to` at any distance) cut at
 // max_distance: the squared distance is NearestGrid's expression (its packets compute
 // (x - qx)^2 + (y - qy)^2 + (z - qz)^2 per entry), compared as its bounded search compares,
@@ -199,13 +176,23 @@ std::vector<int> within(const std::vector<int>& near, const RowMatrix3d& from,
   return out;
 }
 
+}  // namespace
+
+std::vector<int> label_ids(const PhaseLabels& p) {
+  const std::vector<double> area = label_areas(p);
+  std::vector<int> ids(area.size(), -1);
+  for (std::size_t l = 0; l < ids.size(); ++l)
+    if (area[l] > 0) ids[l] = static_cast<int>(l);
+  return ids;
+}
+
 SampleMatches match_samples(const RowMatrix3d& earlier, const RowMatrix3d& later,
                             double max_distance_mm, const std::vector<int>* earlier_nearest,
                             const std::vector<int>* later_nearest) {
   if (!(max_distance_mm > 0)) throw ParameterError("tracking distance must be > 0 mm");
   auto side = [&](const RowMatrix3d& from, const RowMatrix3d& to, const std::vector<int>* known) {
     return known && !known->empty() ? within(*known, from, to, max_distance_mm)
-                                    : nearest(from, to, max_distance_mm);
+                                    : nearest_points(from, to, max_distance_mm);
   };
   return {side(earlier, later, earlier_nearest), side(later, earlier, later_nearest)};
 }

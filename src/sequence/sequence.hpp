@@ -57,7 +57,7 @@ struct SampleMatches {
 std::vector<int> label_ids(const PhaseLabels& phase);
 
 // Nearest samples (NearestGrid) on each side. Throws ParameterError for a distance <= 0.
-// Either side may be given as found already at any distance (nearest_samples: per sample of
+// Either side may be given as found already at any distance (nearest_points: per sample of
 // the earlier phase its nearest of the later one, `earlier_nearest`; the other way,
 // `later_nearest`; null or empty: searched here): it is then only cut at max_distance_mm,
 // with the distance computed as the search computes it, so the result is the same.

@@ -7,7 +7,7 @@
 #include <functional>
 
 #include "core/error.hpp"
-#include "sequence/cycle_partition.hpp"
+#include "sequence/nearest_grid.hpp"
 #include "sequence/sequence.hpp"
 
 namespace rvmedial {
@@ -159,7 +159,7 @@ TEST(Track, SharedSampleMatchesGiveTheSameIds) {
 TEST(Track, GivenNearestSamplesGiveTheSameMatches) {
   auto check = [](const RowMatrix3d& a, const RowMatrix3d& b, double limit) {
     const SampleMatches whole = match_samples(a, b, limit);
-    const std::vector<int> ab = nearest_samples(b, a), ba = nearest_samples(a, b);
+    const std::vector<int> ab = nearest_points(a, b), ba = nearest_points(b, a);
     using Given = std::pair<const std::vector<int>*, const std::vector<int>*>;
     for (const auto& [forward, backward] :
          {Given{&ab, &ba}, Given{&ab, nullptr}, Given{nullptr, &ba}}) {

@@ -1,5 +1,7 @@
 #include "pipeline/cycle_flow.hpp"
 
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <array>
 #include <mutex>
@@ -17,8 +19,9 @@ nlohmann::json run_cycle(CycleFlow& f) {
   // Each phase's stages are tasks, each run as soon as what it needs is done (ReadyQueue,
   // the walk first, then what frees memory): every surface first (the reference is the
   // largest volume: end-diastole); every phase to its curvature, in the order of the walk
-  // (the reference, then its two ways alternately); a phase's cycle partition once it and the
-  // phase before it on its way are (cycle_step); its completion, and at once the files that
+  // (the reference, then its two ways alternately; the last ones ahead of completions, see
+  // queue_prepare); a phase's cycle partition once it and the phase before it on its way are
+  // (cycle_step); its completion, and at once the files that
   // need only its parts (medial.vtp, the region image, the viewer's meshes), which frees most
   // of its stage data; tracking in phase order, then surface.vtp (tracked sheet ids); and its
   // report.json once every phase is partitioned (the figures of what persists are in it, and
@@ -41,7 +44,8 @@ nlohmann::json run_cycle(CycleFlow& f) {
   std::atomic<bool>& stopped = f.stopped;
   nlohmann::json cycle_json;
   const std::size_t n = results.size();
-  enum : int { kPrepare = 1, kSurface = 2, kComplete = 3, kFinish = 4, kWalk = 5 };
+  // kLast: the run's last preparations (queue_prepare).
+  enum : int { kPrepare = 1, kSurface = 2, kComplete = 3, kFinish = 4, kLast = 5, kWalk = 6 };
   ReadyQueue tasks;
   std::mutex flow_mutex;
   std::size_t surfaces_left = n;
@@ -287,8 +291,28 @@ nlohmann::json run_cycle(CycleFlow& f) {
       }
     }
   };
-  auto prepare_task = [&](std::size_t i, int rank) {
-    task({kPrepare, -rank}, [&, i] {
+  // The phases' preparations in the walk's order, one queued at a time (each one queues the
+  // next as it starts), so that the last ones can be put before what waits: the run's last
+  // `threads` preparations run side by side, ahead of the completions of earlier phases,
+  // which then fill the threads while the last phases are walked. Queued after those
+  // completions, the run's last preparation ran alone for 0.25 s on 10 heart phases with 2
+  // threads (the other thread had nothing left); so, the run took 1.5-2 % less time at the
+  // same peak memory (alternated runs, 2026-12-22). Holding completions back for the end
+  // instead cost 35-80 MiB and no time.
+  std::vector<std::size_t> prepare_order;
+  std::size_t prepares_queued = 0;
+  const auto last_prepares =
+      static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+  std::function<void()> queue_prepare;  // with flow_mutex held
+  queue_prepare = [&] {
+    if (prepares_queued == prepare_order.size()) return;
+    const std::size_t rank = prepares_queued++, i = prepare_order[rank];
+    const bool last = rank + last_prepares >= prepare_order.size();
+    task({last ? kLast : kPrepare, 0}, [&, i] {
+      {
+        std::lock_guard<std::mutex> lock(flow_mutex);
+        queue_prepare();
+      }
       PhaseResult& r = results[i];
       Stopwatch clock;
       guarded(r, [&] { medial_phase(params, on_stage(i), r); });
@@ -313,11 +337,11 @@ nlohmann::json run_cycle(CycleFlow& f) {
       return;
     }
     plan();
-    prepare_task(static_cast<std::size_t>(reference), 0);
+    prepare_order.push_back(static_cast<std::size_t>(reference));
     for (std::size_t j = 0; j < std::max(ways[0].order.size(), ways[1].order.size()); ++j)
       for (int k = 0; k < 2; ++k)
-        if (j < ways[k].order.size())
-          prepare_task(ways[k].order[j], static_cast<int>(2 * j + 1 + k));
+        if (j < ways[k].order.size()) prepare_order.push_back(ways[k].order[j]);
+    queue_prepare();
   };
   for (std::size_t i = 0; i < n; ++i)
     task({kSurface, 0}, [&, i] {

@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <memory>
 #include <mutex>
 #include <regex>
 #include <shared_mutex>
@@ -98,6 +100,28 @@ void check_gzip_complete(const fs::path& path) {
   if (n < 0 || close != Z_OK)
     throw InputError(path.string() + ": the compressed file is truncated or corrupt (" +
                      (msg.empty() ? "unexpected end of file" : msg) + "); copy or export it again");
+}
+
+// `from` gzip-compressed into `to` at zlib level `level` (1: fastest). Throws OutputError,
+// naming `target` (the file the caller is writing), when a read or a write fails.
+void gzip_file(const fs::path& from, const fs::path& to, int level, const fs::path& target) {
+  auto fail = [&](const std::string& why) {
+    throw OutputError(target.string() + ": cannot write the compressed image (" + why +
+                      "; disk full?)");
+  };
+  std::ifstream in(from, std::ios::binary);
+  if (!in) fail("cannot read back " + from.filename().string());
+  gzFile out = gzopen(to.string().c_str(), ("wb" + std::to_string(level)).c_str());
+  if (!out) fail("cannot create the file");
+  std::unique_ptr<gzFile_s, int (*)(gzFile)> file(out, gzclose_w);
+  std::vector<char> buf(1 << 18);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const auto n = static_cast<unsigned>(in.gcount());
+    if (n > 0 && gzwrite(out, buf.data(), n) != static_cast<int>(n)) fail("a write failed");
+  }
+  if (in.bad()) fail("cannot read back " + from.filename().string());
+  if (gzclose_w(file.release()) != Z_OK) fail("closing the file failed");
 }
 
 // An ITK exception's text for our message: without its "ITK ERROR: Class(0x55...): " prefix
@@ -432,13 +456,30 @@ void write_label_image(const LabelImage& image, const fs::path& path,
   const auto [lo, hi] = std::minmax_element(image.voxels.begin(), image.voxels.end());
   const bool small = image.voxels.empty() || (*lo >= 0 && *hi <= 255);
   initialize_itk();
+  const std::string name = lower(path.filename().string());
+  // ITK 5.2's NIfTI writer deflates at zlib's default level (6) whatever compression level it
+  // is given: 10 ms for a heart phase's region image (1.3 million voxels, 1 % of a run's CPU).
+  // Written uncompressed and deflated here at level 1 it takes 3.5 ms, for a file of 22 KB
+  // instead of 12 KB.
+  const bool gzip_here = ends_with(name, ".nii.gz");
   write_files_atomically(path, [&](const fs::path& tmp) {
+    // Beside `tmp` in write_files_atomically's folder, and removed before it renames what the
+    // folder holds into place.
+    const fs::path itk_file =
+        gzip_here ? tmp.parent_path() / ("uncompressed-" + tmp.stem().string()) : tmp;
+    struct Remove {
+      fs::path file;
+      ~Remove() {
+        std::error_code ec;
+        if (!file.empty()) fs::remove(file, ec);
+      }
+    } remove_uncompressed{gzip_here ? itk_file : fs::path()};
     auto write = [&](auto itk_image) {
       using Image = typename decltype(itk_image)::ObjectType;
-      if (!segments.empty() && ends_with(lower(path.filename().string()), ".seg.nrrd"))
+      if (!segments.empty() && ends_with(name, ".seg.nrrd"))
         add_segment_fields(itk_image->GetMetaDataDictionary(), image, segments);
       auto writer = itk::ImageFileWriter<Image>::New();
-      writer->SetFileName(tmp.string());
+      writer->SetFileName(itk_file.string());
       writer->SetInput(itk_image);
       writer->SetUseCompression(true);
       try {
@@ -453,13 +494,13 @@ void write_label_image(const LabelImage& image, const fs::path& path,
           image, [](std::int32_t v) { return static_cast<unsigned char>(v); }));
     else
       write(detail::to_itk<std::int32_t>(image, [](std::int32_t v) { return v; }));
+    if (gzip_here) gzip_file(itk_file, tmp, 1, path);
     // ITK's writers do not all report a short write (a full disk: NIfTI and MetaImage write a
     // truncated file and succeed), so the file is checked before it is renamed into place.
     // NIfTI: the header read back and the data decompressed to its end must hold every voxel
     // (the check an input gets; a truncated .nii.gz fails zlib's length and CRC check). A
     // heart's region image is checked so in a third of the time that reading it back took,
     // 1.5 % of a whole run.
-    const std::string name = lower(path.filename().string());
     if (ends_with(name, ".nii") || ends_with(name, ".nii.gz")) {
       try {
         checks::check_nifti_header(tmp, true);

@@ -1,5 +1,6 @@
 #include "pipeline/cycle_flow.hpp"
 
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -298,11 +299,14 @@ nlohmann::json run_cycle(CycleFlow& f) {
   // completions, the run's last preparation ran alone for 0.25 s on 10 heart phases with 2
   // threads (the other thread had nothing left); so, the run took 1.5-2 % less time at the
   // same peak memory (alternated runs, 2026-12-22). Holding completions back for the end
-  // instead cost 35-80 MiB and no time.
+  // instead cost 35-80 MiB and no time. On one thread there is nothing to run beside them:
+  // none is put ahead (it only held one more phase: 25 MiB).
   std::vector<std::size_t> prepare_order;
   std::size_t prepares_queued = 0;
-  const auto last_prepares =
-      static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+  const auto threads =
+      std::min(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
+               tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  const std::size_t last_prepares = threads > 1 ? threads : 0;
   std::function<void()> queue_prepare;  // with flow_mutex held
   queue_prepare = [&] {
     if (prepares_queued == prepare_order.size()) return;

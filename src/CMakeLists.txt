@@ -8,6 +8,7 @@ add_library(rvmedial_lib STATIC
   io/image_io.cpp
   io/header_checks.cpp
   io/mesh_io.cpp
+  io/modules.cpp
   io/mesh_checks.cpp
   io/inputs.cpp
   io/json_io.cpp
@@ -77,11 +78,14 @@ target_include_directories(rvmedial_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Position-independent, so that the Python module (a shared object) links it as well.
 set_target_properties(rvmedial_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(rvmedial_lib PUBLIC RVMEDIAL_VERSION="${PROJECT_VERSION}")
+# VTK's IOGeometry (the STL and OBJ readers) goes into a module loaded on demand, below.
+set(RVMEDIAL_VTK_LIBRARIES ${VTK_LIBRARIES})
+list(REMOVE_ITEM RVMEDIAL_VTK_LIBRARIES VTK::IOGeometry)
 target_link_libraries(rvmedial_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11
   PUBLIC TBB::tbb
-  PRIVATE CGAL::CGAL ZLIB::ZLIB ${ITK_LIBRARIES} ${VTK_LIBRARIES})
-vtk_module_autoinit(TARGETS rvmedial_lib MODULES ${VTK_LIBRARIES})
+  PRIVATE CGAL::CGAL ZLIB::ZLIB ${ITK_LIBRARIES} ${RVMEDIAL_VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS rvmedial_lib MODULES ${RVMEDIAL_VTK_LIBRARIES})
 
 # The pages' scripts: web/src bundled by esbuild (installed with the other web packages by
 # scripts/install-deps.sh, npm ci against web/package-lock.json), each embedded by a
@@ -120,6 +124,15 @@ set_target_properties(rvmedial_dicom PROPERTIES
 target_compile_definitions(rvmedial_lib PRIVATE
   RVMEDIAL_DICOM_MODULE="$<TARGET_FILE:rvmedial_dicom>")
 add_dependencies(rvmedial_lib rvmedial_dicom)
+# VTK's STL and OBJ readers as a module beside the executable (io/mesh_io.cpp loads it on
+# demand): IOGeometry brings 20 libraries, 10 ms of every start of the program.
+add_library(rvmedial_meshio MODULE io/mesh_module.cpp)
+target_link_libraries(rvmedial_meshio PRIVATE VTK::IOGeometry)
+vtk_module_autoinit(TARGETS rvmedial_meshio MODULES VTK::IOGeometry)
+set_target_properties(rvmedial_meshio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_definitions(rvmedial_lib PRIVATE
+  RVMEDIAL_MESHIO_MODULE="$<TARGET_FILE:rvmedial_meshio>")
+add_dependencies(rvmedial_lib rvmedial_meshio)
 target_link_libraries(rvmedial_lib PRIVATE ${CMAKE_DL_LIBS})
 
 add_executable(rvmedial

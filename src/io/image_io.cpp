@@ -7,8 +7,6 @@
 #include <itkMultiThreaderBase.h>
 #include <itkVectorImage.h>
 
-#include <dlfcn.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -26,6 +24,7 @@
 #include "io/atomic_file.hpp"
 #include "io/file_names.hpp"
 #include "io/header_checks.hpp"
+#include "io/modules.hpp"
 
 namespace rvmedial::io {
 
@@ -38,29 +37,19 @@ namespace {
 // while another thread reads it.
 std::shared_mutex factories;
 
-// The DICOM module (src/io/dicom_module.cpp) next to the executable, else where the build
-// put it.
+// The DICOM module (src/io/dicom_module.cpp), registered under the factories' exclusive lock.
 bool load_dicom_io() {
-  std::vector<std::string> candidates;
-  char exe[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n > 0)
-    candidates.push_back((fs::path(std::string(exe, static_cast<std::size_t>(n))).parent_path() /
-                          "librvmedial_dicom.so")
-                             .string());
 #ifdef RVMEDIAL_DICOM_MODULE
-  candidates.emplace_back(RVMEDIAL_DICOM_MODULE);
+  const char* build_path = RVMEDIAL_DICOM_MODULE;
+#else
+  const char* build_path = nullptr;
 #endif
-  for (const std::string& path : candidates) {
-    void* module = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!module) continue;
-    auto* register_io = reinterpret_cast<void (*)()>(::dlsym(module, "rvmedial_register_dicom_io"));
-    if (!register_io) continue;
-    std::unique_lock lock(factories);
-    register_io();
-    return true;
-  }
-  return false;
+  auto* register_io = reinterpret_cast<void (*)()>(
+      module_symbol("librvmedial_dicom.so", build_path, "rvmedial_register_dicom_io"));
+  if (!register_io) return false;
+  std::unique_lock lock(factories);
+  register_io();
+  return true;
 }
 
 // Every use of ITK's image IO starts with this: ITK's globals made on one thread

@@ -1,5 +1,6 @@
 #include "io/mesh_io.hpp"
 
+#include <vtkAbstractPolyDataReader.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -11,11 +12,9 @@
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
@@ -28,6 +27,7 @@
 #include "io/atomic_file.hpp"
 #include "io/file_names.hpp"
 #include "io/mesh_checks.hpp"
+#include "io/modules.hpp"
 #include "io/vtk_detail.hpp"
 
 namespace rvmedial::io {
@@ -37,9 +37,9 @@ using detail::VtkErrorTrap;
 
 namespace {
 
+// Runs `reader` on `path`; InputError with VTK's message when it reports an error.
 template <typename Reader>
-vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
-  vtkNew<Reader> reader;
+vtkSmartPointer<vtkDataObject> run_reader(Reader* reader, const fs::path& path) {
   VtkErrorTrap trap(reader);
   reader->SetFileName(path.string().c_str());
   reader->Update();
@@ -69,9 +69,33 @@ vtkSmartPointer<vtkDataObject> ply_polydata(const fs::path& path) {
   return poly;
 }
 
+template <typename Reader>
+vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
+  vtkNew<Reader> reader;
+  return run_reader(reader.Get(), path);
+}
+
+// VTK's STL or OBJ reader, from the module that holds them (src/io/mesh_module.cpp).
+vtkSmartPointer<vtkDataObject> run_module_reader(const char* format, const fs::path& path) {
+#ifdef RVMEDIAL_MESHIO_MODULE
+  const char* build_path = RVMEDIAL_MESHIO_MODULE;
+#else
+  const char* build_path = nullptr;
+#endif
+  static auto* const new_reader = reinterpret_cast<vtkAbstractPolyDataReader* (*)(const char*)>(
+      module_symbol("librvmedial_meshio.so", build_path, "rvmedial_new_mesh_reader"));
+  if (!new_reader)
+    throw InputError(path.string() +
+                     ": cannot read STL or OBJ files, librvmedial_meshio.so is missing (rebuild, "
+                     "or keep it next to the rvmedial executable)");
+  vtkSmartPointer<vtkAbstractPolyDataReader> reader;
+  reader.TakeReference(new_reader(format));
+  return run_reader(reader.Get(), path);
+}
+
 vtkSmartPointer<vtkDataObject> read_any(const fs::path& path, const std::string& name) {
-  if (ends_with(name, ".stl")) return run_reader<vtkSTLReader>(path);
-  if (ends_with(name, ".obj")) return run_reader<vtkOBJReader>(path);
+  if (ends_with(name, ".stl")) return run_module_reader("stl", path);
+  if (ends_with(name, ".obj")) return run_module_reader("obj", path);
   if (ends_with(name, ".ply")) return ply_polydata(path);
   if (ends_with(name, ".vtp")) return run_reader<vtkXMLPolyDataReader>(path);
   if (ends_with(name, ".vtk")) return run_reader<vtkGenericDataObjectReader>(path);

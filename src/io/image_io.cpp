@@ -39,13 +39,8 @@ std::shared_mutex factories;
 
 // The DICOM module (src/io/dicom_module.cpp), registered under the factories' exclusive lock.
 bool load_dicom_io() {
-#ifdef RVMEDIAL_DICOM_MODULE
-  const char* build_path = RVMEDIAL_DICOM_MODULE;
-#else
-  const char* build_path = nullptr;
-#endif
-  auto* register_io = reinterpret_cast<void (*)()>(
-      module_symbol("librvmedial_dicom.so", build_path, "rvmedial_register_dicom_io"));
+  auto* register_io =
+      reinterpret_cast<void (*)()>(module_symbol(Module::kDicom, "rvmedial_register_dicom_io"));
   if (!register_io) return false;
   std::unique_lock lock(factories);
   register_io();
@@ -483,20 +478,20 @@ void write_label_image(const LabelImage& image, const fs::path& path,
           image, [](std::int32_t v) { return static_cast<unsigned char>(v); }));
     else
       write(detail::to_itk<std::int32_t>(image, [](std::int32_t v) { return v; }));
-    if (gzip_here) gzip_file(itk_file, tmp, 1, path);
     // ITK's writers do not all report a short write (a full disk: NIfTI and MetaImage write a
     // truncated file and succeed), so the file is checked before it is renamed into place.
-    // NIfTI: the header read back and the data decompressed to its end must hold every voxel
-    // (the check an input gets; a truncated .nii.gz fails zlib's length and CRC check). A
-    // heart's region image is checked so in a third of the time that reading it back took,
-    // 1.5 % of a whole run.
-    if (ends_with(name, ".nii") || ends_with(name, ".nii.gz")) {
+    // NIfTI: the header read back and the file's size must hold every voxel (the check an
+    // input gets), in a third of the time that reading it back took (1.5 % of a whole run). A
+    // .nii.gz is checked so uncompressed, before gzip_file compresses it, whose zlib writes
+    // report a failure themselves: it is not decompressed again.
+    if (ends_with(name, ".nii") || gzip_here) {
       try {
-        checks::check_nifti_header(tmp, true);
+        checks::check_nifti_header(itk_file, true);
       } catch (const InputError& e) {
         throw OutputError(path.string() +
                           ": the written file is incomplete (disk full?): " + e.what());
       }
+      if (gzip_here) gzip_file(itk_file, tmp, 1, path);
       return;
     }
     // Other formats are read back as a user's run would read them and must hold every label

@@ -77,13 +77,8 @@ vtkSmartPointer<vtkDataObject> run_reader(const fs::path& path) {
 
 // VTK's STL or OBJ reader, from the module that holds them (src/io/mesh_module.cpp).
 vtkSmartPointer<vtkDataObject> run_module_reader(const char* format, const fs::path& path) {
-#ifdef RVMEDIAL_MESHIO_MODULE
-  const char* build_path = RVMEDIAL_MESHIO_MODULE;
-#else
-  const char* build_path = nullptr;
-#endif
   static auto* const new_reader = reinterpret_cast<vtkAbstractPolyDataReader* (*)(const char*)>(
-      module_symbol("librvmedial_meshio.so", build_path, "rvmedial_new_mesh_reader"));
+      module_symbol(Module::kMeshIo, "rvmedial_new_mesh_reader"));
   if (!new_reader)
     throw InputError(path.string() +
                      ": cannot read STL or OBJ files, librvmedial_meshio.so is missing (rebuild, "

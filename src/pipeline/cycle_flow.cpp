@@ -1,8 +1,5 @@
 #include "pipeline/cycle_flow.hpp"
 
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <array>
 #include <mutex>
@@ -303,10 +300,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
   // none is put ahead (it only held one more phase: 25 MiB).
   std::vector<std::size_t> prepare_order;
   std::size_t prepares_queued = 0;
-  const auto threads =
-      std::min(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
-               tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
-  const std::size_t last_prepares = threads > 1 ? threads : 0;
+  const std::size_t last_prepares = f.threads > 1 ? static_cast<std::size_t>(f.threads) : 0;
   std::function<void()> queue_prepare;  // with flow_mutex held
   queue_prepare = [&] {
     if (prepares_queued == prepare_order.size()) return;

@@ -24,6 +24,7 @@ struct CycleFlow {
   const ReportParams* viewer;  // the report's settings, or null: no viewer meshes
   const RunObserver& observer;
   std::atomic<bool>& stopped;                // set by `stop`: tasks not begun are skipped
+  int threads = 1;                           // the run's threads
   std::function<void(std::size_t)> surface;  // reads phase i and makes its surface
   std::function<void(int phase, const char* stage)> stage;  // throws Cancelled once stopped
   std::function<void(PhaseResult&, const std::function<void()>&)> guarded;

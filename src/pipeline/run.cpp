@@ -354,6 +354,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       flowed = true;
       CycleFlow flow{results,  params, outdir, o.report ? &report_params : nullptr,
                      observer, stopped};
+      flow.threads = threads;
       flow.surface = [&](std::size_t i) {
         PhaseResult& r = results[i];
         read_input(i);

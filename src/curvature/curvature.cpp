@@ -7,6 +7,10 @@
 
 #include <Eigen/Geometry>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/angle_sum.hpp"
 #include "core/error.hpp"
 #include "core/mesh_vertices.hpp"
@@ -31,6 +35,45 @@ double total_area(const TriangleMesh& m) {
 __attribute__((noinline)) double sum_at(const double* x, const int* index, int n) {
   double sum = 0;
   for (int k = 0; k < n; ++k) sum += x[index[k]];
+  return sum;
+}
+
+// Twice the areas of n triangles (n even), given as corner offsets into a row-major vertex
+// array (3 per triangle): each is sqrt of |(b - a) x (c - a)|^2, the squared norm summed as
+// (x^2 + y^2) + z^2, the very operations (and so the very bits) of Eigen's
+// (b - a).cross(c - a).squaredNorm() on 3-vectors, two triangles per SSE2 register (SSE2 is
+// part of x86-64). Returns their sum, added in order.
+double star_area2(const double* x, const int* corner, int n, std::vector<double>& out) {
+#if defined(__SSE2__)
+  for (int k = 0; k < n; k += 2, corner += 6) {
+    const double *a0 = x + corner[0], *b0 = x + corner[1], *c0 = x + corner[2];
+    const double *a1 = x + corner[3], *b1 = x + corner[4], *c1 = x + corner[5];
+    auto lanes = [](const double* lo, const double* hi) {
+      return _mm_loadh_pd(_mm_load_sd(lo), hi);
+    };
+    const __m128d ax = lanes(a0, a1), ay = lanes(a0 + 1, a1 + 1), az = lanes(a0 + 2, a1 + 2);
+    const __m128d ux = _mm_sub_pd(lanes(b0, b1), ax), uy = _mm_sub_pd(lanes(b0 + 1, b1 + 1), ay),
+                  uz = _mm_sub_pd(lanes(b0 + 2, b1 + 2), az);
+    const __m128d wx = _mm_sub_pd(lanes(c0, c1), ax), wy = _mm_sub_pd(lanes(c0 + 1, c1 + 1), ay),
+                  wz = _mm_sub_pd(lanes(c0 + 2, c1 + 2), az);
+    const __m128d cx = _mm_sub_pd(_mm_mul_pd(uy, wz), _mm_mul_pd(uz, wy));
+    const __m128d cy = _mm_sub_pd(_mm_mul_pd(uz, wx), _mm_mul_pd(ux, wz));
+    const __m128d cz = _mm_sub_pd(_mm_mul_pd(ux, wy), _mm_mul_pd(uy, wx));
+    const __m128d sq =
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(cx, cx), _mm_mul_pd(cy, cy)), _mm_mul_pd(cz, cz));
+    _mm_storeu_pd(out.data() + k, _mm_sqrt_pd(sq));
+  }
+#else  // the same operations one triangle at a time
+  for (int k = 0; k < n; ++k, corner += 3) {
+    const double *a = x + corner[0], *b = x + corner[1], *c = x + corner[2];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+    const double wx = c[0] - a[0], wy = c[1] - a[1], wz = c[2] - a[2];
+    const double cx = uy * wz - uz * wy, cy = uz * wx - ux * wz, cz = ux * wy - uy * wx;
+    out[static_cast<std::size_t>(k)] = std::sqrt((cx * cx + cy * cy) + cz * cz);
+  }
+#endif
+  double sum = 0;
+  for (int k = 0; k < n; ++k) sum += out[static_cast<std::size_t>(k)];
   return sum;
 }
 
@@ -65,24 +108,41 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
   std::vector<int> offsets, list;
   vertex_neighbours(m, triangle_group, offsets, list);
   const auto nv = static_cast<std::size_t>(m.vertices.rows());
+  const auto nt = static_cast<std::size_t>(m.triangles.rows());
   // Triangles at each vertex, for the area of its star, and every triangle's (twice) area as
   // last computed: a star's area before a move is the sum of its triangles' areas, which only
   // change when a corner moves (and are stored then), so only the moved star is computed.
   // Each area is the same expression of the same corners as a fresh one: same sums, same
-  // result; 23 % faster on a heart phase. The moved star's roots are taken together (Eigen's
-  // packet sqrt): another 9 %.
+  // result; 23 % faster on a heart phase.
+  // Each star is padded to an even length with a triangle of zero area (slot nt, all three
+  // corners vertex 0), and its corners are stored with it, so its areas are computed two at
+  // a time with no remainder (star_area2): the zero adds nothing to the star's sums.
   std::vector<int> star_offsets, star;
   vertex_triangles(m.triangles, m.vertices.rows(), star_offsets, star);
-  auto twice_area_squared = [&](int t) {
+  std::vector<int> pad_offsets(nv + 1, 0), pad_triangle, pad_corner;
+  int longest = 0;
+  pad_triangle.reserve(star.size() + nv);
+  pad_corner.reserve(3 * (star.size() + nv));
+  for (std::size_t v = 0; v < nv; ++v) {
+    for (int k = star_offsets[v]; k < star_offsets[v + 1]; ++k) {
+      const int t = star[static_cast<std::size_t>(k)];
+      pad_triangle.push_back(t);
+      for (int c = 0; c < 3; ++c) pad_corner.push_back(3 * m.triangles(t, c));
+    }
+    if ((star_offsets[v + 1] - star_offsets[v]) % 2) {
+      pad_triangle.push_back(static_cast<int>(nt));
+      pad_corner.insert(pad_corner.end(), 3, 0);
+    }
+    pad_offsets[v + 1] = static_cast<int>(pad_triangle.size());
+    longest = std::max(longest, pad_offsets[v + 1] - pad_offsets[v]);
+  }
+  std::vector<double> area(nt + 1, 0.0), moved_area(static_cast<std::size_t>(longest));
+  for (std::size_t t = 0; t < nt; ++t) {
     const Eigen::RowVector3d q = m.vertices.row(m.triangles(t, 0));
-    return (m.vertices.row(m.triangles(t, 1)) - q)
-        .cross(m.vertices.row(m.triangles(t, 2)) - q)
-        .squaredNorm();
-  };
-  std::vector<double> area(static_cast<std::size_t>(m.triangles.rows()));
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
-    area[static_cast<std::size_t>(t)] = std::sqrt(twice_area_squared(static_cast<int>(t)));
-  std::vector<double> moved_area;
+    area[t] = std::sqrt((m.vertices.row(m.triangles(t, 1)) - q)
+                            .cross(m.vertices.row(m.triangles(t, 2)) - q)
+                            .squaredNorm());
+  }
   // Vertex by vertex in index order (Gauss-Seidel, deterministic), each vertex moving only if
   // the area of its triangles does not grow: so the area never does. (Moving all vertices at
   // once and undoing rounds that enlarge the total left four times more curvature noise on
@@ -101,22 +161,16 @@ int smooth_mesh(TriangleMesh& m, const std::vector<char>& fixed,
       if (!free_vertex(v)) continue;
       const Eigen::RowVector3d old = m.vertices.row(static_cast<Eigen::Index>(v));
       const Eigen::RowVector3d target = old + p.lambda * (mean_of(m.vertices, v) - old);
-      const int first = star_offsets[v], n = star_offsets[v + 1] - first;
-      const double before = sum_at(area.data(), star.data() + first, n);
-      double after = 0;
+      const int first = pad_offsets[v], n = pad_offsets[v + 1] - first;
+      const double before = sum_at(area.data(), pad_triangle.data() + first, n);
       m.vertices.row(static_cast<Eigen::Index>(v)) = target;
-      moved_area.resize(static_cast<std::size_t>(n));
-      for (int k = 0; k < n; ++k)
-        moved_area[static_cast<std::size_t>(k)] =
-            twice_area_squared(star[static_cast<std::size_t>(first + k)]);
-      Eigen::Map<Eigen::ArrayXd> root(moved_area.data(), n);
-      root = root.sqrt();
-      for (int k = 0; k < n; ++k) after += moved_area[static_cast<std::size_t>(k)];
+      const double after =
+          star_area2(m.vertices.data(), pad_corner.data() + 3 * first, n, moved_area);
       if (after > before) {
         m.vertices.row(static_cast<Eigen::Index>(v)) = old;
       } else {
         for (int k = 0; k < n; ++k)
-          area[static_cast<std::size_t>(star[static_cast<std::size_t>(first + k)])] =
+          area[static_cast<std::size_t>(pad_triangle[static_cast<std::size_t>(first + k)])] =
               moved_area[static_cast<std::size_t>(k)];
         moved = moved || target != old;
       }

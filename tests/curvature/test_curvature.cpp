@@ -3,6 +3,7 @@
 // (K = -1/a^2 / (1 + r^2/a^2)^2), noisy and smoothed; and the ellipsoid's flat medial sheet.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 
@@ -187,6 +188,79 @@ TEST(Curvature, SmoothedNoisySphericalCap) {
   EXPECT_LT(mean, 0.04);
   EXPECT_LT(std::abs(bias), 0.04);
   EXPECT_LT(worst, 0.15);
+}
+
+// smooth_mesh keeps every triangle's area from its last move and computes a moved star's
+// areas two at a time; the plain definition recomputes every area afresh, one triangle at a
+// time, with Eigen. Both must give the same positions, bit for bit, also with groups (a mesh
+// in two groups, whose shared row is then nobody's neighbour across it) and odd stars.
+TEST(Curvature, SmoothingMatchesItsPlainDefinition) {
+  TriangleMesh m = grid(40, 10, [](double x, double y) { return 0.02 * x * y; });
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  std::vector<char> fixed(static_cast<std::size_t>(m.vertices.rows()), 0);
+  for (Eigen::Index v = 0; v < m.vertices.rows(); ++v) {
+    for (int c = 0; c < 3; ++c) m.vertices(v, c) += jitter(rng);
+    fixed[static_cast<std::size_t>(v)] = std::abs(m.vertices(v, 0)) > 9.9 || v % 17 == 0;
+  }
+  std::vector<int> group(static_cast<std::size_t>(m.triangles.rows()));
+  for (std::size_t t = 0; t < group.size(); ++t) group[t] = t < group.size() / 2 ? 0 : 1;
+  CurvatureParams params;
+  params.iterations = 12;
+  params.lambda = 0.7;  // big steps: some moves enlarge their star and are refused
+
+  TriangleMesh ref = m;
+  const auto nv = static_cast<std::size_t>(ref.vertices.rows());
+  std::vector<std::vector<int>> star(nv), near(nv);
+  for (Eigen::Index t = 0; t < ref.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c)
+      star[static_cast<std::size_t>(ref.triangles(t, c))].push_back(int(t));
+  std::vector<int> own(nv, -1);
+  for (Eigen::Index t = 0; t < ref.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c)
+      if (own[static_cast<std::size_t>(ref.triangles(t, c))] < 0)
+        own[static_cast<std::size_t>(ref.triangles(t, c))] = group[static_cast<std::size_t>(t)];
+  for (Eigen::Index t = 0; t < ref.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const auto v = static_cast<std::size_t>(ref.triangles(t, c));
+      if (own[v] != group[static_cast<std::size_t>(t)]) continue;
+      for (int d = 1; d < 3; ++d) near[v].push_back(ref.triangles(t, (c + d) % 3));
+    }
+  for (auto& n : near) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  auto star_area = [&](std::size_t v) {
+    double sum = 0;
+    for (const int t : star[v]) {
+      const Eigen::RowVector3d q = ref.vertices.row(ref.triangles(t, 0));
+      sum += std::sqrt((ref.vertices.row(ref.triangles(t, 1)) - q)
+                           .cross(ref.vertices.row(ref.triangles(t, 2)) - q)
+                           .squaredNorm());
+    }
+    return sum;
+  };
+  int refused = 0;
+  for (int round = 0; round < params.iterations; ++round)
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (fixed[v] || near[v].empty()) continue;
+      const Eigen::RowVector3d old = ref.vertices.row(Eigen::Index(v));
+      Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+      for (const int w : near[v]) mean += ref.vertices.row(w);
+      mean = Eigen::RowVector3d(mean / static_cast<int>(near[v].size()));
+      const double before = star_area(v);
+      ref.vertices.row(Eigen::Index(v)) = old + params.lambda * (mean - old);
+      if (star_area(v) > before) {
+        ref.vertices.row(Eigen::Index(v)) = old;
+        ++refused;
+      }
+    }
+  EXPECT_GT(refused, 0);
+  smooth_mesh(m, fixed, group, params);
+  Eigen::Index differ = 0;
+  for (Eigen::Index i = 0; i < m.vertices.size(); ++i)
+    differ += m.vertices.data()[i] != ref.vertices.data()[i];
+  EXPECT_EQ(differ, 0) << "coordinates differing from the plain definition";
 }
 
 // The saddle z = (x^2 - y^2)/(2a), noisy, smoothed with its border fixed: away from the

@@ -42,8 +42,16 @@ nlohmann::json run_cycle(CycleFlow& f) {
   std::atomic<bool>& stopped = f.stopped;
   nlohmann::json cycle_json;
   const std::size_t n = results.size();
-  // kLast: the run's last preparations (queue_prepare).
-  enum : int { kPrepare = 1, kSurface = 2, kComplete = 3, kFinish = 4, kLast = 5, kWalk = 6 };
+  // kLast: the run's last preparations; kFinal: the very last one (queue_prepare).
+  enum : int {
+    kPrepare = 1,
+    kSurface = 2,
+    kComplete = 3,
+    kFinish = 4,
+    kLast = 5,
+    kWalk = 6,
+    kFinal = 7
+  };
   ReadyQueue tasks;
   std::mutex flow_mutex;
   std::size_t surfaces_left = n;
@@ -297,7 +305,11 @@ nlohmann::json run_cycle(CycleFlow& f) {
   // threads (the other thread had nothing left); so, the run took 1.5-2 % less time at the
   // same peak memory (alternated runs, 2026-12-22). Holding completions back for the end
   // instead cost 35-80 MiB and no time. On one thread there is nothing to run beside them:
-  // none is put ahead (it only held one more phase: 25 MiB).
+  // none is put ahead (it only held one more phase: 25 MiB). The very last one goes ahead
+  // of the walks too (kFinal): from its start the run's end is its preparation, walk and
+  // completion one after the other, and a walk run before it had delayed all three by its
+  // 35 ms while the other thread idled at the end anyway (10 heart phases on 2 threads: 1 %
+  // less time, alternated runs, 2026-12-22).
   std::vector<std::size_t> prepare_order;
   std::size_t prepares_queued = 0;
   const std::size_t last_prepares = f.threads > 1 ? static_cast<std::size_t>(f.threads) : 0;
@@ -306,7 +318,8 @@ nlohmann::json run_cycle(CycleFlow& f) {
     if (prepares_queued == prepare_order.size()) return;
     const std::size_t rank = prepares_queued++, i = prepare_order[rank];
     const bool last = rank + last_prepares >= prepare_order.size();
-    task({last ? kLast : kPrepare, 0}, [&, i] {
+    const int priority = !last ? kPrepare : rank + 1 < prepare_order.size() ? kLast : kFinal;
+    task({priority, 0}, [&, i] {
       {
         std::lock_guard<std::mutex> lock(flow_mutex);
         queue_prepare();

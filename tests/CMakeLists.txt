@@ -19,7 +19,7 @@ target_compile_definitions(test_io PRIVATE RVMEDIAL_FUZZ_DIR="${PROJECT_SOURCE_D
 rvmedial_test(test_surface surface/test_surface_phantoms.cpp surface/test_mesh_input.cpp surface/test_labels.cpp
               surface/test_inside.cpp surface/test_gaussian_resample.cpp surface/test_relax.cpp
               surface/test_distance.cpp surface/test_edt.cpp)
-rvmedial_test(test_core core/test_mesh_measures.cpp core/test_cgal_bridge.cpp
+rvmedial_test(test_core core/test_mesh_measures.cpp core/test_mesh_vertices.cpp core/test_cgal_bridge.cpp
               core/test_spatial_order.cpp)
 rvmedial_test(test_phantom phantom/test_phantom.cpp)
 rvmedial_test(test_cli cli/test_cli.cpp cli/test_bad_inputs.cpp cli/test_run_series.cpp

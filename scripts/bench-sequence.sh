@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End to end: the first 10 phases of the example heart from labels (0.39 x 0.39 x 5 mm), every
 # stage, with 1 and with 2 threads: wall time and peak memory; then CGAL's bare Delaunay of
-# each phase's samples, and the time per phase against it.
+# each phase's samples, and the time per phase against it. PHASES=25 runs the whole cycle
+# (issue 20's criterion) instead of the first 10 (issue 19's).
 # ROUNDS=N (default 3) repeats the three measurements back to back and also prints the median
 # ratios, and the ratios of the fastest times of all rounds: this VM's speed drifts by 30 %
 # within minutes, so one round's ratio can be off by as much; within a round the pipeline and
@@ -11,11 +12,12 @@ cd "$(dirname "$0")/.."
 cli=build/rvmedial
 bench=build/bench/bench_phase_delaunay
 rounds=${ROUNDS:-3}
+phases=${PHASES:-10}
 [[ -x $cli && -x $bench ]] || { echo "build first: make" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir "$work/in"
-for f in $(ls examples/biv-me-patient1/labels_0p39x0p39x5mm/*.nii.gz | head -10); do
+for f in $(ls examples/biv-me-patient1/labels_0p39x0p39x5mm/*.nii.gz | head -"$phases"); do
   ln -s "$PWD/$f" "$work/in/"
 done
 : > "$work/ratios"
@@ -26,7 +28,7 @@ for r in $(seq 1 "$rounds"); do
     /usr/bin/time -f "%e %M" -o "$work/time_$t" "$cli" run "$work/in" -o "$work/out_$t" -q -j "$t"
     read -r w kb < "$work/time_$t"
     wall[$t]=$w
-    printf "round %d: 10 phases, %d thread(s): %.2f s wall, peak %.0f MiB\n" "$r" "$t" "$w" \
+    printf "round %d: %d phases, %d thread(s): %.2f s wall, peak %.0f MiB\n" "$r" "$phases" "$t" "$w" \
       "$(echo "$kb / 1024" | bc -l)"
   done
   "$bench" "$work/out_2" --benchmark_min_time=0.5 2>/dev/null | grep -E "^BM_" > "$work/dt"

@@ -55,7 +55,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
   ReadyQueue tasks;
   std::mutex flow_mutex;
   std::size_t surfaces_left = n;
-  std::vector<char> prepared(n, 0), failed(n, 0), walked(n, 0), partitioned(n, 0);
+  std::vector<char> prepared(n, 0), failed(n, 0), walked(n, 0), partitioned(n, 0), labelled(n, 0);
   std::vector<double> own_seconds(n, 0.0);
   std::vector<std::size_t> ok;  // phases with a surface, in phase order
   int reference = -1, parts = 0;
@@ -164,9 +164,25 @@ nlohmann::json run_cycle(CycleFlow& f) {
         write_piece_files(r, ids_per_piece(r, label_ids(r.piece_labels)), outdir / r.dir, f.viewer);
       });
       own_seconds[i] += clock.seconds();
-      if (!r.error.empty()) {
+      bool next_labelled = false;
+      {
         std::lock_guard<std::mutex> lock(flow_mutex);
-        failed[i] = 1;
+        if (!r.error.empty())
+          failed[i] = 1;
+        else
+          labelled[i] = 1;
+        next_labelled = labelled[i] && i + 1 < n && labelled[i + 1];
+      }
+      // The correspondence with the next phase, when that one is completed already: what
+      // tracking will search for the pair is searched now (neither phase can be tracked
+      // before this one is). Otherwise it was searched when tracking reached the pair: the
+      // walk ends where its two ways meet, so the phases after the last one completed were
+      // all tracked at once, in the run's last chain (10 heart phases: 3 of its 6 searches; the
+      // run's last completion 54 -> 44 ms, and 25 phases 1.5 % faster, alternated runs).
+      if (next_labelled && f.prefetch_matches) {
+        Stopwatch more;
+        f.prefetch_matches(i, i + 1);
+        own_seconds[i] += more.seconds();
       }
       tracked(i);
     });

@@ -21,6 +21,7 @@
 #include "io/outputs.hpp"
 #include "pipeline/cycle.hpp"
 #include "pipeline/cycle_flow.hpp"
+#include "sequence/nearest_grid.hpp"
 
 namespace rvmedial::pipeline {
 
@@ -204,7 +205,8 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   auto closes = [&] { return params.tracking.closed_cycle && tracking.phase_of.size() >= 3; };
   SampleMatches closing;
   bool closed = false;  // `closing` is computed
-  // Half of many correspondences, found by a cycle partition's walk (CycleFlow::keep_nearest):
+  // Half of many correspondences, found by a cycle partition's walk (CycleFlow::keep_nearest),
+  // and the rest of some, found as phases complete (CycleFlow::prefetch_matches):
   // per sample of phase q (results index) its nearest sample of phase p, keyed (q, p); taken
   // when tracking pairs the two phases. On 10 heart phases this leaves tracking a third of
   // its nearest-sample searches, which ran in the chain of the run's last phases.
@@ -374,6 +376,18 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       flow.keep_nearest = [&](std::size_t q, std::size_t p, std::vector<int>&& nearest) {
         std::lock_guard<std::mutex> lock(nearest_mutex);
         walk_nearest[{q, p}] = std::move(nearest);
+      };
+      flow.prefetch_matches = [&](std::size_t a, std::size_t b) {
+        for (const auto& [q, p] : {std::pair{a, b}, std::pair{b, a}}) {
+          {
+            std::lock_guard<std::mutex> lock(nearest_mutex);
+            if (walk_nearest.count({q, p})) continue;  // a walk step found it
+          }
+          std::vector<int> nearest =
+              nearest_points(results[q].piece_labels.positions, results[p].piece_labels.positions);
+          std::lock_guard<std::mutex> lock(nearest_mutex);
+          walk_nearest[{q, p}] = std::move(nearest);
+        }
       };
       flow.stop = record_stop;
       cycle_json = run_cycle(flow);

@@ -36,15 +36,15 @@ for r in $(seq 1 "$rounds"); do
     { sum += $2; n++ }
     END { d = sum / n;
           printf "round %d: bare Delaunay per phase: %.1f ms (mean of %d phases)\n", r, d, n;
-          printf "round %d: per phase: %.0f ms with 1 thread (%.1fx Delaunay), %.0f ms with 2 threads (%.1fx)\n",
+          printf "round %d: per phase: %.0f ms with 1 thread (%.2fx Delaunay), %.0f ms with 2 threads (%.2fx)\n",
                  r, 1000 * w1 / n, 1000 * w1 / n / d, 1000 * w2 / n, 1000 * w2 / n / d;
           printf "%.3f %.3f %.3f %.3f %.3f\n", 1000 * w1 / n / d, 1000 * w2 / n / d,
                  1000 * w1 / n, 1000 * w2 / n, d >> out }' "$work/dt"
 done
 if ((rounds > 1)); then
-  sort -n -k1 "$work/ratios" | awk '{ a[NR] = $1 } END { printf "median over %d rounds: %.1fx Delaunay with 1 thread, ", NR, a[int((NR + 1) / 2)] }'
-  sort -n -k2 "$work/ratios" | awk '{ a[NR] = $2 } END { printf "%.1fx with 2 threads\n", a[int((NR + 1) / 2)] }'
+  sort -n -k1 "$work/ratios" | awk '{ a[NR] = $1 } END { printf "median over %d rounds: %.2fx Delaunay with 1 thread, ", NR, a[int((NR + 1) / 2)] }'
+  sort -n -k2 "$work/ratios" | awk '{ a[NR] = $2 } END { printf "%.2fx with 2 threads\n", a[int((NR + 1) / 2)] }'
   # The fastest of each measurement over all rounds, as if the machine had kept its best speed.
   awk 'NR == 1 || $3 < t1 { t1 = $3 } NR == 1 || $4 < t2 { t2 = $4 } NR == 1 || $5 < d { d = $5 }
-       END { printf "fastest of %d rounds: %.0f ms (1 thread), %.0f ms (2 threads), bare Delaunay %.1f ms: %.1fx and %.1fx\n", NR, t1, t2, d, t1 / d, t2 / d }' "$work/ratios"
+       END { printf "fastest of %d rounds: %.0f ms (1 thread), %.0f ms (2 threads), bare Delaunay %.1f ms: %.2fx and %.2fx\n", NR, t1, t2, d, t1 / d, t2 / d }' "$work/ratios"
 fi

@@ -135,28 +135,33 @@ void take_payloads(nlohmann::json& j, std::vector<std::string>& out) {
   }
 }
 
-// The dumped page data with the payloads put back where their markers are. dump() writes a
-// marker's \x01 as \u0001; the markers must come back in order, one for each payload, or
-// this throws InternalError (a string of the page's own that looked like one).
-template <typename Write>
-void splice_payloads(const std::string& dumped, const std::vector<std::string>& payload,
-                     Write&& write) {
+// Where the payloads' markers are in the dumped page data (dump() writes a marker's \x01 as
+// \u0001): the span of each, quotes excluded; empty unless they come back in order, one for
+// each payload (else a string of the page's own looked like one: the page is then dumped
+// whole, as before).
+std::vector<std::pair<std::size_t, std::size_t>> find_markers(const std::string& dumped,
+                                                              std::size_t payloads) {
   const std::string marker = "\"\\u0001b64:";
-  std::size_t at = 0, next = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
   for (std::size_t found = dumped.find(marker); found != std::string::npos;
-       found = dumped.find(marker, at)) {
+       found = dumped.find(marker, found + 1)) {
     const std::size_t digits = found + marker.size(), end = dumped.find('"', digits);
-    if (next == payload.size() || end == std::string::npos ||
-        dumped.compare(digits, end - digits, std::to_string(next)) != 0)
-      throw InternalError("report: the page's mesh data did not come back in order");
-    write(dumped.data() + at, found + 1 - at);  // up to and with the opening quote
-    write(payload[next].data(), payload[next].size());
-    ++next;
-    at = end;  // from the closing quote
+    if (spans.size() == payloads || end == std::string::npos ||
+        dumped.compare(digits, end - digits, std::to_string(spans.size())) != 0)
+      return {};
+    spans.emplace_back(found + 1, end);
   }
-  if (next != payload.size())
-    throw InternalError("report: the page's mesh data did not come back whole");
-  write(dumped.data() + at, dumped.size() - at);
+  if (spans.size() != payloads) return {};
+  return spans;
+}
+
+// The payloads back in place of their markers (the same walk as take_payloads).
+void restore_payloads(nlohmann::json& j, std::vector<std::string>& payload, std::size_t& next) {
+  if (j.is_object() || j.is_array()) {
+    for (auto& v : j) restore_payloads(v, payload, next);
+  } else if (j.is_string() && j.get_ref<const std::string&>().rfind(kMarker, 0) == 0) {
+    j = std::move(payload[next++]);
+  }
 }
 
 }  // namespace
@@ -277,7 +282,14 @@ ReportFigures report_detail::write_report(const fs::path& outdir, const fs::path
   static const std::string script = script_safe(report_script());
   std::vector<std::string> payload;
   take_payloads(data["meshes"], payload);
-  const std::string dumped = script_safe(data.dump());
+  std::string dumped = script_safe(data.dump());
+  auto spans = find_markers(dumped, payload.size());
+  if (spans.empty() && !payload.empty()) {
+    std::size_t next = 0;
+    restore_payloads(data["meshes"], payload, next);
+    payload.clear();
+    dumped = script_safe(data.dump());
+  }
   const std::string head = std::string(kHead) + title + kBody,
                     tail = "</script>\n<script>" + script + "</script>\n</body></html>\n";
   std::size_t bytes = 0;
@@ -288,7 +300,13 @@ ReportFigures report_detail::write_report(const fs::path& outdir, const fs::path
       bytes += size;
     };
     write(head.data(), head.size());
-    splice_payloads(dumped, payload, write);
+    std::size_t at = 0;  // the dumped data, each marker's span replaced by its payload
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+      write(dumped.data() + at, spans[k].first - at);
+      write(payload[k].data(), payload[k].size());
+      at = spans[k].second;
+    }
+    write(dumped.data() + at, dumped.size() - at);
     write(tail.data(), tail.size());
     out.close();
     if (!out) throw OutputError(html.string() + ": cannot write (disk full or no permission?)");

@@ -121,6 +121,19 @@ TEST(Report, OnePageWithEveryPhaseTrueToTheFiles) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   nlohmann::json again = testing::page_data(testing::read_text(tmp / "again.html"));
   EXPECT_EQ(again["meshes"], data["meshes"]);
+  // A name that reads like the marker the meshes' strings are spliced back at: the page is
+  // then dumped whole, with the same data.
+  nlohmann::json renamed = tracking;
+  ASSERT_FALSE(renamed["pieces"].empty());
+  const std::string odd = std::string("\x01") + "b64:0";
+  renamed["pieces"][0]["name"] = odd;
+  io::write_json(renamed, out / "tracking.json");
+  ASSERT_EQ(run_cli("report " + quote(out.string()) + " -o " + quote((tmp / "odd.html").string()))
+                .exit_code,
+            0);
+  const nlohmann::json with_odd = testing::page_data(testing::read_text(tmp / "odd.html"));
+  EXPECT_EQ(with_odd["meshes"], data["meshes"]);
+  EXPECT_EQ(with_odd["names"][std::to_string(renamed["pieces"][0]["id"].get<int>())], odd);
 }
 
 TEST(Report, NamesAMissingOrBrokenFile) {

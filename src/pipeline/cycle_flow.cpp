@@ -181,7 +181,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
       // run's last completion 54 -> 44 ms, and 25 phases 1.5 % faster, alternated runs).
       if (next_labelled && f.prefetch_matches) {
         Stopwatch more;
-        f.prefetch_matches(i, i + 1);
+        f.prefetch_matches(i);
         own_seconds[i] += more.seconds();
       }
       tracked(i);

@@ -39,7 +39,7 @@ struct CycleFlow {
   std::function<void(std::size_t q, std::size_t p, std::vector<int>&& nearest)> keep_nearest;
   // The nearest samples tracking will need for phases a and a + 1 (results indices, both
   // completed, neither tracked) that no walk step found, found now. May be empty.
-  std::function<void(std::size_t a, std::size_t b)> prefetch_matches;
+  std::function<void(std::size_t a)> prefetch_matches;
   std::function<void(std::exception_ptr)> stop;  // ends the run with this exception
 };
 

@@ -211,14 +211,14 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   // when tracking pairs the two phases. On 10 heart phases this leaves tracking a third of
   // its nearest-sample searches, which ran in the chain of the run's last phases.
   std::mutex nearest_mutex;
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> walk_nearest;
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> known_nearest;
   auto take_nearest = [&](std::size_t q, std::size_t p) {
     std::lock_guard<std::mutex> lock(nearest_mutex);
     std::vector<int> out;
-    const auto it = walk_nearest.find({q, p});
-    if (it != walk_nearest.end()) {
+    const auto it = known_nearest.find({q, p});
+    if (it != known_nearest.end()) {
       out = std::move(it->second);
-      walk_nearest.erase(it);
+      known_nearest.erase(it);
     }
     return out;
   };
@@ -375,18 +375,18 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       flow.close_cycle = close_cycle;
       flow.keep_nearest = [&](std::size_t q, std::size_t p, std::vector<int>&& nearest) {
         std::lock_guard<std::mutex> lock(nearest_mutex);
-        walk_nearest[{q, p}] = std::move(nearest);
+        known_nearest[{q, p}] = std::move(nearest);
       };
-      flow.prefetch_matches = [&](std::size_t a, std::size_t b) {
-        for (const auto& [q, p] : {std::pair{a, b}, std::pair{b, a}}) {
+      flow.prefetch_matches = [&](std::size_t a) {
+        for (const auto& [q, p] : {std::pair{a, a + 1}, std::pair{a + 1, a}}) {
           {
             std::lock_guard<std::mutex> lock(nearest_mutex);
-            if (walk_nearest.count({q, p})) continue;  // a walk step found it
+            if (known_nearest.count({q, p})) continue;  // a walk step found it
           }
           std::vector<int> nearest =
               nearest_points(results[q].piece_labels.positions, results[p].piece_labels.positions);
           std::lock_guard<std::mutex> lock(nearest_mutex);
-          walk_nearest[{q, p}] = std::move(nearest);
+          known_nearest[{q, p}] = std::move(nearest);
         }
       };
       flow.stop = record_stop;

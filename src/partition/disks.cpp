@@ -15,11 +15,11 @@ namespace {
 
 // A piece that is not a disk (a sheet with holes, or one whose boundary comes in several
 // loops) gets the cheapest ridge path joining two of its boundary loops, until it is one
-// (or no such path exists).
-void disk_cuts(Context& x, Partition& out, int max_cuts) {
+// (or no such path exists). Leaves out.pieces built (`built`: they are on entry).
+void disk_cuts(Context& x, Partition& out, int max_cuts, bool built) {
   const Scaffold& s = x.s;
   for (int round = 0; round < max_cuts; ++round) {
-    build_pieces(s, x.e, out);
+    if (round > 0 || !built) build_pieces(s, x.e, out);
     int piece = -1;
     for (std::size_t k = 0; k < out.pieces.size() && piece < 0; ++k)
       if (!out.pieces[k].disk() && out.pieces[k].boundary_loops >= 2) piece = static_cast<int>(k);
@@ -157,11 +157,18 @@ void tree_cotree_cuts(Context& x, Partition& out, int piece) {
 
 }  // namespace
 
-void make_disks(Context& x, Partition& out) {
-  disk_cuts(x, out, 16);
+void make_disks(Context& x, Partition& out, bool built) {
+  // build_pieces is a function of the cuts alone: where the pieces are built for the cuts
+  // they are not built again (on a cycle's walk step, where every piece is mostly a disk
+  // already, two of its builds were a third of partition_from_labels: 9 of 27 ms).
+  disk_cuts(x, out, 16, built);
+  bool cut = false;
   for (std::size_t k = 0; k < out.pieces.size(); ++k)
-    if (!out.pieces[k].disk()) tree_cotree_cuts(x, out, static_cast<int>(k));
-  build_pieces(x.s, x.e, out);
+    if (!out.pieces[k].disk()) {
+      tree_cotree_cuts(x, out, static_cast<int>(k));
+      cut = true;
+    }
+  if (cut) build_pieces(x.s, x.e, out);
   for (std::size_t k = 0; k < out.pieces.size(); ++k)
     if (!out.pieces[k].disk())
       throw InternalError("piece " + std::to_string(k) + " of sheet " +

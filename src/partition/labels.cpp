@@ -296,7 +296,7 @@ Partition partition_from_labels(const Scaffold& s, const CurvatureField& c,
     build_pieces(s, x.e, out);
     if (round == 8 || !give_small_pieces_away(x, out, params.min_part_share * total, label)) break;
   }
-  make_disks(x, out);
+  make_disks(x, out, true);  // the last round built the pieces for its cuts
   out.piece_part = majority_labels(x, out, label);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -103,8 +103,9 @@ void cut_along(Context& x, Partition& out, int sheet, const std::vector<int>& ed
 // Every piece a disk (partition/disks.cpp): the cheapest ridge path between two boundary
 // loops of a piece while it has several, then a cut graph from a spanning tree of its faces
 // for what is left (a handle, a Moebius band, a closed sheet). Leaves out.pieces built.
-// Throws InternalError if a piece is still not a disk.
-void make_disks(Context& x, Partition& out);
+// `built`: out.pieces are built for out.cuts already (build_pieces), so the first round does
+// not build them again. Throws InternalError if a piece is still not a disk.
+void make_disks(Context& x, Partition& out, bool built = false);
 // The source vertices of a point within a sheet: its members on the sheet's faces.
 std::vector<int> members_in(const Scaffold& s, const ScaffoldPoint& p, int sheet);
 // The members of a junction on rims or seams (where a cut starts or ends to divide a sheet).

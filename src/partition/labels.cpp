@@ -17,26 +17,45 @@ using namespace partition_detail;
 namespace {
 
 // Per face of the sheet (by its index in the sheet's list), its neighbours across the edges
-// that join them.
-std::vector<std::vector<int>> face_neighbours(const Context& x, int sheet) {
-  std::vector<std::vector<int>> next(x.sheet_faces[static_cast<std::size_t>(sheet)].size());
-  for (const auto& [i, a, b] : x.sheet_edges[static_cast<std::size_t>(sheet)]) {
-    next[static_cast<std::size_t>(a)].push_back(b);
-    next[static_cast<std::size_t>(b)].push_back(a);
+// that join them, in the order of the sheet's edges: face k's are list[offsets[k] ..
+// offsets[k + 1]). One array, not a vector per face: building those was 3.4 ms of a heart
+// phase's 27 ms walk step.
+struct FaceNeighbours {
+  std::vector<int> offsets, list;
+  const int* begin(std::size_t k) const { return list.data() + offsets[k]; }
+  const int* end(std::size_t k) const { return list.data() + offsets[k + 1]; }
+};
+
+FaceNeighbours face_neighbours(const Context& x, int sheet) {
+  const auto& edges = x.sheet_edges[static_cast<std::size_t>(sheet)];
+  FaceNeighbours out;
+  out.offsets.assign(x.sheet_faces[static_cast<std::size_t>(sheet)].size() + 1, 0);
+  for (const auto& [i, a, b] : edges) {
+    ++out.offsets[static_cast<std::size_t>(a) + 1];
+    ++out.offsets[static_cast<std::size_t>(b) + 1];
   }
-  return next;
+  std::partial_sum(out.offsets.begin(), out.offsets.end(), out.offsets.begin());
+  out.list.resize(static_cast<std::size_t>(out.offsets.back()));
+  std::vector<int> fill(out.offsets.begin(), out.offsets.end() - 1);
+  for (const auto& [i, a, b] : edges) {
+    out.list[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = b;
+    out.list[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = a;
+  }
+  return out;
 }
 
 // Faces with no label take the label of the labelled face that reaches them first, breadth
 // first over the sheet's interior edges, in face order.
-void fill_unlabelled(const Context& x, int sheet, const std::vector<std::vector<int>>& next,
+void fill_unlabelled(const Context& x, int sheet, const FaceNeighbours& next,
                      std::vector<int>& label) {
   const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
   std::vector<int> queue;
   for (std::size_t k = 0; k < faces.size(); ++k)
     if (label[static_cast<std::size_t>(faces[k])] >= 0) queue.push_back(static_cast<int>(k));
   for (std::size_t q = 0; q < queue.size(); ++q)
-    for (int n : next[static_cast<std::size_t>(queue[q])]) {
+    for (const int* it = next.begin(static_cast<std::size_t>(queue[q]));
+         it != next.end(static_cast<std::size_t>(queue[q])); ++it) {
+      const int n = *it;
       int& l = label[static_cast<std::size_t>(faces[static_cast<std::size_t>(n)])];
       if (l >= 0) continue;
       l = label[static_cast<std::size_t>(faces[static_cast<std::size_t>(queue[q])])];
@@ -45,7 +64,7 @@ void fill_unlabelled(const Context& x, int sheet, const std::vector<std::vector<
 }
 
 // Rounds of the majority filter over the sheet's faces (all faces updated at once).
-void smooth(const Context& x, int sheet, const std::vector<std::vector<int>>& next, int rounds,
+void smooth(const Context& x, int sheet, const FaceNeighbours& next, int rounds,
             std::vector<int>& label) {
   const std::vector<int>& faces = x.sheet_faces[static_cast<std::size_t>(sheet)];
   std::vector<int> out(faces.size()), seen;
@@ -53,8 +72,15 @@ void smooth(const Context& x, int sheet, const std::vector<std::vector<int>>& ne
     for (std::size_t k = 0; k < faces.size(); ++k) {
       const int own = label[static_cast<std::size_t>(faces[k])];
       seen.assign(1, own);
-      for (int n : next[k])
-        seen.push_back(label[static_cast<std::size_t>(faces[static_cast<std::size_t>(n)])]);
+      bool same = true;  // every neighbour has the own label (most faces): it stays
+      for (const int* n = next.begin(k); n != next.end(k); ++n) {
+        seen.push_back(label[static_cast<std::size_t>(faces[static_cast<std::size_t>(*n)])]);
+        same = same && seen.back() == own;
+      }
+      if (same) {
+        out[k] = own;
+        continue;
+      }
       std::sort(seen.begin(), seen.end());
       int best = own, best_n = static_cast<int>(std::count(seen.begin(), seen.end(), own));
       for (std::size_t j = 0; j < seen.size();) {
@@ -271,7 +297,7 @@ Partition partition_from_labels(const Scaffold& s, const CurvatureField& c,
       ++fresh;
       continue;
     }
-    const std::vector<std::vector<int>> next = face_neighbours(x, sheet);
+    const FaceNeighbours next = face_neighbours(x, sheet);
     fill_unlabelled(x, sheet, next, label);
     smooth(x, sheet, next, params.label_smoothing, label);
     absorb_runs(x, sheet, params.min_part_share * total, label);

@@ -194,7 +194,18 @@ void medial_phase(const RunParams& params, const StageCallback& on_stage, PhaseR
   f.unpruned_faces = ma.face_count();
   ma = {};
   on_stage("curvature");
-  out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
+  // The reconstruction error needs only the scaffold: measured beside the curvature stage (the
+  // smoothing is serial), where a run's last phase, which nothing else runs beside, has a
+  // thread free; on a busy run the same thread measures it after the curvature.
+  tbb::parallel_invoke(
+      [&] {
+        out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
+      },
+      [&] {
+        Stopwatch rec_clock;
+        f.reconstruction = reconstruction_error(out.scaffold.complex, mesh);
+        f.t_reconstruction = rec_clock.seconds();
+      });
 }
 
 void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
@@ -235,8 +246,9 @@ void complete_phase(const RunParams& params, const fs::path& dir, const StageCal
   on_stage("reconstruction");
   Stopwatch rec_clock;
   // The report's medial axis is the pruned one, as written to medial.vtp.
-  const ReconstructionError rec = reconstruction_error(out.scaffold.complex, mesh);
-  const double t_reconstruction = rec_clock.seconds();
+  const ReconstructionError rec =
+      f.reconstruction ? *f.reconstruction : reconstruction_error(out.scaffold.complex, mesh);
+  const double t_reconstruction = f.reconstruction ? f.t_reconstruction : rec_clock.seconds();
   on_stage("regions");
   Stopwatch regions_clock;
   const nlohmann::json regions_json =

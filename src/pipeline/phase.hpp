@@ -15,6 +15,7 @@
 #include "io/mesh_io.hpp"
 #include "io/phases.hpp"
 #include "medial/medial.hpp"
+#include "medial/reconstruction.hpp"
 #include "partition/partition.hpp"
 #include "regions/anatomy.hpp"
 #include "regions/volumes.hpp"
@@ -75,6 +76,10 @@ struct PreparedFigures {
   double read_seconds = 0, t_surface = 0, t_voronoi_medial = 0;
   VoronoiStats voronoi;
   int unpruned_vertices = 0, unpruned_faces = 0;
+  // The pruned medial axis's reconstruction error, measured beside the curvature stage
+  // (medial_phase), and its time (s); complete_phase measures it where it is not set.
+  std::optional<ReconstructionError> reconstruction;
+  double t_reconstruction = 0;
 };
 
 struct PhaseResult {
@@ -119,16 +124,17 @@ struct PhaseResult {
 // Called with the stage's name as each one starts ("surface", "medial", ...).
 using StageCallback = std::function<void(const char* stage)>;
 
-// The stages before the partition: surface, Voronoi and medial axis, scaffold, curvature.
-// Throws Error (with the phase's source in the message) on failure. In two halves: the
-// surface, and the rest (on the surface in `out`).
+// The stages before the partition: surface, Voronoi and medial axis, scaffold, curvature (and
+// beside it the reconstruction error, into out.prepared). Throws Error (with the phase's source in
+// the message) on failure. In two halves: the surface, and the rest (on the surface in `out`).
 void surface_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
                    const StageCallback& on_stage, PhaseResult& out);
 void medial_phase(const RunParams& params, const StageCallback& on_stage, PhaseResult& out);
 void prepare_phase(io::PhaseData&& phase, const RunParams& params, double read_seconds,
                    const StageCallback& on_stage, PhaseResult& out);
 
-// After the partition (out.partition set): surface map, reconstruction error, the report,
+// After the partition (out.partition set): surface map, reconstruction error (unless
+// medial_phase measured it), the report,
 // and scaffold.vtp, scaffold.json and junctions.mrk.json into `dir` (empty: no file).
 void complete_phase(const RunParams& params, const std::filesystem::path& dir,
                     const StageCallback& on_stage, PhaseResult& out);

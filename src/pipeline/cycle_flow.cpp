@@ -1,5 +1,8 @@
 #include "pipeline/cycle_flow.hpp"
 
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <array>
 #include <mutex>
@@ -55,7 +58,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
   ReadyQueue tasks;
   std::mutex flow_mutex;
   std::size_t surfaces_left = n;
-  std::vector<char> prepared(n, 0), failed(n, 0), walked(n, 0), partitioned(n, 0), labelled(n, 0);
+  std::vector<char> prepared(n, 0), failed(n, 0), walked(n, 0), partitioned(n, 0);
   std::vector<double> own_seconds(n, 0.0);
   std::vector<std::size_t> ok;  // phases with a surface, in phase order
   int reference = -1, parts = 0;
@@ -71,6 +74,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
     bool busy = false;           // a phase of it is being partitioned
   };
   std::array<Way, 2> ways;
+  std::vector<int> walked_from(n, -1);          // per phase: the one before it on its way (plan)
   std::vector<std::vector<int>> piece_part(n);  // of each partitioned phase, for cycle_json
   std::vector<std::size_t> unreported;  // files written, waiting for every phase's partition
   auto task = [&](ReadyQueue::Priority priority, std::function<void()> body) {
@@ -95,7 +99,12 @@ nlohmann::json run_cycle(CycleFlow& f) {
         cycle_ways(static_cast<int>(ok.size()), static_cast<int>(at), params.tracking.closed_cycle);
     for (int k = 0; k < 2; ++k) {
       ways[k] = Way{};
-      for (int t : w[k]) ways[k].order.push_back(ok[static_cast<std::size_t>(t)]);
+      int before = reference;
+      for (int t : w[k]) {
+        ways[k].order.push_back(ok[static_cast<std::size_t>(t)]);
+        walked_from[ok[static_cast<std::size_t>(t)]] = before;
+        before = static_cast<int>(ok[static_cast<std::size_t>(t)]);
+      }
     }
   };
   std::function<void(std::size_t)> tracked;  // below: a phase's turn for tracking
@@ -157,32 +166,46 @@ nlohmann::json run_cycle(CycleFlow& f) {
     task({kComplete, 0}, [&, i] {
       PhaseResult& r = results[i];
       Stopwatch clock;
-      guarded(r, [&] {
-        complete_phase(params, outdir / r.dir, on_stage(i), r);
-        // A cycle's piece ids are its parts: the files that need no sheet ids are written
-        // now, not when the phases before this one are tracked.
-        write_piece_files(r, ids_per_piece(r, label_ids(r.piece_labels)), outdir / r.dir, f.viewer);
-      });
-      own_seconds[i] += clock.seconds();
-      bool next_labelled = false;
+      // The correspondences of this phase with the next, and the first phase's with the last
+      // (the closing pair of a closed cycle), which tracking will search for (the later phase
+      // cannot be tracked before this one is), are searched beside the completion: the walk
+      // ends where its two ways meet, so otherwise the phases after the last one completed
+      // were all tracked at once, in the run's last chain, and the closing pair after them,
+      // while there the completion leaves a thread free (10 heart phases: the run's last
+      // completion 54 -> 44 ms when searched after it, then 25 phases 1.5 % faster, alternated
+      // runs). What a later phase's own walk step will find (walking from this one) is left to
+      // it.
+      std::vector<std::array<std::size_t, 3>> pairs;  // a, b, backward
       {
         std::lock_guard<std::mutex> lock(flow_mutex);
-        if (!r.error.empty())
-          failed[i] = 1;
-        else
-          labelled[i] = 1;
-        next_labelled = labelled[i] && i + 1 < n && labelled[i + 1];
+        auto add = [&](std::size_t b) {
+          if (!f.prefetch_matches || failed[b]) return;
+          pairs.push_back({i, b, !(walked_from[b] == static_cast<int>(i) && !walked[b])});
+        };
+        if (i + 1 < n) add(i + 1);
+        if (i == 0 && n >= 3 && params.tracking.closed_cycle) add(n - 1);
       }
-      // The correspondence with the next phase, when that one is completed already: what
-      // tracking will search for the pair is searched now (neither phase can be tracked
-      // before this one is). Otherwise it was searched when tracking reached the pair: the
-      // walk ends where its two ways meet, so the phases after the last one completed were
-      // all tracked at once, in the run's last chain (10 heart phases: 3 of its 6 searches; the
-      // run's last completion 54 -> 44 ms, and 25 phases 1.5 % faster, alternated runs).
-      if (next_labelled && f.prefetch_matches) {
-        Stopwatch more;
-        f.prefetch_matches(i);
-        own_seconds[i] += more.seconds();
+      // Isolated: a thread waiting for the other half must not take up another phase's task
+      // meanwhile, which would hold this phase's tracking back for as long as that one runs.
+      tbb::this_task_arena::isolate([&] {
+        tbb::parallel_invoke(
+            [&] {
+              guarded(r, [&] {
+                complete_phase(params, outdir / r.dir, on_stage(i), r);
+                // A cycle's piece ids are its parts: the files that need no sheet ids are
+                // written now, not when the phases before this one are tracked.
+                write_piece_files(r, ids_per_piece(r, label_ids(r.piece_labels)), outdir / r.dir,
+                                  f.viewer);
+              });
+            },
+            [&] {
+              for (const auto& [a, b, backward] : pairs) f.prefetch_matches(a, b, backward != 0);
+            });
+      });
+      own_seconds[i] += clock.seconds();
+      if (!r.error.empty()) {
+        std::lock_guard<std::mutex> lock(flow_mutex);
+        failed[i] = 1;
       }
       tracked(i);
     });

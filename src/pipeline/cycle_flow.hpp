@@ -37,9 +37,11 @@ struct CycleFlow {
   // What a walk step found: per sample of phase q, its nearest sample of phase p (results
   // indices; nearest_points), for tracking to use. May be empty.
   std::function<void(std::size_t q, std::size_t p, std::vector<int>&& nearest)> keep_nearest;
-  // The nearest samples tracking will need for phases a and a + 1 (results indices, both
-  // completed, neither tracked) that no walk step found, found now. May be empty.
-  std::function<void(std::size_t a)> prefetch_matches;
+  // The nearest samples tracking will need for phases a and b (results indices, a < b; a
+  // being completed, b with a surface, neither tracked: b cannot be before a is) that no walk
+  // step found, found now from their surfaces' samples: those of a in b, and `backward` those
+  // of b in a (false where b's own walk step will find them). May be empty.
+  std::function<void(std::size_t a, std::size_t b, bool backward)> prefetch_matches;
   std::function<void(std::exception_ptr)> stop;  // ends the run with this exception
 };
 

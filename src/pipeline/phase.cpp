@@ -196,15 +196,17 @@ void medial_phase(const RunParams& params, const StageCallback& on_stage, PhaseR
   on_stage("curvature");
   // The reconstruction error needs only the scaffold: measured beside the curvature stage (the
   // smoothing is serial), where a run's last phase, which nothing else runs beside, has a
-  // thread free; on a busy run the same thread measures it after the curvature.
+  // thread free; on a busy run the same thread measures it after the curvature. (TBB runs
+  // the last of parallel_invoke's functions first on the calling thread and leaves the
+  // others to be taken: the curvature goes last.)
   tbb::parallel_invoke(
-      [&] {
-        out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
-      },
       [&] {
         Stopwatch rec_clock;
         f.reconstruction = reconstruction_error(out.scaffold.complex, mesh);
         f.t_reconstruction = rec_clock.seconds();
+      },
+      [&] {
+        out.field = with_context(source, [&] { return curvature(out.scaffold, params.curvature); });
       });
 }
 

@@ -377,14 +377,17 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
         std::lock_guard<std::mutex> lock(nearest_mutex);
         known_nearest[{q, p}] = std::move(nearest);
       };
-      flow.prefetch_matches = [&](std::size_t a) {
-        for (const auto& [q, p] : {std::pair{a, a + 1}, std::pair{a + 1, a}}) {
+      // From the surfaces (the samples tracking pairs: piece_labels.positions are a copy made
+      // as a phase completes), which neither phase releases before it is tracked.
+      flow.prefetch_matches = [&](std::size_t a, std::size_t b, bool backward) {
+        for (const auto& [q, p] : {std::pair{a, b}, std::pair{b, a}}) {
+          if (q == b && !backward) continue;
           {
             std::lock_guard<std::mutex> lock(nearest_mutex);
             if (known_nearest.count({q, p})) continue;  // a walk step found it
           }
           std::vector<int> nearest =
-              nearest_points(results[q].piece_labels.positions, results[p].piece_labels.positions);
+              nearest_points(results[q].surface.mesh.vertices, results[p].surface.mesh.vertices);
           std::lock_guard<std::mutex> lock(nearest_mutex);
           known_nearest[{q, p}] = std::move(nearest);
         }

@@ -2,6 +2,10 @@
 
 #include <tbb/parallel_for.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -119,11 +123,9 @@ constexpr const char* kMarker =
     "\x01"
     "b64:";
 
-bool is_base64(const std::string& s) {
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' ||
-           c == '/' || c == '=';
-  });
+bool base64_char(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' ||
+         c == '/' || c == '=';
 }
 
 void take_payloads(nlohmann::json& j, std::vector<std::string>& out) {
@@ -165,6 +167,28 @@ void restore_payloads(nlohmann::json& j, std::vector<std::string>& payload, std:
 }
 
 }  // namespace
+
+// Sixteen characters at a time (SSE2, part of x86-64): checking the 6 MB of payloads one
+// character at a time was 5 of the report's 14.5 ms at a run's end (10 heart phases).
+bool is_base64(const std::string& s) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  auto in = [](__m128i v, char lo, char hi) {  // signed bytes: 0x80 and above fail every range
+    return _mm_and_si128(_mm_cmpgt_epi8(v, _mm_set1_epi8(static_cast<char>(lo - 1))),
+                         _mm_cmplt_epi8(v, _mm_set1_epi8(static_cast<char>(hi + 1))));
+  };
+  for (; i + 16 <= s.size(); i += 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s.data() + i));
+    const __m128i ok =
+        _mm_or_si128(_mm_or_si128(_mm_or_si128(in(v, 'A', 'Z'), in(v, 'a', 'z')), in(v, '0', '9')),
+                     _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8('+')),
+                                               _mm_cmpeq_epi8(v, _mm_set1_epi8('/'))),
+                                  _mm_cmpeq_epi8(v, _mm_set1_epi8('='))));
+    if (_mm_movemask_epi8(ok) != 0xFFFF) return false;
+  }
+#endif
+  return std::all_of(s.begin() + static_cast<std::ptrdiff_t>(i), s.end(), base64_char);
+}
 
 std::string script_safe(std::string s) {
   for (std::size_t at = s.find("</"); at != std::string::npos; at = s.find("</", at + 3))

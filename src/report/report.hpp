@@ -40,6 +40,10 @@ std::string report_script();
 // read "<\/" as "</").
 std::string script_safe(std::string s);
 
+// Every character of `s` is one of base64's (A-Z, a-z, 0-9, +, /, =): such a string can go
+// into the page as it is, with no escaping. True for the empty string.
+bool is_base64(const std::string& s);
+
 struct FigureParams {
   int width = 1200, height = 900;  // pixels at 96 dpi
   int dpi = 192;                   // the PNGs are width x dpi/96 by height x dpi/96 pixels

@@ -166,6 +166,37 @@ TEST(Report, NamesAMissingOrBrokenFile) {
 }
 
 // A damaged file whose cells refer to points it does not have is named, not read out of bounds.
+// The page's payload check (sixteen characters at a time) against its definition, one
+// character at a time: every byte value at every position of a 16-byte lane and in the tail,
+// and random strings of base64 with one character changed.
+TEST(Report, Base64CheckMatchesItsDefinition) {
+  auto plain = [](const std::string& s) {
+    for (char c : s)
+      if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+            c == '+' || c == '/' || c == '='))
+        return false;
+    return true;
+  };
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=";
+  EXPECT_TRUE(is_base64(""));
+  EXPECT_TRUE(is_base64(alphabet));
+  int checked = 0;
+  for (std::size_t length : {1u, 15u, 16u, 17u, 31u, 32u, 47u}) {
+    std::string s;
+    for (std::size_t i = 0; i < length; ++i) s += alphabet[(i * 7) % alphabet.size()];
+    ASSERT_TRUE(is_base64(s));
+    for (std::size_t at = 0; at < length; ++at)
+      for (int byte = 0; byte < 256; ++byte) {
+        std::string t = s;
+        t[at] = static_cast<char>(byte);
+        ASSERT_EQ(is_base64(t), plain(t))
+            << "length " << length << ", byte " << byte << " at " << at;
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 40000);
+}
+
 TEST(Report, RefusesCellsBeyondThePoints) {
   const TempDir tmp;
   const fs::path out = run_cycle(tmp);

@@ -95,8 +95,11 @@ void build_pieces_of(const Scaffold& s, const detail::ComplexEdges& e, Partition
   std::vector<int> id(static_cast<std::size_t>(nf), -1);
   p.face_piece.assign(static_cast<std::size_t>(nf), -1);
   p.pieces.clear();
-  const std::vector<double> own_area = face_area ? std::vector<double>{} : face_areas(s);
-  const std::vector<double>& area = face_area ? *face_area : own_area;
+  // The scaffold's own areas where it holds them (face_areas(s) would copy them each call).
+  std::vector<double> own_area;
+  const bool held = s.face_area.size() == static_cast<std::size_t>(nf);
+  if (!face_area && !held) own_area = face_areas(s.complex);
+  const std::vector<double>& area = face_area ? *face_area : held ? s.face_area : own_area;
   each_face([&](int f) {
     int& r = id[static_cast<std::size_t>(find_root(parent, f))];
     if (r < 0) {

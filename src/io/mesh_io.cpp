@@ -187,6 +187,16 @@ TriangleMesh read_mesh(const fs::path& path, const MeshReadParams& params,
 
 namespace {
 
+// Doubles as they are (`values`, row-major tuples): the array reads them in place, with no
+// copy (save = 1: VTK never frees them); for a writer that only reads them, while they live.
+vtkSmartPointer<vtkDoubleArray> wrap_doubles(const double* values, vtkIdType tuples,
+                                             int components) {
+  auto arr = vtkSmartPointer<vtkDoubleArray>::New();
+  arr->SetNumberOfComponents(components);
+  if (tuples > 0) arr->SetArray(const_cast<double*>(values), tuples * components, 1);
+  return arr;
+}
+
 vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
   const vtkIdType n = static_cast<vtkIdType>(a.values.size() / a.components);
   auto fill = [&](auto arr) {
@@ -198,7 +208,11 @@ vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
   };
   if (a.integer) return fill(vtkSmartPointer<vtkIntArray>::New());
   if (a.single) return fill(vtkSmartPointer<vtkFloatArray>::New());
-  return fill(vtkSmartPointer<vtkDoubleArray>::New());
+  // Not copied: a heart phase's medial.vtp holds 5 MB of doubles (points, radius,
+  // curvature, smoothed positions), copied for the writer alone before.
+  auto arr = wrap_doubles(a.values.data(), n, a.components);
+  arr->SetName(a.name.c_str());
+  return arr;
 }
 
 }  // namespace
@@ -206,11 +220,8 @@ vtkSmartPointer<vtkDataArray> to_vtk_array(const NamedArray& a) {
 void write_vtp(const PolyDataContent& content, const fs::path& path) {
   vtkNew<vtkPolyData> poly;
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  const RowMatrix3d& V = content.mesh.vertices;
-  points->SetNumberOfPoints(V.rows());
-  if (V.size() > 0)  // both row-major x, y, z
-    std::copy(V.data(), V.data() + V.size(), static_cast<double*>(points->GetVoidPointer(0)));
+  const RowMatrix3d& V = content.mesh.vertices;  // row-major x, y, z, as VTK's points
+  points->SetData(wrap_doubles(V.data(), V.rows(), 3));
   // 32-bit cell storage: written as Int32 connectivity and offsets, a fifth fewer bytes to
   // compress than 64-bit ones (a heart phase's medial.vtp: 12.4 -> 9.8 MB before LZ4, about
   // 6.2 MB after either way); ParaView and Slicer read both.
@@ -235,12 +246,8 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
   if (!content.verts.empty()) poly->SetVerts(verts);
   if (!content.lines.empty()) poly->SetLines(lines);
   if (content.normals.rows() > 0) {
-    vtkNew<vtkDoubleArray> n;
+    auto n = wrap_doubles(content.normals.data(), content.normals.rows(), 3);
     n->SetName("Normals");
-    n->SetNumberOfComponents(3);
-    n->SetNumberOfTuples(content.normals.rows());
-    std::copy(content.normals.data(), content.normals.data() + content.normals.size(),
-              n->GetPointer(0));
     poly->GetPointData()->SetNormals(n);
   }
   for (const auto& a : content.point_data) poly->GetPointData()->AddArray(to_vtk_array(a));

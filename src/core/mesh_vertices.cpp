@@ -43,8 +43,16 @@ void vertex_neighbours(const TriangleMesh& m, const std::vector<int>& group,
   list.clear();
   list.reserve(all.size() / 2);
   for (std::size_t v = 0; v < nv; ++v) {
-    const auto b = all.begin() + start[v], e = all.begin() + start[v + 1];
-    std::sort(b, e);
+    int* const b = all.data() + start[v];
+    int* const e = all.data() + start[v + 1];
+    // A run holds two corners per triangle at the vertex (about 12): sorted by insertion in
+    // place, under std::sort's set-up per call (a run is a dozen ints).
+    if (e - b <= 32) {
+      for (int* i = b + 1; i < e; ++i)
+        for (int* j = i; j > b && *(j - 1) > *j; --j) std::swap(*(j - 1), *j);
+    } else {
+      std::sort(b, e);
+    }
     list.insert(list.end(), b, std::unique(b, e));
     offsets[v + 1] = static_cast<int>(list.size());
   }

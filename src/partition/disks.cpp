@@ -159,8 +159,8 @@ void tree_cotree_cuts(Context& x, Partition& out, int piece) {
 
 void make_disks(Context& x, Partition& out, bool built) {
   // build_pieces is a function of the cuts alone: where the pieces are built for the cuts
-  // they are not built again (on a cycle's walk step, where every piece is mostly a disk
-  // already, two of its builds were a third of partition_from_labels: 9 of 27 ms).
+  // they are not built again (on a cycle's walk step, whose pieces are disks already, two
+  // builds for nothing were a third of partition_from_labels: 9 of 27 ms).
   disk_cuts(x, out, 16, built);
   bool cut = false;
   for (std::size_t k = 0; k < out.pieces.size(); ++k)

@@ -173,8 +173,8 @@ nlohmann::json run_cycle(CycleFlow& f) {
       // were all tracked at once, in the run's last chain, and the closing pair after them,
       // while there the completion leaves a thread free (10 heart phases: the run's last
       // completion 54 -> 44 ms when searched after it, then 25 phases 1.5 % faster, alternated
-      // runs). What a later phase's own walk step will find (walking from this one) is left to
-      // it.
+      // runs; the closing correspondence at the run's end 8.8 -> 0.3 ms, task traces). What a
+      // later phase's own walk step will find (walking from this one) is left to it.
       std::vector<std::array<std::size_t, 3>> pairs;  // a, b, backward
       {
         std::lock_guard<std::mutex> lock(flow_mutex);

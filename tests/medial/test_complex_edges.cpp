@@ -2,6 +2,7 @@
 // what the sorting construction gives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "medial/complex_edges.hpp"
@@ -35,6 +36,27 @@ TEST(ComplexEdges, LookupInEdgeListMatchesSorting) {
   EXPECT_EQ(looked_up.face_count[2], 2);  // 1-2 is on both squares
   EXPECT_EQ(looked_up.face_count[6], 2);  // 4-5: the second square, and the degenerate ring once
   EXPECT_EQ(looked_up.face_count[7], 1);  // 4-6: the degenerate ring, once
+}
+
+// A fan of 40 triangles around vertex 0 (closed: the last meets the first): 80 corners on
+// edges at vertex 0, more than the small buckets sorted by packed keys hold.
+TEST(ComplexEdges, ABucketOfManyCornersMatchesTheLookup) {
+  const int n = 40;
+  std::vector<int> offsets{0}, ring;
+  std::vector<std::array<int, 2>> listed;
+  for (int i = 1; i <= n; ++i) {
+    const int next = i % n + 1;
+    ring.insert(ring.end(), {0, i, next});
+    offsets.push_back(static_cast<int>(ring.size()));
+    listed.push_back({0, i});
+    listed.push_back({std::min(i, next), std::max(i, next)});
+  }
+  std::sort(listed.begin(), listed.end());
+  const detail::ComplexEdges sorted = detail::complex_edges(offsets, ring),
+                             looked_up = detail::complex_edges(offsets, ring, listed);
+  expect_same(sorted, looked_up);
+  ASSERT_EQ(sorted.ends.size(), 2u * n);
+  for (int i = 0; i < n; ++i) EXPECT_EQ(sorted.face_count[static_cast<std::size_t>(i)], 2);
 }
 
 TEST(ComplexEdges, MissingEdgeIsALogicError) {

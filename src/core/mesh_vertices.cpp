@@ -5,6 +5,8 @@
 #include <numeric>
 #include <vector>
 
+#include "core/sort_short.hpp"
+
 namespace rvmedial {
 
 void vertex_neighbours(const TriangleMesh& m, const std::vector<int>& group,
@@ -45,14 +47,7 @@ void vertex_neighbours(const TriangleMesh& m, const std::vector<int>& group,
   for (std::size_t v = 0; v < nv; ++v) {
     int* const b = all.data() + start[v];
     int* const e = all.data() + start[v + 1];
-    // A run holds two corners per triangle at the vertex (about 12): sorted by insertion in
-    // place, under std::sort's set-up per call (a run is a dozen ints).
-    if (e - b <= 32) {
-      for (int* i = b + 1; i < e; ++i)
-        for (int* j = i; j > b && *(j - 1) > *j; --j) std::swap(*(j - 1), *j);
-    } else {
-      std::sort(b, e);
-    }
+    sort_short(b, e);  // two corners per triangle at the vertex: about 12
     list.insert(list.end(), b, std::unique(b, e));
     offsets[v + 1] = static_cast<int>(list.size());
   }

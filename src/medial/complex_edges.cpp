@@ -7,6 +7,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/sort_short.hpp"
+
 namespace rvmedial::detail {
 
 ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vector<int>& ring) {
@@ -46,23 +48,13 @@ ComplexEdges complex_edges(const std::vector<int>& ring_offsets, const std::vect
                e = sorted.begin() + offsets[static_cast<std::size_t>(v) + 1];
     // By (larger end, corner) as one 64-bit key each (a bucket holds a few corners): the
     // same order as comparing the two, with no lookup of the larger end per comparison.
-    constexpr std::ptrdiff_t kSmall = 64;
-    if (e - b <= kSmall) {
-      std::uint64_t key[kSmall];
-      const std::ptrdiff_t n = e - b;
-      for (std::ptrdiff_t i = 0; i < n; ++i)
-        key[i] = (static_cast<std::uint64_t>(other[static_cast<std::size_t>(b[i])]) << 32) |
-                 static_cast<std::uint32_t>(b[i]);
-      for (std::ptrdiff_t i = 1; i < n; ++i)
-        for (std::ptrdiff_t j = i; j > 0 && key[j - 1] > key[j]; --j) std::swap(key[j - 1], key[j]);
-      for (std::ptrdiff_t i = 0; i < n; ++i) b[i] = static_cast<int>(key[i] & 0xffffffffu);
-    } else {
-      std::sort(b, e, [&](int x, int y) {
-        return other[static_cast<std::size_t>(x)] != other[static_cast<std::size_t>(y)]
-                   ? other[static_cast<std::size_t>(x)] < other[static_cast<std::size_t>(y)]
-                   : x < y;
-      });
-    }
+    thread_local std::vector<std::uint64_t> key;
+    key.resize(static_cast<std::size_t>(e - b));
+    for (std::size_t i = 0; i < key.size(); ++i)
+      key[i] = (static_cast<std::uint64_t>(other[static_cast<std::size_t>(b[i])]) << 32) |
+               static_cast<std::uint32_t>(b[i]);
+    sort_short(key.data(), key.data() + key.size());
+    for (std::size_t i = 0; i < key.size(); ++i) b[i] = static_cast<int>(key[i] & 0xffffffffu);
     int n = 0;
     for (auto it = b; it != e; ++it)
       n += it == b ||

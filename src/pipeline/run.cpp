@@ -208,8 +208,8 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
   // Half of many correspondences, found by a cycle partition's walk (CycleFlow::keep_nearest),
   // and the rest of some, found as phases complete (CycleFlow::prefetch_matches):
   // per sample of phase q (results index) its nearest sample of phase p, keyed (q, p); taken
-  // when tracking pairs the two phases. On 10 heart phases this leaves tracking a third of
-  // its nearest-sample searches, which ran in the chain of the run's last phases.
+  // when tracking pairs the two phases. On 10 heart phases this leaves tracking none of its
+  // nearest-sample searches, which ran in the chain of the run's last phases.
   std::mutex nearest_mutex;
   std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> known_nearest;
   auto take_nearest = [&](std::size_t q, std::size_t p) {

@@ -39,7 +39,7 @@ TEST(ComplexEdges, LookupInEdgeListMatchesSorting) {
 }
 
 // A fan of 40 triangles around vertex 0 (closed: the last meets the first): 80 corners on
-// edges at vertex 0, more than the small buckets sorted by packed keys hold.
+// edges at vertex 0, a bucket too long for sorting by insertion (sort_short).
 TEST(ComplexEdges, ABucketOfManyCornersMatchesTheLookup) {
   const int n = 40;
   std::vector<int> offsets{0}, ring;

@@ -85,6 +85,16 @@ void BM_Step4_Remesh(benchmark::State& state) {
 }
 BENCHMARK(BM_Step4_Remesh)->Unit(benchmark::kMillisecond);
 
+// The checks and figures of the final surface (closed, manifold, one component; volume, area).
+void BM_Step5_Measures(benchmark::State& state) {
+  static const TriangleMesh m = surface(heart_labels()).mesh;
+  MeshMeasures out;
+  for (auto _ : state) out = measure_mesh(m);
+  state.counters["triangles"] = out.triangles;
+  state.counters["edges"] = out.edges;
+}
+BENCHMARK(BM_Step5_Measures)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

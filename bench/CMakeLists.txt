@@ -12,3 +12,6 @@ target_compile_definitions(bench_pipeline PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDI
 add_executable(bench_curvature bench_curvature.cpp)
 target_link_libraries(bench_curvature PRIVATE rvmedial_lib benchmark::benchmark)
 target_compile_definitions(bench_curvature PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}")
+add_executable(bench_nearest bench_nearest.cpp)
+target_link_libraries(bench_nearest PRIVATE rvmedial_lib benchmark::benchmark)
+target_compile_definitions(bench_nearest PRIVATE RVMEDIAL_EXAMPLE_DIR="${RVMEDIAL_EXAMPLE_DIR}")

@@ -51,6 +51,7 @@ add_library(rvmedial_lib STATIC
   surfacemap/surfacemap.cpp
   sequence/sequence.cpp
   sequence/nearest_grid.cpp
+  sequence/nearest_walk.cpp
   sequence/cycle_partition.cpp
   regions/volumes.cpp
   regions/function.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <mutex>
 
 #include "core/error.hpp"
@@ -67,11 +68,12 @@ nlohmann::json run_cycle(CycleFlow& f) {
   std::size_t walks_left = 0;
   struct Way {
     std::vector<std::size_t> order;
-    std::size_t next = 0;        // the next phase of `order` to partition
-    RowMatrix3d from;            // the samples of the phase before it (a copy: finish_phase
-    std::vector<int> parts;      // frees them); per sample, its part
-    std::size_t from_phase = 0;  // that phase
-    bool busy = false;           // a phase of it is being partitioned
+    std::size_t next = 0;    // the next phase of `order` to partition
+    RowMatrix3d from;        // the samples of the phase before it (a copy: finish_phase
+    std::vector<int> parts;  // frees them); per sample, its part
+    std::shared_ptr<const DelaunayGraph> from_graph;  // their Delaunay graph (may be null)
+    std::size_t from_phase = 0;                       // that phase
+    bool busy = false;                                // a phase of it is being partitioned
   };
   std::array<Way, 2> ways;
   std::vector<int> walked_from(n, -1);          // per phase: the one before it on its way (plan)
@@ -221,7 +223,8 @@ nlohmann::json run_cycle(CycleFlow& f) {
       guarded(r, [&] {
         try {
           r.partition = cycle_step({&r.scaffold, &r.field, &r.surface.mesh}, w.from, carried,
-                                   params.partition, params.surfacemap, &nearest, &r.regions);
+                                   params.partition, params.surfacemap, &nearest, &r.regions,
+                                   w.from_graph.get());
           r.regions_made = true;
         } catch (const Error& x) {
           rethrow_with_context(x, r.source);
@@ -232,6 +235,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
       std::lock_guard<std::mutex> lock(flow_mutex);
       w.parts = std::move(carried);
       w.from = r.surface.mesh.vertices;
+      w.from_graph = r.sample_graph;
       w.from_phase = t;
       w.busy = false;
       ++w.next;
@@ -273,6 +277,7 @@ nlohmann::json run_cycle(CycleFlow& f) {
         for (Way& w : ways) {
           w.parts = start.sample_part;
           w.from = r.surface.mesh.vertices;
+          w.from_graph = r.sample_graph;
           w.from_phase = t;
         }
       }

@@ -186,7 +186,7 @@ void medial_phase(const RunParams& params, const StageCallback& on_stage, PhaseR
   MedialComplex ma = with_context(source, [&] { return medial(vor, mesh, params.medial); });
   f.t_voronoi_medial = medial_clock.seconds();
   f.voronoi = vor.stats;
-  out.sample_graph = std::move(vor.graph);  // for the region image
+  out.sample_graph = std::make_shared<const DelaunayGraph>(std::move(vor.graph));
   vor = {};
   on_stage("scaffold");
   out.scaffold = with_context(source, [&] { return scaffold(ma, mesh, params.scaffold); });
@@ -417,6 +417,7 @@ void release(PhaseResult& r) {
   r.regions = {};
   r.sample_tags = {};
   r.region_runs = {};
+  r.sample_graph.reset();
 }
 
 }  // namespace
@@ -443,7 +444,6 @@ void write_piece_files(PhaseResult& r, const std::vector<int>& piece_ids, const 
   r.field = {};
   r.partition = {};
   r.region_runs = {};
-  r.sample_graph = {};
 }
 
 void write_phase_files(PhaseResult& r, const std::vector<int>& piece_ids,

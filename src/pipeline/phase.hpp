@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -110,9 +111,12 @@ struct PhaseResult {
   std::vector<std::uint8_t> input_rv;
   GridGeometry file_grid;            // label input: the file's whole grid
   std::array<int, 3> file_offset{};  // where input_grid starts in it
-  DelaunayGraph sample_graph;        // of the surface samples, until the region image is labelled
-  LabelRuns region_runs;             // the region image by piece, until the tracked ids are known
-  std::string region_image;          // its file name in the phase folder
+  // The Delaunay graph of the surface samples, for the region image and the nearest-sample
+  // walks (the cycle's carry, tracking's correspondences), released with the surface (shared:
+  // the walk to the next phase on the cycle's way keeps it past that).
+  std::shared_ptr<const DelaunayGraph> sample_graph;
+  LabelRuns region_runs;     // the region image by piece, until the tracked ids are known
+  std::string region_image;  // its file name in the phase folder
   // The report viewer's meshes, built from the files' content as they are written (with
   // finish_phase's `viewer`), so that the report need not read them back.
   std::optional<report_detail::ViewerPhase> viewer;

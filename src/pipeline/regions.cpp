@@ -123,9 +123,10 @@ nlohmann::json measure_regions(const RunParams& params, const fs::path& dir, Pha
     mask.resize(v.voxels.size());
     for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = v.voxels[i] != 0;
   }
+  if (!out.sample_graph)
+    throw InternalError("measure_regions: the samples' Delaunay graph is gone");
   out.region_runs =
-      encode_runs(grid, nearest_sample_labels(grid, mask, mesh.vertices, out.sample_graph, piece));
-  out.sample_graph = {};
+      encode_runs(grid, nearest_sample_labels(grid, mask, mesh.vertices, *out.sample_graph, piece));
   if (out.file_grid.voxel_count() > 0)  // label input: on the file's whole grid
     out.region_runs = embed_runs(out.region_runs, out.file_grid, out.file_offset);
   out.input_rv = {};

@@ -22,6 +22,7 @@
 #include "pipeline/cycle.hpp"
 #include "pipeline/cycle_flow.hpp"
 #include "sequence/nearest_grid.hpp"
+#include "sequence/nearest_walk.hpp"
 
 namespace rvmedial::pipeline {
 
@@ -386,8 +387,11 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
             std::lock_guard<std::mutex> lock(nearest_mutex);
             if (known_nearest.count({q, p})) continue;  // a walk step found it
           }
-          std::vector<int> nearest =
-              nearest_points(results[q].surface.mesh.vertices, results[p].surface.mesh.vertices);
+          const RowMatrix3d &queries = results[q].surface.mesh.vertices,
+                            &points = results[p].surface.mesh.vertices;
+          std::vector<int> nearest = results[p].sample_graph
+                                         ? nearest_points(queries, points, *results[p].sample_graph)
+                                         : nearest_points(queries, points);
           std::lock_guard<std::mutex> lock(nearest_mutex);
           known_nearest[{q, p}] = std::move(nearest);
         }

@@ -7,13 +7,16 @@
 
 #include "core/error.hpp"
 #include "sequence/nearest_grid.hpp"
+#include "sequence/nearest_walk.hpp"
 
 namespace rvmedial {
 
 std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& from_part,
-                             const RowMatrix3d& to, std::vector<int>* nearest) {
+                             const RowMatrix3d& to, std::vector<int>* nearest,
+                             const DelaunayGraph* from_graph) {
   // In parallel (each sample its own): a walk step is on the run's critical path.
-  std::vector<int> near = nearest_points(to, from);
+  std::vector<int> near =
+      from_graph ? nearest_points(to, from, *from_graph) : nearest_points(to, from);
   std::vector<int> out(near.size(), -1);
   for (std::size_t i = 0; i < near.size(); ++i)
     if (near[i] >= 0) out[i] = from_part[static_cast<std::size_t>(near[i])];
@@ -118,10 +121,11 @@ std::array<std::vector<int>, 2> cycle_ways(int n, int reference, bool periodic) 
 
 Partition cycle_step(const CyclePhaseInput& in, const RowMatrix3d& from, std::vector<int>& parts,
                      const PartitionParams& params, const SurfaceMapParams& map_params,
-                     std::vector<int>* nearest, SurfaceRegions* regions) {
+                     std::vector<int>* nearest, SurfaceRegions* regions,
+                     const DelaunayGraph* from_graph) {
   if (!in.scaffold || !in.curvature || !in.surface)
     throw ParameterError("cycle_step: the phase needs its scaffold, curvature and surface");
-  parts = carry_parts(from, parts, in.surface->vertices, nearest);
+  parts = carry_parts(from, parts, in.surface->vertices, nearest, from_graph);
   Partition p =
       partition_from_labels(*in.scaffold, *in.curvature, face_parts(*in.scaffold, parts), params);
   SurfaceRegions made = surface_regions(*in.scaffold, p, *in.surface, map_params);

@@ -11,6 +11,7 @@
 #include "partition/partition.hpp"
 #include "scaffold/scaffold.hpp"
 #include "surfacemap/surfacemap.hpp"
+#include "voronoi/voronoi.hpp"
 
 namespace rvmedial {
 
@@ -67,14 +68,18 @@ std::array<std::vector<int>, 2> cycle_ways(int n, int reference, bool periodic);
 // `nearest`, if given, gets what the carry found: nearest_points(its samples, from), half of
 // the correspondence tracking needs between the two phases (match_samples); `regions` the
 // surface regions of the partition returned (surface_regions, made for what it hands on).
+// `from_graph`, the Delaunay graph of `from` if the caller has it, makes the carry's search a
+// walk along it (sequence/nearest_walk.hpp): the same samples, found faster.
 Partition cycle_step(const CyclePhaseInput& phase, const RowMatrix3d& from, std::vector<int>& parts,
                      const PartitionParams& params = {}, const SurfaceMapParams& map_params = {},
-                     std::vector<int>* nearest = nullptr, SurfaceRegions* regions = nullptr);
+                     std::vector<int>* nearest = nullptr, SurfaceRegions* regions = nullptr,
+                     const DelaunayGraph* from_graph = nullptr);
 
 // The parts carried onto `to` from the samples `from` labelled `from_part`: each sample of
 // `to` takes the part of its nearest sample of `from` (nearest_points(to, from), into
-// `nearest` if given).
+// `nearest` if given; along `from_graph`, the Delaunay graph of `from`, if given: the same).
 std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& from_part,
-                             const RowMatrix3d& to, std::vector<int>* nearest = nullptr);
+                             const RowMatrix3d& to, std::vector<int>* nearest = nullptr,
+                             const DelaunayGraph* from_graph = nullptr);
 
 }  // namespace rvmedial

@@ -17,6 +17,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -227,11 +228,19 @@ void write_vtp(const PolyDataContent& content, const fs::path& path) {
   // 6.2 MB after either way); ParaView and Slicer read both.
   vtkNew<vtkCellArray> polys, verts, lines;
   for (vtkCellArray* cells : {polys.Get(), verts.Get(), lines.Get()}) cells->Use32BitStorage();
+  // The triangles' connectivity is the row-major index array itself, wrapped in place (never
+  // freed by VTK), and the offsets 0, 3, 6, ...: the same arrays InsertNextCell built one cell
+  // at a time, for a heart phase's 162k cells of medial.vtp in 0.03 instead of 0.6 ms (1.5
+  // instead of 3.9 ms where its memory is fresh, as in a run).
+  static_assert(sizeof(int) == sizeof(vtkTypeInt32), "32-bit ints");
   const auto& T = content.mesh.triangles;
-  polys->AllocateExact(T.rows(), 3 * T.rows());
-  for (Eigen::Index t = 0; t < T.rows(); ++t) {
-    const vtkIdType ids[3] = {T(t, 0), T(t, 1), T(t, 2)};
-    polys->InsertNextCell(3, ids);
+  {
+    vtkNew<vtkTypeInt32Array> offsets, connectivity;
+    if (T.rows() > 0) connectivity->SetArray(const_cast<int*>(T.data()), 3 * T.rows(), 1);
+    offsets->SetNumberOfValues(T.rows() + 1);
+    vtkTypeInt32* o = offsets->GetPointer(0);
+    for (Eigen::Index t = 0; t <= T.rows(); ++t) o[t] = static_cast<vtkTypeInt32>(3 * t);
+    polys->SetData(offsets, connectivity);
   }
   for (int v : content.verts) {
     const vtkIdType id = v;

@@ -3,13 +3,17 @@
 // tracking and the cycle partition's carry search them: on the bucket grid
 // (sequence/nearest_grid), and walked along the Delaunay graph of the samples
 // (sequence/nearest_walk, which the pipeline uses: it has the graph); and the grid's
-// construction alone. The counter `checksum` sums the indices found, so that a faster search
+// construction alone; and the region image's nearest-sample labels (regions/volumes) of a
+// heart phase's voxels. The counter `checksum` sums the indices (labels) found, so that a faster search
 // can be seen to find the same samples; `same` is 1 when the walk found what the grid did.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <numeric>
 
 #include "io/image_io.hpp"
+#include "regions/volumes.hpp"
+#include "surface/labels.hpp"
 #include "sequence/nearest_grid.hpp"
 #include "sequence/nearest_walk.hpp"
 #include "surface/surface.hpp"
@@ -65,6 +69,30 @@ void BM_NearestWalkBetweenTwoHeartPhases(benchmark::State& state) {
   state.counters["checksum"] = checksum;
 }
 BENCHMARK(BM_NearestWalkBetweenTwoHeartPhases)->Unit(benchmark::kMillisecond);
+
+// The region image's labels: each voxel of a heart phase's RV (as read, 0.39 x 0.39 x 5 mm)
+// takes the label of its nearest surface sample (here the sample's index mod 7).
+void BM_NearestSampleLabelsHeartPhase(benchmark::State& state) {
+  static const LabelImage rv =
+      select_label(io::read_label_phases(RVMEDIAL_EXAMPLE_DIR
+                                         "/labels_0p39x0p39x5mm/phase_000.nii.gz")
+                       .front())
+          .mask;
+  std::vector<std::uint8_t> mask(rv.voxels.size());
+  for (std::size_t v = 0; v < mask.size(); ++v) mask[v] = rv.voxels[v] != 0;
+  const TriangleMesh& surface = heart_surface(0);
+  std::vector<int> label(static_cast<std::size_t>(surface.vertices.rows()));
+  for (std::size_t i = 0; i < label.size(); ++i) label[i] = static_cast<int>(i % 7);
+  double checksum = 0;
+  for (auto _ : state) {
+    const std::vector<int> out =
+        nearest_sample_labels(rv, mask, surface.vertices, heart_graph(0), label);
+    checksum = std::accumulate(out.begin(), out.end(), 0.0);
+  }
+  state.counters["voxels"] = static_cast<double>(std::count(mask.begin(), mask.end(), 1));
+  state.counters["checksum"] = checksum;
+}
+BENCHMARK(BM_NearestSampleLabelsHeartPhase)->Unit(benchmark::kMillisecond);
 
 void BM_NearestGridBuild(benchmark::State& state) {
   const RowMatrix3d& a = heart_surface(0).vertices;

@@ -4,8 +4,8 @@
 // (sequence/nearest_grid), and walked along the Delaunay graph of the samples
 // (sequence/nearest_walk, which the pipeline uses: it has the graph); and the grid's
 // construction alone; and the region image's nearest-sample labels (regions/volumes) of a
-// heart phase's voxels. The counter `checksum` sums the indices (labels) found, so that a faster search
-// can be seen to find the same samples; `same` is 1 when the walk found what the grid did.
+// heart phase's voxels. The counter `checksum` sums the indices (labels) found, so that a faster
+// search can be seen to find the same samples; `same` is 1 when the walk found what the grid did.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -13,9 +13,9 @@
 
 #include "io/image_io.hpp"
 #include "regions/volumes.hpp"
-#include "surface/labels.hpp"
 #include "sequence/nearest_grid.hpp"
 #include "sequence/nearest_walk.hpp"
+#include "surface/labels.hpp"
 #include "surface/surface.hpp"
 #include "voronoi/voronoi.hpp"
 
@@ -74,9 +74,9 @@ BENCHMARK(BM_NearestWalkBetweenTwoHeartPhases)->Unit(benchmark::kMillisecond);
 // takes the label of its nearest surface sample (here the sample's index mod 7).
 void BM_NearestSampleLabelsHeartPhase(benchmark::State& state) {
   static const LabelImage rv =
-      select_label(io::read_label_phases(RVMEDIAL_EXAMPLE_DIR
-                                         "/labels_0p39x0p39x5mm/phase_000.nii.gz")
-                       .front())
+      select_label(
+          io::read_label_phases(RVMEDIAL_EXAMPLE_DIR "/labels_0p39x0p39x5mm/phase_000.nii.gz")
+              .front())
           .mask;
   std::vector<std::uint8_t> mask(rv.voxels.size());
   for (std::size_t v = 0; v < mask.size(); ++v) mask[v] = rv.voxels[v] != 0;

@@ -7,23 +7,14 @@
 #include <numeric>
 #include <random>
 
+#include "sequence/nearest_fixtures.hpp"
 #include "sequence/nearest_grid.hpp"
 
 namespace rvmedial {
 namespace {
 
-int brute_nearest(const RowMatrix3d& p, const Eigen::RowVector3d& q, double max_distance) {
-  int found = -1;
-  double best = max_distance * max_distance;
-  for (Eigen::Index i = 0; i < p.rows(); ++i) {
-    const double d = (p.row(i) - q).squaredNorm();
-    if (d < best || (d == best && found < 0)) {  // ascending i: the first is the lowest
-      best = d;
-      found = static_cast<int>(i);
-    }
-  }
-  return found;
-}
+using nearest_fixtures::brute_nearest;
+using nearest_fixtures::uniform;
 
 void expect_brute(const RowMatrix3d& p, const RowMatrix3d& queries, double max_distance) {
   const NearestGrid grid(p);
@@ -36,34 +27,11 @@ void expect_brute(const RowMatrix3d& p, const RowMatrix3d& queries, double max_d
   EXPECT_GT(hits, 0);  // the cases must exercise found points, not only misses
 }
 
-RowMatrix3d uniform(int n, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, unsigned seed) {
-  std::mt19937 rng(seed);
-  RowMatrix3d p(n, 3);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) p(i, k) = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
-  return p;
-}
-
-TEST(NearestGrid, AgreesWithBruteForceInAVolume) {
-  const RowMatrix3d p = uniform(2000, {0, 0, 0}, {30, 20, 10}, 1);
-  // Queries inside, and up to 15 mm beyond the points' box on every side.
-  expect_brute(p, uniform(1500, {-15, -15, -15}, {45, 35, 25}, 2), 5.0);
-  expect_brute(p, uniform(300, {-15, -15, -15}, {45, 35, 25}, 3), 1e3);  // no limit in effect
-}
-
-TEST(NearestGrid, AgreesWithBruteForceBetweenTwoSurfaces) {
-  std::mt19937 rng(4);
-  auto sphere = [&](int n, double radius) {
-    RowMatrix3d p(n, 3);
-    std::normal_distribution<double> g;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::RowVector3d u(g(rng), g(rng), g(rng));
-      p.row(i) = radius * u.normalized();
-    }
-    return p;
-  };
-  expect_brute(sphere(3000, 30), sphere(2000, 31.5), 5.0);   // the next phase, a little larger
-  expect_brute(sphere(3000, 30), sphere(2000, 34.98), 5.0);  // near the limit: hits and misses
+TEST(NearestGrid, AgreesWithBruteForceInAVolumeAndBetweenSurfaces) {
+  for (const nearest_fixtures::Case& c : nearest_fixtures::common_cases()) {
+    SCOPED_TRACE(c.name);
+    expect_brute(c.points, c.queries, c.max_distance);
+  }
 }
 
 TEST(NearestGrid, HandlesFlatAndCollinearSets) {

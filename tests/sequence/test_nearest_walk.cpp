@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "io/image_io.hpp"
+#include "sequence/nearest_fixtures.hpp"
 #include "sequence/nearest_grid.hpp"
 #include "sequence/nearest_walk.hpp"
 #include "surface/surface.hpp"
@@ -19,19 +20,8 @@
 namespace rvmedial {
 namespace {
 
-int brute_nearest(const RowMatrix3d& p, const Eigen::RowVector3d& q, double max_distance) {
-  int found = -1;
-  double best = max_distance * max_distance;
-  for (Eigen::Index i = 0; i < p.rows(); ++i) {
-    const Eigen::RowVector3d d = p.row(i) - q;
-    const double e = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    if (e < best || (e == best && found < 0)) {  // ascending i: the first is the lowest
-      best = e;
-      found = static_cast<int>(i);
-    }
-  }
-  return found;
-}
+using nearest_fixtures::brute_nearest;
+using nearest_fixtures::uniform;
 
 // The walk's answers are brute force's and the grid's, query by query.
 void expect_same(const RowMatrix3d& p, const RowMatrix3d& queries, double max_distance) {
@@ -46,35 +36,17 @@ void expect_same(const RowMatrix3d& p, const RowMatrix3d& queries, double max_di
   EXPECT_GT(hits, 0);  // the cases must exercise found points, not only misses
 }
 
-RowMatrix3d uniform(int n, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, unsigned seed) {
-  std::mt19937 rng(seed);
-  RowMatrix3d p(n, 3);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) p(i, k) = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
-  return p;
-}
-
-TEST(NearestWalk, AgreesWithBruteForceInAVolume) {
+TEST(NearestWalk, AgreesWithBruteForceInAVolumeAndBetweenSurfaces) {
+  for (const nearest_fixtures::Case& c : nearest_fixtures::common_cases()) {
+    SCOPED_TRACE(c.name);
+    expect_same(c.points, c.queries, c.max_distance);
+  }
+  // More queries with no limit, and from deep inside a sphere.
   const RowMatrix3d p = uniform(2000, {0, 0, 0}, {30, 20, 10}, 1);
-  // Queries inside, and up to 15 mm beyond the points' box on every side.
-  expect_same(p, uniform(1500, {-15, -15, -15}, {45, 35, 25}, 2), 5.0);
-  expect_same(p, uniform(5000, {-15, -15, -15}, {45, 35, 25}, 3), 1e3);  // no limit in effect
-}
-
-TEST(NearestWalk, AgreesWithBruteForceBetweenTwoSurfaces) {
-  std::mt19937 rng(4);
-  auto sphere = [&](int n, double radius) {
-    RowMatrix3d p(n, 3);
-    std::normal_distribution<double> g;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::RowVector3d u(g(rng), g(rng), g(rng));
-      p.row(i) = radius * u.normalized();
-    }
-    return p;
-  };
-  expect_same(sphere(3000, 30), sphere(2000, 31.5), 5.0);   // the next phase, a little larger
-  expect_same(sphere(3000, 30), sphere(2000, 34.98), 5.0);  // near the limit: hits and misses
-  expect_same(sphere(3000, 30), sphere(2000, 10), 1e3);     // from deep inside
+  expect_same(p, uniform(5000, {-15, -15, -15}, {45, 35, 25}, 5), 1e3);
+  std::mt19937 rng(6);
+  expect_same(nearest_fixtures::sphere(rng, 3000, 30), nearest_fixtures::sphere(rng, 2000, 10),
+              1e3);
 }
 
 TEST(NearestWalk, TiesOnALatticeGoToTheLowestIndex) {

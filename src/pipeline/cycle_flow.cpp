@@ -177,12 +177,20 @@ nlohmann::json run_cycle(CycleFlow& f) {
       // completion 54 -> 44 ms when searched after it, then 25 phases 1.5 % faster, alternated
       // runs; the closing correspondence at the run's end 8.8 -> 0.3 ms, task traces). What a
       // later phase's own walk step will find (walking from this one) is left to it.
-      std::vector<std::array<std::size_t, 3>> pairs;  // a, b, backward
+      // Each phase's samples' Delaunay graph goes with it where the phase is prepared (read
+      // under the lock: a phase being prepared is writing its own).
+      struct Pair {
+        std::size_t a, b;
+        bool backward;
+        std::shared_ptr<const DelaunayGraph> a_graph, b_graph;
+      };
+      std::vector<Pair> pairs;
       {
         std::lock_guard<std::mutex> lock(flow_mutex);
         auto add = [&](std::size_t b) {
           if (!f.prefetch_matches || failed[b]) return;
-          pairs.push_back({i, b, !(walked_from[b] == static_cast<int>(i) && !walked[b])});
+          pairs.push_back({i, b, !(walked_from[b] == static_cast<int>(i) && !walked[b]),
+                           r.sample_graph, prepared[b] ? results[b].sample_graph : nullptr});
         };
         if (i + 1 < n) add(i + 1);
         if (i == 0 && n >= 3 && params.tracking.closed_cycle) add(n - 1);
@@ -201,7 +209,8 @@ nlohmann::json run_cycle(CycleFlow& f) {
               });
             },
             [&] {
-              for (const auto& [a, b, backward] : pairs) f.prefetch_matches(a, b, backward != 0);
+              for (const Pair& p : pairs)
+                f.prefetch_matches(p.a, p.b, p.backward, p.a_graph.get(), p.b_graph.get());
             });
       });
       own_seconds[i] += clock.seconds();

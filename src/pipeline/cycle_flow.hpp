@@ -40,8 +40,11 @@ struct CycleFlow {
   // The nearest samples tracking will need for phases a and b (results indices, a < b; a
   // being completed, b with a surface, neither tracked: b cannot be before a is) that no walk
   // step found, found now from their surfaces' samples: those of a in b, and `backward` those
-  // of b in a (false where b's own walk step will find them). May be empty.
-  std::function<void(std::size_t a, std::size_t b, bool backward)> prefetch_matches;
+  // of b in a (false where b's own walk step will find them); along each phase's samples'
+  // Delaunay graph where it is given (null: b is not prepared yet). May be empty.
+  std::function<void(std::size_t a, std::size_t b, bool backward, const DelaunayGraph* a_graph,
+                     const DelaunayGraph* b_graph)>
+      prefetch_matches;
   std::function<void(std::exception_ptr)> stop;  // ends the run with this exception
 };
 

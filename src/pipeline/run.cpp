@@ -380,7 +380,8 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
       };
       // From the surfaces (the samples tracking pairs: piece_labels.positions are a copy made
       // as a phase completes), which neither phase releases before it is tracked.
-      flow.prefetch_matches = [&](std::size_t a, std::size_t b, bool backward) {
+      flow.prefetch_matches = [&](std::size_t a, std::size_t b, bool backward,
+                                  const DelaunayGraph* a_graph, const DelaunayGraph* b_graph) {
         for (const auto& [q, p] : {std::pair{a, b}, std::pair{b, a}}) {
           if (q == b && !backward) continue;
           {
@@ -389,9 +390,9 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
           }
           const RowMatrix3d &queries = results[q].surface.mesh.vertices,
                             &points = results[p].surface.mesh.vertices;
-          std::vector<int> nearest = results[p].sample_graph
-                                         ? nearest_points(queries, points, *results[p].sample_graph)
-                                         : nearest_points(queries, points);
+          const DelaunayGraph* graph = p == a ? a_graph : b_graph;
+          std::vector<int> nearest =
+              graph ? nearest_points(queries, points, *graph) : nearest_points(queries, points);
           std::lock_guard<std::mutex> lock(nearest_mutex);
           known_nearest[{q, p}] = std::move(nearest);
         }

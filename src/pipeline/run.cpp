@@ -21,7 +21,6 @@
 #include "io/outputs.hpp"
 #include "pipeline/cycle.hpp"
 #include "pipeline/cycle_flow.hpp"
-#include "sequence/nearest_grid.hpp"
 #include "sequence/nearest_walk.hpp"
 
 namespace rvmedial::pipeline {
@@ -391,8 +390,7 @@ RunOutcome run(const RunRequest& o, const RunObserver& observer) {
           const RowMatrix3d &queries = results[q].surface.mesh.vertices,
                             &points = results[p].surface.mesh.vertices;
           const DelaunayGraph* graph = p == a ? a_graph : b_graph;
-          std::vector<int> nearest =
-              graph ? nearest_points(queries, points, *graph) : nearest_points(queries, points);
+          std::vector<int> nearest = nearest_points(queries, points, graph);
           std::lock_guard<std::mutex> lock(nearest_mutex);
           known_nearest[{q, p}] = std::move(nearest);
         }

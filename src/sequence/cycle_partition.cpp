@@ -6,7 +6,6 @@
 #include <numeric>
 
 #include "core/error.hpp"
-#include "sequence/nearest_grid.hpp"
 #include "sequence/nearest_walk.hpp"
 
 namespace rvmedial {
@@ -15,8 +14,7 @@ std::vector<int> carry_parts(const RowMatrix3d& from, const std::vector<int>& fr
                              const RowMatrix3d& to, std::vector<int>* nearest,
                              const DelaunayGraph* from_graph) {
   // In parallel (each sample its own): a walk step is on the run's critical path.
-  std::vector<int> near =
-      from_graph ? nearest_points(to, from, *from_graph) : nearest_points(to, from);
+  std::vector<int> near = nearest_points(to, from, from_graph);
   std::vector<int> out(near.size(), -1);
   for (std::size_t i = 0; i < near.size(); ++i)
     if (near[i] >= 0) out[i] = from_part[static_cast<std::size_t>(near[i])];

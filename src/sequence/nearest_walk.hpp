@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "sequence/nearest_grid.hpp"
 #include "voronoi/voronoi.hpp"
 
 namespace rvmedial {
@@ -21,5 +22,14 @@ namespace rvmedial {
 std::vector<int> nearest_points(const RowMatrix3d& queries, const RowMatrix3d& points,
                                 const DelaunayGraph& graph,
                                 double max_distance = std::numeric_limits<double>::infinity());
+
+// The same answers whether or not the graph is at hand: walked along `graph` if it is given,
+// searched on NearestGrid if it is null.
+inline std::vector<int> nearest_points(
+    const RowMatrix3d& queries, const RowMatrix3d& points, const DelaunayGraph* graph,
+    double max_distance = std::numeric_limits<double>::infinity()) {
+  return graph ? nearest_points(queries, points, *graph, max_distance)
+               : nearest_points(queries, points, max_distance);
+}
 
 }  // namespace rvmedial
